@@ -1,0 +1,112 @@
+// The typed AST of the logical-form (LF) language.
+//
+//   program   := form+
+//   form      := node | ( subtree NAME node )
+//   node      := ( seq node+ ) | ( fallback node+ ) | ( repeat N node )
+//              | ( retry N node ) | ( run NAME ) | ( action param* )
+//   param     := ( pname lambda ( $k ( value ) ) )
+//   value     := placeholder s<k> | number | "string"
+//
+// Every node owns its children (unique_ptr) and carries the source range it
+// was parsed from, so later stages can point at the exact text.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "nlbtc/source.hpp"
+
+namespace nlbtc::ast {
+
+struct Placeholder {
+  int index = 0;  // s<index>
+  friend bool operator==(const Placeholder&, const Placeholder&) = default;
+};
+
+struct Number {
+  double value = 0.0;
+  std::string spelling;  // as written ("2.50", "-3"), so output keeps the user's digits
+  friend bool operator==(const Number&, const Number&) = default;
+};
+
+struct String {
+  std::string text;  // unescaped
+  friend bool operator==(const String&, const String&) = default;
+};
+
+struct Value {
+  std::variant<Placeholder, Number, String> data;
+  SourceRange range;
+};
+
+struct Param {
+  std::string name;
+  SourceRange name_range;
+  int lambda_index = 0;  // the $k of "lambda ( $k ( value ) )"
+  SourceRange lambda_range;
+  Value value;
+  SourceRange range;
+};
+
+struct Node;
+using NodePtr = std::unique_ptr<Node>;
+
+struct Sequence {
+  std::vector<NodePtr> children;
+};
+
+struct Fallback {
+  std::vector<NodePtr> children;
+};
+
+// Decorators: the count is kept signed so that sema, not the parser, reports
+// "repeat count must be positive" with its location.
+struct Repeat {
+  long long count = 0;
+  SourceRange count_range;
+  NodePtr child;
+};
+
+struct Retry {
+  long long count = 0;
+  SourceRange count_range;
+  NodePtr child;
+};
+
+struct SubTreeCall {
+  std::string name;
+  SourceRange name_range;
+};
+
+struct Action {
+  std::string name;
+  SourceRange name_range;
+  std::vector<Param> params;
+};
+
+struct Node {
+  std::variant<Sequence, Fallback, Repeat, Retry, SubTreeCall, Action> data;
+  SourceRange range;
+};
+
+// A top-level form: a main tree, or (when subtree_name is set) the definition
+// "( subtree NAME body )".
+struct Form {
+  std::optional<std::string> subtree_name;
+  SourceRange name_range;
+  NodePtr body;
+  SourceRange range;
+};
+
+struct Program {
+  std::vector<Form> forms;
+};
+
+// Deep structural equality that ignores source ranges (round-trip tests).
+bool same_structure(const Node& a, const Node& b);
+bool same_structure(const Program& a, const Program& b);
+
+}  // namespace nlbtc::ast

@@ -1,0 +1,3 @@
+add_library(nlbtc_diagnostics source.cpp)
+target_include_directories(nlbtc_diagnostics PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(nlbtc_diagnostics PRIVATE nlbtc_warnings)
