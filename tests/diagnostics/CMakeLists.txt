@@ -1,0 +1,1 @@
+nlbtc_add_test(diagnostics_test SOURCES diagnostics_test.cpp LIBS nlbtc_diagnostics)
