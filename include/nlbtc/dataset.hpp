@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "nlbtc/source.hpp"
@@ -20,6 +21,9 @@ struct Corpus {
   std::string name;
   std::vector<Example> examples;
 };
+
+// Collapses runs of whitespace to single spaces and trims both ends.
+std::string squeeze_whitespace(std::string_view text);
 
 // Reads every line. Blank lines are skipped. A line without a TAB is split
 // before its first " ( " (the published data's form) with a warning; a line

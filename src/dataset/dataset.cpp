@@ -10,9 +10,11 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-// Collapses runs of whitespace to one space and trims, because the published
-// files mix double spaces and trailing blanks and the model splits on spaces.
-std::string squeeze(std::string_view text) {
+}  // namespace
+
+// The published files mix double spaces and trailing blanks, and the model
+// splits on spaces, so every LF and utterance is squeezed on the way in.
+std::string squeeze_whitespace(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
@@ -25,6 +27,8 @@ std::string squeeze(std::string_view text) {
   if (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
+
+namespace {
 
 std::size_t first_non_space(std::string_view text, std::size_t from) {
   while (from < text.size() && is_space(text[from])) ++from;
@@ -56,13 +60,13 @@ Corpus read_corpus(const SourceFile& source, DiagnosticList& diagnostics) {
   Corpus corpus;
   corpus.name = source.name();
   for_each_line(source.text(), [&](int line_number, std::string_view line) {
-    if (squeeze(line).empty()) return;
+    if (squeeze_whitespace(line).empty()) return;
     Example example;
     example.line = line_number;
     std::size_t lf_begin = 0;
     const std::size_t tab = line.find('\t');
     if (tab != std::string_view::npos) {
-      example.utterance = squeeze(line.substr(0, tab));
+      example.utterance = squeeze_whitespace(line.substr(0, tab));
       lf_begin = first_non_space(line, tab + 1);
     } else {
       // The published data lost a few TABs; its LFs always start at the
@@ -74,13 +78,13 @@ Corpus read_corpus(const SourceFile& source, DiagnosticList& diagnostics) {
                           "line skipped");
         return;
       }
-      example.utterance = squeeze(line.substr(0, paren));
+      example.utterance = squeeze_whitespace(line.substr(0, paren));
       lf_begin = paren + 1;
       example.tab_recovered = true;
       diagnostics.warning(line_range(line_number, lf_begin + 1, lf_begin + 2),
                           "line has no TAB; logical form taken to start here");
     }
-    example.logical_form = squeeze(line.substr(lf_begin));
+    example.logical_form = squeeze_whitespace(line.substr(lf_begin));
     example.lf_column = static_cast<int>(lf_begin) + 1;
     if (example.utterance.empty()) {
       diagnostics.error(line_range(line_number, 1, 2), "empty utterance; line skipped");
@@ -99,7 +103,7 @@ std::vector<Correction> read_corrections(const SourceFile& source, DiagnosticLis
   std::vector<Correction> corrections;
   std::set<int> seen_lines;
   for_each_line(source.text(), [&](int line_number, std::string_view line) {
-    const std::string squeezed = squeeze(line);
+    const std::string squeezed = squeeze_whitespace(line);
     if (squeezed.empty() || squeezed.front() == '#') return;
     std::vector<std::string_view> fields;
     std::size_t begin = 0;
@@ -124,9 +128,9 @@ std::vector<Correction> read_corrections(const SourceFile& source, DiagnosticLis
                         "expected a positive line number, found \"" + std::string(number) + "\"");
       return;
     }
-    correction.published = squeeze(fields[1]);
-    correction.corrected = squeeze(fields[2]);
-    correction.reason = squeeze(fields[3]);
+    correction.published = squeeze_whitespace(fields[1]);
+    correction.corrected = squeeze_whitespace(fields[2]);
+    correction.reason = squeeze_whitespace(fields[3]);
     if (correction.reason.empty()) {
       diagnostics.error(whole, "correction of line " + std::to_string(correction.line) + " gives no reason");
       return;
