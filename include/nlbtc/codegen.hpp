@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "nlbtc/ast.hpp"
 #include "nlbtc/schema.hpp"
@@ -20,8 +21,30 @@ struct XmlOptions {
 // called in order from "MainTree" (several forms); subtree definitions keep
 // their names. An unbound placeholder s<k> is written as the blackboard
 // entry "{s<k>}" so a host program can supply it.
+//
+// V4: <root BTCPP_format="4" [main_tree_to_execute="MainTree" when >1 tree]>,
+//     compact leaves <Move x="2.5"/>, <SubTree ID="p" _autoremap="true"/>.
+// V3: <root BTCPP_format="3" main_tree_to_execute="MainTree">, explicit leaves
+//     <Action ID="Move" x="2.5"/>, <SubTree ID="p" __shared_blackboard="true"/>
+//     (BT.CPP 4 ignores __shared_blackboard: there a v3 subtree cannot see {s<k>}).
+// Leaf attributes follow the schema's port order; a missing parameter whose
+// port has a default is written with that default. Numbers keep their
+// spelling. 2-space indentation, UTF-8, XML declaration first.
 std::string emit_xml(const ast::Program& program, const Schema& schema, const XmlOptions& options = {});
+// IDs of the BehaviorTrees that main forms become, in form order:
+// {"MainTree"} for one main form, else "Line<N>" (N = the form's first line;
+// "Line<N>_<C>" with its column when two main forms start on one line).
+std::vector<std::string> main_tree_ids(const ast::Program& program);
+
+// emit_ast format (one node per line, two spaces per depth level):
+//   Program <source_name>
+//     Main @1:1-1:40                 | Subtree patrol @2:1-2:30
+//       Sequence @1:1-1:40           | Fallback | Repeat 3 | Retry 4 | Run patrol
+//         Action move @1:9-1:38
+//           Param x $0 = placeholder s0 @1:16-1:36   (number 2.5 | string "a \"b\"")
 std::string emit_ast(const ast::Program& program, const std::string& source_name);
+// One line per form, tokens separated by single spaces, the seed's layout:
+// "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )"; strings re-escaped (\" \\).
 std::string emit_lf(const ast::Program& program);
 std::string emit_dot(const ast::Program& program, const Schema& schema);
 

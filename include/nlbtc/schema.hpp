@@ -1,9 +1,17 @@
 // The action schema: which actions exist, their ports and types. It is data
 // (a BehaviorTree.CPP <TreeNodesModel>, data/schema/robot.xml), never code.
+//
+// File format: <root><TreeNodesModel><Action ID=".." nlbtc_lf=".." nlbtc_min_params="N">
+//   <input_port name=".." type="double|int|std::string|string" default=".."
+//               nlbtc_lf=".." nlbtc_required="true|false">description</input_port>
+// nlbtc_lf defaults to the ID in lower case (action) or the port name (port);
+// nlbtc_min_params to 0, nlbtc_required to false. Optional nlbtc_description on <Action>.
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "nlbtc/source.hpp"
@@ -48,6 +56,15 @@ std::optional<Schema> load_schema(const SourceFile& source, DiagnosticList& diag
 // Closest name by edit distance, for "did you mean" hints; empty when nothing is close.
 std::string closest_name(const std::string& wrong, const std::vector<std::string>& candidates);
 
+// The type spelling BT.CPP writes in a TreeNodesModel: "double", "int", "std::string".
 const char* to_string(PortType type);
+
+// Node IDs BehaviorTree.CPP 4 registers itself (Sequence, Fallback, Repeat, ...)
+// plus "MainTree": a tree or action must not take one of these names.
+std::span<const std::string_view> builtin_node_ids();
+bool is_builtin_node_id(std::string_view name);
+
+// BT.CPP's rule for port names: starts with a letter, not "ID" or "name".
+bool is_allowed_port_name(std::string_view name);
 
 }  // namespace nlbtc

@@ -1,0 +1,51 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  nlbtc default action schema: a BehaviorTree.CPP 4 <TreeNodesModel>, the format Groot2 reads.
+  Adding an action means adding an <Action> element here; no C++ changes.
+
+  Standard BT.CPP attributes:
+    <Action ID="...">                 BT.CPP node ID written to the XML (compact tag <Move .../>)
+    <input_port name="..." type="..." default="...">description</input_port>
+      type: "double", "int", "std::string" (or "string"); default is written to the XML when the
+      LF omits the parameter.
+  nlbtc extensions (attributes Groot2 and BT.CPP ignore):
+    nlbtc_lf="move"          on <Action>: the action's LF name (default: the ID in lower case)
+    nlbtc_min_params="1"     on <Action>: at least this many parameters must be given (default 0)
+    nlbtc_description="..."  on <Action>: what the action does
+    nlbtc_lf="..."           on <input_port>: the parameter's LF name (default: the port name)
+    nlbtc_required="true"    on <input_port>: the LF must give this parameter (default false)
+
+  Decision: clean.obj is optional with default "area", so "( clean )" means "clean the area".
+-->
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="Move" nlbtc_lf="move" nlbtc_min_params="1" nlbtc_description="Move or rotate along one or more axes">
+      <input_port name="x" type="double">metres along x</input_port>
+      <input_port name="y" type="double">metres along y</input_port>
+      <input_port name="z" type="double">metres along z (depth)</input_port>
+      <input_port name="roll" type="double">degrees of roll</input_port>
+      <input_port name="pitch" type="double">degrees of pitch</input_port>
+      <input_port name="yaw" type="double">degrees of yaw</input_port>
+    </Action>
+    <Action ID="Flatten" nlbtc_lf="flatten" nlbtc_description="Level off at a depth">
+      <input_port name="num" type="double" nlbtc_required="true">depth in metres</input_port>
+    </Action>
+    <Action ID="Say" nlbtc_lf="say" nlbtc_description="Speak a phrase">
+      <input_port name="words" type="std::string" nlbtc_required="true">what to say</input_port>
+    </Action>
+    <Action ID="Clean" nlbtc_lf="clean" nlbtc_description="Clean an object or the area">
+      <input_port name="obj" type="std::string" default="area">what to clean</input_port>
+    </Action>
+    <Action ID="Bring" nlbtc_lf="bring" nlbtc_description="Bring an object back">
+      <input_port name="val" type="std::string" nlbtc_required="true">object to bring</input_port>
+    </Action>
+    <Action ID="Find" nlbtc_lf="find" nlbtc_description="Search for an object">
+      <input_port name="val" type="std::string" nlbtc_required="true">object to find</input_port>
+    </Action>
+    <Action ID="Grab" nlbtc_lf="grab" nlbtc_description="Pick up an object">
+      <input_port name="val" type="std::string" nlbtc_required="true">object to grab</input_port>
+    </Action>
+    <Action ID="Goal" nlbtc_lf="goal" nlbtc_description="Perform the goal task"/>
+    <Action ID="Gate" nlbtc_lf="gate" nlbtc_description="Perform the gate task"/>
+  </TreeNodesModel>
+</root>

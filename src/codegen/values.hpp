@@ -1,0 +1,76 @@
+// Helpers shared by the code generators (private to src/codegen/).
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nlbtc/ast.hpp"
+#include "nlbtc/schema.hpp"
+
+namespace nlbtc::codegen_detail {
+
+// "literal" + std::string&& trips GCC 12's false -Wrestrict (PR105651) at
+// -O3; building the string by appending avoids it.
+inline std::string prefixed(std::string_view prefix, long long number) {
+  std::string out(prefix);
+  out += std::to_string(number);
+  return out;
+}
+inline std::string prefixed(std::string_view prefix, std::string_view rest) {
+  std::string out(prefix);
+  out += rest;
+  return out;
+}
+
+// The number as the user wrote it; a hand-built AST without a spelling gets
+// the shortest round-tripping form.
+inline std::string number_text(const ast::Number& number) {
+  if (!number.spelling.empty()) return number.spelling;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", number.value);
+  return buffer;
+}
+
+// A port value as BT.CPP reads it: placeholders become blackboard entries.
+inline std::string attribute_text(const ast::Value& value) {
+  if (const auto* s = std::get_if<ast::String>(&value.data)) return s->text;
+  if (const auto* n = std::get_if<ast::Number>(&value.data)) return number_text(*n);
+  return prefixed("{s", std::get<ast::Placeholder>(value.data).index) + "}";
+}
+
+struct LeafAttribute {
+  std::string name;
+  std::string value;
+};
+
+// Attributes of a leaf: given parameters and port defaults, in the schema's
+// port order, then parameters the schema does not know (unvalidated input).
+inline std::vector<LeafAttribute> leaf_attributes(const ast::Action& action, const ActionSpec* spec) {
+  std::vector<LeafAttribute> out;
+  std::vector<bool> used(action.params.size(), false);
+  if (spec != nullptr) {
+    for (const PortSpec& port : spec->ports) {
+      bool found = false;
+      for (std::size_t i = 0; i < action.params.size(); ++i) {
+        if (!used[i] && action.params[i].name == port.lf_name) {
+          used[i] = true;
+          if (!found) out.push_back({port.name, attribute_text(action.params[i].value)});
+          found = true;
+        }
+      }
+      if (!found && port.default_value) out.push_back({port.name, *port.default_value});
+    }
+  }
+  for (std::size_t i = 0; i < action.params.size(); ++i) {
+    if (!used[i]) out.push_back({action.params[i].name, attribute_text(action.params[i].value)});
+  }
+  return out;
+}
+
+inline std::string node_id_of(const ast::Action& action, const ActionSpec* spec) {
+  return spec != nullptr ? spec->node_id : action.name;
+}
+
+}  // namespace nlbtc::codegen_detail

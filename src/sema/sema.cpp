@@ -1,0 +1,360 @@
+#include "nlbtc/sema.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+namespace nlbtc {
+
+namespace {
+
+
+std::string quoted(const std::string& text) { return "\"" + text + "\""; }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+std::string did_you_mean(const std::string& wrong, const std::vector<std::string>& candidates) {
+  const std::string best = closest_name(wrong, candidates);
+  return best.empty() ? std::string() : "; did you mean " + quoted(best) + "?";
+}
+
+bool is_integer_spelling(const ast::Number& number) {
+  std::string_view text = number.spelling;
+  if (text.empty()) return number.value == static_cast<double>(static_cast<long long>(number.value));
+  if (text.front() == '-' || text.front() == '+') text.remove_prefix(1);
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Names the code generator gives to main forms ("Line<N>") are reserved.
+bool is_generated_tree_name(const std::string& name) {
+  return name.size() > 4 && name.compare(0, 4, "Line") == 0 &&
+         std::isdigit(static_cast<unsigned char>(name[4])) != 0;
+}
+
+std::string describe_value(const ast::Value& value) {
+  if (const auto* s = std::get_if<ast::String>(&value.data)) return quoted(s->text);
+  if (const auto* n = std::get_if<ast::Number>(&value.data)) return n->spelling;
+  std::string text = "s";
+  text += std::to_string(std::get<ast::Placeholder>(value.data).index);
+  return text;
+}
+
+class Validator {
+ public:
+  Validator(const ast::Program& program, const Schema& schema, DiagnosticList& diagnostics)
+      : program_(program), schema_(schema), diagnostics_(diagnostics) {
+    for (const ActionSpec& action : schema_.actions()) action_names_.push_back(action.lf_name);
+    for (const ast::Form& form : program_.forms) {
+      if (form.subtree_name && !definitions_.contains(*form.subtree_name)) {
+        definitions_.emplace(*form.subtree_name, &form);
+        definition_names_.push_back(*form.subtree_name);
+      }
+    }
+  }
+
+  void run() {
+    bool has_main = false;
+    for (const ast::Form& form : program_.forms) {
+      current_calls_ = form.subtree_name ? &calls_[*form.subtree_name] : &main_calls_;
+      if (form.subtree_name) {
+        check_definition(form);
+      } else {
+        has_main = true;
+      }
+      if (form.body) {
+        check_node(*form.body);
+      } else {
+        diagnostics_.error(form.range, "form has no body");
+      }
+    }
+    if (!has_main) {
+      const SourceRange where = program_.forms.empty() ? SourceRange{} : program_.forms.front().range;
+      diagnostics_.error(where, "no main tree: the input defines no top-level form outside a subtree");
+    }
+    check_recursion();
+    check_unused();
+  }
+
+ private:
+  struct Call {
+    std::string name;
+    SourceRange range;
+  };
+
+  void check_definition(const ast::Form& form) {
+    const std::string& name = *form.subtree_name;
+    const ast::Form* first = definitions_.at(name);
+    if (first != &form) {
+      diagnostics_.error(form.name_range, "duplicate definition of subtree " + quoted(name));
+      diagnostics_.note(first->name_range, "first defined here");
+    }
+    bool is_node_id = is_builtin_node_id(name);
+    for (const ActionSpec& action : schema_.actions()) is_node_id = is_node_id || action.node_id == name;
+    if (is_node_id) {
+      diagnostics_.error(form.name_range, "subtree name " + quoted(name) +
+                                              " is a BehaviorTree.CPP node ID; choose another name");
+    } else if (is_generated_tree_name(name)) {
+      diagnostics_.error(form.name_range, "subtree name " + quoted(name) +
+                                              " is reserved for main trees (Line<N>); choose another name");
+    } else if (name.empty() || name.find_first_of(" \t\r\n") != std::string::npos) {
+      diagnostics_.error(form.name_range, "subtree name " + quoted(name) + " is not a valid tree ID");
+    }
+  }
+
+  void check_children(const std::vector<ast::NodePtr>& children, const ast::Node& node, const char* keyword) {
+    if (children.empty()) {
+      diagnostics_.error(node.range, std::string("empty ") + keyword + ": it needs at least one child");
+    }
+    for (const ast::NodePtr& child : children) {
+      if (child) check_node(*child);
+    }
+  }
+
+  void check_decorator(long long count, SourceRange count_range, const ast::NodePtr& child, const ast::Node& node,
+                       const char* keyword) {
+    if (count <= 0) {
+      diagnostics_.error(count_range, std::string(keyword) + " count must be a positive integer, got " +
+                                          std::to_string(count));
+    }
+    if (child) {
+      check_node(*child);
+    } else {
+      diagnostics_.error(node.range, std::string(keyword) + " needs a child");
+    }
+  }
+
+  void check_node(const ast::Node& node) {
+    if (const auto* seq = std::get_if<ast::Sequence>(&node.data)) {
+      check_children(seq->children, node, "seq");
+    } else if (const auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
+      check_children(fallback->children, node, "fallback");
+    } else if (const auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
+      check_decorator(repeat->count, repeat->count_range, repeat->child, node, "repeat");
+    } else if (const auto* retry = std::get_if<ast::Retry>(&node.data)) {
+      check_decorator(retry->count, retry->count_range, retry->child, node, "retry");
+    } else if (const auto* call = std::get_if<ast::SubTreeCall>(&node.data)) {
+      check_call(*call);
+    } else {
+      check_action(std::get<ast::Action>(node.data));
+    }
+  }
+
+  void check_call(const ast::SubTreeCall& call) {
+    if (definitions_.contains(call.name)) {
+      current_calls_->push_back({call.name, call.name_range});
+      return;
+    }
+    std::string message = "run of undefined subtree " + quoted(call.name) + did_you_mean(call.name, definition_names_);
+    diagnostics_.error(call.name_range, std::move(message));
+  }
+
+  void check_action(const ast::Action& action) {
+    for (const ast::Param& param : action.params) check_value_text(param.value);
+    const ActionSpec* spec = schema_.find_by_lf_name(action.name);
+    if (spec == nullptr) {
+      std::string hint = did_you_mean(action.name, action_names_);
+      if (hint.empty()) hint = "; known actions: " + joined(action_names_);
+      diagnostics_.error(action.name_range, "unknown action " + quoted(action.name) + hint);
+      return;
+    }
+    std::vector<std::string> port_names;
+    for (const PortSpec& port : spec->ports) port_names.push_back(port.lf_name);
+
+    std::map<std::string, const ast::Param*> given;
+    for (const ast::Param& param : action.params) {
+      const PortSpec* port = spec->find_port_by_lf_name(param.name);
+      if (port == nullptr) {
+        std::string message = "unknown parameter " + quoted(param.name) + " for action " + quoted(action.name);
+        if (port_names.empty()) {
+          message += ": it takes no parameters";
+        } else {
+          std::string hint = did_you_mean(param.name, port_names);
+          message += hint.empty() ? "; valid parameters: " + joined(port_names) : hint;
+        }
+        diagnostics_.error(param.name_range, std::move(message));
+        continue;
+      }
+      if (const auto [it, fresh] = given.emplace(param.name, &param); !fresh) {
+        diagnostics_.error(param.name_range,
+                           "duplicate parameter " + quoted(param.name) + " for action " + quoted(action.name));
+        diagnostics_.note(it->second->name_range, "first given here");
+        continue;
+      }
+      check_type(action, *port, param);
+      check_lambda_index(param);
+    }
+    for (const PortSpec& port : spec->ports) {
+      if (port.required && !given.contains(port.lf_name)) {
+        diagnostics_.error(action.name_range, "action " + quoted(action.name) + " is missing required parameter " +
+                                                  quoted(port.lf_name));
+      }
+    }
+    if (given.size() < static_cast<std::size_t>(spec->min_params)) {
+      diagnostics_.error(action.name_range, "action " + quoted(action.name) + " needs at least " +
+                                                std::to_string(spec->min_params) + " parameter" +
+                                                (spec->min_params == 1 ? "" : "s") + " of: " + joined(port_names));
+    }
+  }
+
+  void check_type(const ast::Action& action, const PortSpec& port, const ast::Param& param) {
+    const std::string where = action.name + "." + param.name;
+    const ast::Value& value = param.value;
+    if (std::holds_alternative<ast::Placeholder>(value.data) || port.type == PortType::String) return;
+    if (port.type == PortType::Double && std::holds_alternative<ast::String>(value.data)) {
+      diagnostics_.error(value.range, where + " expects a number, got " + describe_value(value));
+    } else if (port.type == PortType::Int) {
+      const auto* number = std::get_if<ast::Number>(&value.data);
+      if (number == nullptr || !is_integer_spelling(*number)) {
+        diagnostics_.error(value.range, where + " expects an integer, got " + describe_value(value));
+      }
+    }
+  }
+
+  void check_lambda_index(const ast::Param& param) {
+    const auto* placeholder = std::get_if<ast::Placeholder>(&param.value.data);
+    if (placeholder != nullptr && placeholder->index != param.lambda_index) {
+      std::string message = "lambda variable $";
+      message += std::to_string(param.lambda_index);
+      diagnostics_.warning(param.lambda_range, message +
+                                                   " does not match placeholder s" +
+                                                   std::to_string(placeholder->index) + "; s" +
+                                                   std::to_string(placeholder->index) + " is used");
+    }
+  }
+
+  void check_value_text(const ast::Value& value) {
+    const auto* string = std::get_if<ast::String>(&value.data);
+    if (string == nullptr) return;
+    if (string->text.find_first_of("{}") != std::string::npos) {
+      diagnostics_.error(value.range, "string " + quoted(string->text) +
+                                          " contains '{' or '}', which BehaviorTree.CPP reads as a blackboard "
+                                          "reference");
+    }
+    const bool has_control = std::any_of(string->text.begin(), string->text.end(), [](char c) {
+      return static_cast<unsigned char>(c) < 0x20 && c != '\t';
+    });
+    if (has_control) diagnostics_.error(value.range, "string contains a control character");
+  }
+
+  // Depth-first search over "subtree A runs subtree B"; every back edge is one
+  // cycle, reported at the call that closes it with the whole path.
+  void check_recursion() {
+    std::map<std::string, int> state;  // 0 unvisited, 1 on the stack, 2 done
+    std::vector<std::string> stack;
+    for (const std::string& name : definition_names_) visit(name, state, stack);
+  }
+
+  void visit(const std::string& name, std::map<std::string, int>& state, std::vector<std::string>& stack) {
+    if (state[name] != 0) return;
+    state[name] = 1;
+    stack.push_back(name);
+    for (const Call& call : calls_[name]) {
+      if (state[call.name] == 1) {
+        const auto start = std::find(stack.begin(), stack.end(), call.name);
+        std::string path;
+        for (auto it = start; it != stack.end(); ++it) path += *it + " -> ";
+        path += call.name;
+        diagnostics_.error(call.range, "subtree " + quoted(call.name) + " is recursive: " + path);
+      } else {
+        visit(call.name, state, stack);
+      }
+    }
+    stack.pop_back();
+    state[name] = 2;
+  }
+
+  void check_unused() {
+    std::set<std::string> reached;
+    std::vector<std::string> pending;
+    for (const Call& call : main_calls_) pending.push_back(call.name);
+    while (!pending.empty()) {
+      const std::string name = pending.back();
+      pending.pop_back();
+      if (!reached.insert(name).second) continue;
+      for (const Call& call : calls_[name]) pending.push_back(call.name);
+    }
+    for (const std::string& name : definition_names_) {
+      if (!reached.contains(name)) {
+        diagnostics_.warning(definitions_.at(name)->name_range,
+                             "subtree " + quoted(name) + " is never run from a main tree");
+      }
+    }
+  }
+
+  const ast::Program& program_;
+  const Schema& schema_;
+  DiagnosticList& diagnostics_;
+  std::vector<std::string> action_names_;
+  std::map<std::string, const ast::Form*> definitions_;  // first definition of each name
+  std::vector<std::string> definition_names_;            // in source order
+  std::map<std::string, std::vector<Call>> calls_;       // subtree -> subtrees it runs
+  std::vector<Call> main_calls_;
+  std::vector<Call>* current_calls_ = &main_calls_;
+};
+
+void bind_node(ast::Node& node, std::span<const BoundValue> values, DiagnosticList& diagnostics);
+
+void bind_action(ast::Action& action, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
+  for (ast::Param& param : action.params) {
+    const auto* placeholder = std::get_if<ast::Placeholder>(&param.value.data);
+    if (placeholder == nullptr) continue;
+    const int index = placeholder->index;
+    if (index < 0 || static_cast<std::size_t>(index) >= values.size()) {
+      std::string message = "placeholder s";
+      message += std::to_string(index);
+      diagnostics.error(param.value.range, message + " has no value (" +
+                                               std::to_string(values.size()) + " value" +
+                                               (values.size() == 1 ? " was" : "s were") + " extracted)");
+      continue;
+    }
+    const BoundValue& bound = values[static_cast<std::size_t>(index)];
+    if (const auto* number = std::get_if<ast::Number>(&bound)) {
+      param.value.data = *number;
+    } else {
+      param.value.data = std::get<ast::String>(bound);
+    }
+  }
+}
+
+void bind_children(std::vector<ast::NodePtr>& children, std::span<const BoundValue> values,
+                   DiagnosticList& diagnostics) {
+  for (ast::NodePtr& child : children) {
+    if (child) bind_node(*child, values, diagnostics);
+  }
+}
+
+void bind_node(ast::Node& node, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
+  if (auto* seq = std::get_if<ast::Sequence>(&node.data)) {
+    bind_children(seq->children, values, diagnostics);
+  } else if (auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
+    bind_children(fallback->children, values, diagnostics);
+  } else if (auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
+    if (repeat->child) bind_node(*repeat->child, values, diagnostics);
+  } else if (auto* retry = std::get_if<ast::Retry>(&node.data)) {
+    if (retry->child) bind_node(*retry->child, values, diagnostics);
+  } else if (auto* action = std::get_if<ast::Action>(&node.data)) {
+    bind_action(*action, values, diagnostics);
+  }
+}
+
+}  // namespace
+
+void validate(const ast::Program& program, const Schema& schema, DiagnosticList& diagnostics) {
+  Validator(program, schema, diagnostics).run();
+}
+
+void bind_placeholders(ast::Program& program, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
+  for (ast::Form& form : program.forms) {
+    if (form.body) bind_node(*form.body, values, diagnostics);
+  }
+}
+
+}  // namespace nlbtc
