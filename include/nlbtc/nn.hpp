@@ -1,0 +1,163 @@
+// The neural front end: a GRU encoder-decoder with dot attention (Dong &
+// Lapata 2016) that maps an anonymized utterance to a logical form, its
+// trainer, beam search with an optional constraint, and the model file.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace nlbtc::nn {
+
+// Every failure to load or save a model; what() reads "PATH: reason".
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Splits on runs of ASCII whitespace.
+std::vector<std::string> tokenize(std::string_view text);
+
+// Token <-> id. Ids 0..3 are always <pad>, <unk>, <s>, </s>.
+class Vocabulary {
+ public:
+  static constexpr int kPad = 0, kUnknown = 1, kBegin = 2, kEnd = 3;
+
+  Vocabulary();
+  // Tokens seen at least `min_frequency` times, most frequent first (ties by
+  // byte order), so the same corpus always gives the same ids.
+  static Vocabulary build(std::span<const std::vector<std::string>> sentences, int min_frequency);
+  // From a stored token list; throws std::invalid_argument unless it starts
+  // with the four special tokens and has no duplicates.
+  static Vocabulary from_tokens(std::vector<std::string> tokens);
+
+  int id(std::string_view token) const;  // kUnknown when absent
+  bool contains(std::string_view token) const;
+  const std::string& token(int id) const;
+  int size() const { return static_cast<int>(tokens_.size()); }
+  const std::vector<std::string>& tokens() const { return tokens_; }
+
+ private:
+  std::vector<std::string> tokens_;
+  std::map<std::string, int, std::less<>> ids_;
+};
+
+struct Hyperparameters {
+  int embedding = 200;
+  int hidden = 200;            // decoder state; each encoder direction gets hidden/2 when bidirectional
+  bool bidirectional = false;
+};
+
+struct TrainOptions {
+  Hyperparameters model;
+  int epochs = 90;
+  int batch_size = 20;
+  double learning_rate = 0.01;
+  double learning_rate_decay = 0.98;  // multiplied in after every epoch
+  double rmsprop_alpha = 0.95;
+  double rmsprop_epsilon = 1e-8;
+  double clip_norm = 5.0;             // global gradient norm; <= 0 disables
+  double dropout = 0.5;               // on both embeddings and the attentional layer
+  double init_scale = 0.08;           // parameters start uniform in [-s, s]
+  int min_frequency = 1;
+  std::uint64_t seed = 1;
+  int threads = 2;                    // data-parallel workers per batch
+  int eval_every = 1;                 // epochs between dev evaluations (with a dev set)
+  int max_output_length = 100;        // for dev decoding
+};
+
+struct TrainingPair {
+  std::string source;  // whitespace-tokenized utterance
+  std::string target;  // whitespace-tokenized logical form
+};
+
+// Called after every batch and after every epoch (epoch_done).
+struct TrainingProgress {
+  int epoch = 0, epochs = 0;      // 1-based epoch
+  int batch = 0, batches = 0;     // 1-based batch within the epoch
+  bool epoch_done = false;
+  double loss = 0;                // mean cross-entropy per target token so far this epoch
+  double tokens_per_second = 0;   // target tokens this epoch / seconds
+  double elapsed_seconds = 0;     // since training started
+  double learning_rate = 0;
+  std::optional<double> dev_exact_match;  // at evaluated epochs, in [0, 1]
+  bool new_best = false;
+};
+using ProgressFn = std::function<void(const TrainingProgress&)>;
+
+// Decides which output ids may follow `prefix` (output ids so far, without
+// <s>). `allowed` arrives sized to the output vocabulary and all zero; set
+// allowed[id] = 1 for each permitted id (Vocabulary::kEnd to allow stopping).
+// Everything else gets probability zero. A hypothesis with nothing allowed is
+// dropped.
+using ConstraintFn = std::function<void(std::span<const int> prefix, std::vector<std::uint8_t>& allowed)>;
+
+struct DecodeOptions {
+  int beam_size = 1;       // 1 is greedy search
+  int n_best = 1;          // how many hypotheses to return (at most beam_size)
+  int max_length = 100;    // output tokens, </s> not counted; decoding stops here
+  ConstraintFn constraint; // empty: unconstrained
+};
+
+struct Hypothesis {
+  std::vector<int> tokens;  // output ids, without </s>
+  double log_prob = 0;      // sum of token log-probabilities, </s> included when complete
+  double score = 0;         // log_prob / number of scored tokens (length-normalized)
+  bool complete = false;    // false: cut off at max_length
+};
+
+class Model {
+ public:
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+  ~Model();
+
+  // Throws ModelError ("PATH: truncated", "PATH: checksum mismatch — the file
+  // is damaged", "PATH: not an nlbtc model (bad magic)", ...). Validates every
+  // size before allocating.
+  static Model load(const std::string& path);
+  static Model from_bytes(std::string_view bytes, const std::string& name);
+  // Atomic: a temporary file in the same directory, fsync, rename.
+  void save(const std::string& path) const;
+  std::string to_bytes() const;
+
+  const Vocabulary& source_vocabulary() const;
+  const Vocabulary& target_vocabulary() const;
+  const Hyperparameters& hyperparameters() const;
+  // Free-form "key=value" lines recorded by the trainer (seed, epochs, ...).
+  const std::string& metadata() const;
+  void set_metadata(std::string metadata);
+  std::span<const float> parameters() const;
+
+  // Best first by score. Unknown source tokens map to <unk>. Thread-safe (const).
+  std::vector<Hypothesis> decode(std::span<const std::string> source_tokens, const DecodeOptions& options = {}) const;
+  // Best hypothesis as space-separated tokens ("" when nothing was decoded).
+  std::string translate(std::string_view source, const DecodeOptions& options = {}) const;
+  std::string join(const Hypothesis& hypothesis) const;
+
+  struct Impl;
+
+ private:
+  explicit Model(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+  friend Model train(std::span<const TrainingPair>, std::span<const TrainingPair>, const TrainOptions&,
+                     const ProgressFn&);
+};
+
+// Trains from scratch; with a non-empty dev set keeps the parameters of the
+// epoch with the best dev exact match (greedy), otherwise the last epoch's.
+// Deterministic for given data, options (seed) and thread count.
+Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
+            const TrainOptions& options, const ProgressFn& progress = {});
+
+// Greedy exact match of `model` on `pairs`, in [0, 1] (0 for an empty set).
+double exact_match(const Model& model, std::span<const TrainingPair> pairs, int max_length = 100);
+
+}  // namespace nlbtc::nn

@@ -1,0 +1,348 @@
+// The layers of the seq2seq model, each a forward and a hand-written backward
+// pass over Eigen matrices, templated on the scalar so training runs in float
+// and the gradient checks in double. Internal header (tests include it).
+//
+// Layout convention: column-major matrices, one column per (time step, batch
+// item), time-major: column t * batch + b. A whole sequence batch is therefore
+// one matrix, and the per-step slice of a batch is a contiguous column block.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace nlbtc::nn::detail {
+
+template <class T>
+using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+template <class T>
+using MatMap = Eigen::Map<Mat<T>>;
+template <class T>
+using ConstMatMap = Eigen::Map<const Mat<T>>;
+// One batch item's columns of a time-major matrix: every `batch`-th column.
+template <class T>
+using StridedMap = Eigen::Map<Mat<T>, 0, Eigen::OuterStride<>>;
+template <class T>
+using ConstStridedMap = Eigen::Map<const Mat<T>, 0, Eigen::OuterStride<>>;
+
+// Grows a workspace matrix only when it is too small, so steady-state training
+// allocates nothing; callers use leftCols(cols).
+template <class T>
+void reserve(Mat<T>& m, Eigen::Index rows, Eigen::Index cols) {
+  if (m.rows() != rows || m.cols() < cols) m.resize(rows, cols);
+}
+
+template <class T>
+StridedMap<T> batch_item(Mat<T>& m, Eigen::Index steps, Eigen::Index batch, Eigen::Index b) {
+  return StridedMap<T>(m.data() + b * m.rows(), m.rows(), steps, Eigen::OuterStride<>(batch * m.rows()));
+}
+template <class T>
+ConstStridedMap<T> batch_item(const Mat<T>& m, Eigen::Index steps, Eigen::Index batch, Eigen::Index b) {
+  return ConstStridedMap<T>(m.data() + b * m.rows(), m.rows(), steps, Eigen::OuterStride<>(batch * m.rows()));
+}
+
+// ---------------------------------------------------------------- embedding
+
+// out.col(i) = table.col(ids[i]).
+template <class T>
+void embedding_forward(const ConstMatMap<T>& table, const std::vector<int>& ids, Mat<T>& out) {
+  reserve(out, table.rows(), static_cast<Eigen::Index>(ids.size()));
+  for (std::size_t i = 0; i < ids.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = table.col(ids[i]);
+}
+
+template <class T>
+void embedding_backward(const std::vector<int>& ids, const Mat<T>& d_out, MatMap<T>& d_table) {
+  for (std::size_t i = 0; i < ids.size(); ++i) d_table.col(ids[i]) += d_out.col(static_cast<Eigen::Index>(i));
+}
+
+// ---------------------------------------------------------------- dropout
+
+// Inverted dropout: kept units are scaled by 1/(1-p) so inference needs no
+// rescaling. The mask is data (0 or 1/(1-p)) so tests can fix it.
+template <class T>
+void dropout_apply(Mat<T>& x, Eigen::Index cols, const Mat<T>& mask) {
+  x.leftCols(cols).array() *= mask.leftCols(cols).array();
+}
+
+// ---------------------------------------------------------------- GRU
+
+template <class T>
+struct GruWeights {
+  ConstMatMap<T> wx{nullptr, 0, 0};  // 3H x D, gate order r, z, n
+  ConstMatMap<T> wh{nullptr, 0, 0};  // 3H x H
+  ConstMatMap<T> bx{nullptr, 0, 0};  // 3H x 1
+  ConstMatMap<T> bh{nullptr, 0, 0};  // 3H x 1
+  Eigen::Index hidden() const { return wh.cols(); }
+};
+
+template <class T>
+struct GruGrads {
+  MatMap<T> wx{nullptr, 0, 0}, wh{nullptr, 0, 0}, bx{nullptr, 0, 0}, bh{nullptr, 0, 0};
+};
+
+// Everything the backward pass needs, kept from the forward pass.
+template <class T>
+struct GruCache {
+  Mat<T> xproj;    // 3H x TB: wx x + bx, all steps in one GEMM
+  Mat<T> hproj;    // 3H x TB: wh h_prev + bh
+  Mat<T> gates;    // 3H x TB: r, z, n after their nonlinearities
+  Mat<T> h_prev;   // H x TB: state each step started from
+  Mat<T> out;      // H x TB: state after each step (carried through padding)
+  Mat<T> d_xproj;  // 3H x TB
+  Mat<T> d_hproj;  // 3H x TB
+  Mat<T> d_carry;  // H x B
+  Mat<T> d_h0;     // H x B
+  Eigen::Index steps = 0, batch = 0;
+  bool reverse = false;
+};
+
+template <class T>
+inline T sigmoid(T x) {
+  return T(1) / (T(1) + std::exp(-x));
+}
+
+// Runs a GRU over `steps` time steps of `batch` columns (PyTorch's formulation:
+// n = tanh(Wxn x + bxn + r * (Whn h + bhn))). Where mask(t, b) is 0 the state is
+// carried through unchanged, so padding neither changes nor receives anything.
+// `reverse` runs from the last step to the first (the backward direction of a
+// bidirectional encoder). The final state is out's block of the last step run.
+template <class T>
+void gru_forward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& h0,
+                 Eigen::Index steps, Eigen::Index batch, bool reverse, GruCache<T>& c) {
+  const Eigen::Index H = w.hidden();
+  const Eigen::Index n = steps * batch;
+  c.steps = steps;
+  c.batch = batch;
+  c.reverse = reverse;
+  reserve(c.xproj, 3 * H, n);
+  reserve(c.hproj, 3 * H, n);
+  reserve(c.gates, 3 * H, n);
+  reserve(c.h_prev, H, n);
+  reserve(c.out, H, n);
+  c.xproj.leftCols(n).noalias() = w.wx * x.leftCols(n);
+  c.xproj.leftCols(n).colwise() += w.bx.col(0);
+  for (Eigen::Index s = 0; s < steps; ++s) {
+    const Eigen::Index t = reverse ? steps - 1 - s : s;
+    const Eigen::Index col = t * batch;
+    const Eigen::Index prev = reverse ? (t + 1) * batch : (t - 1) * batch;
+    if (s == 0) {
+      c.h_prev.middleCols(col, batch) = h0.leftCols(batch);
+    } else {
+      c.h_prev.middleCols(col, batch) = c.out.middleCols(prev, batch);
+    }
+    auto hp = c.hproj.middleCols(col, batch);
+    hp.noalias() = w.wh * c.h_prev.middleCols(col, batch);
+    hp.colwise() += w.bh.col(0);
+    for (Eigen::Index b = 0; b < batch; ++b) {
+      const Eigen::Index j = col + b;
+      const T m = mask(t, b);
+      for (Eigen::Index i = 0; i < H; ++i) {
+        const T r = sigmoid(c.xproj(i, j) + c.hproj(i, j));
+        const T z = sigmoid(c.xproj(H + i, j) + c.hproj(H + i, j));
+        const T nn = std::tanh(c.xproj(2 * H + i, j) + r * c.hproj(2 * H + i, j));
+        c.gates(i, j) = r;
+        c.gates(H + i, j) = z;
+        c.gates(2 * H + i, j) = nn;
+        const T hprev = c.h_prev(i, j);
+        const T hnew = (T(1) - z) * nn + z * hprev;
+        c.out(i, j) = m != T(0) ? hnew : hprev;
+      }
+    }
+  }
+}
+
+// d_out: gradient of the loss w.r.t. every output column (H x TB), including
+// whatever flows into the final state. Accumulates into `g`; writes d_x
+// (D x TB) and c.d_h0 (H x B, gradient of the initial state).
+template <class T>
+void gru_backward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& d_out,
+                  GruCache<T>& c, GruGrads<T>& g, Mat<T>& d_x) {
+  const Eigen::Index H = w.hidden();
+  const Eigen::Index steps = c.steps, batch = c.batch, n = steps * batch;
+  reserve(c.d_xproj, 3 * H, n);
+  reserve(c.d_hproj, 3 * H, n);
+  reserve(c.d_carry, H, batch);
+  reserve(c.d_h0, H, batch);
+  c.d_carry.leftCols(batch).setZero();
+  for (Eigen::Index s = steps - 1; s >= 0; --s) {
+    const Eigen::Index t = c.reverse ? steps - 1 - s : s;
+    const Eigen::Index col = t * batch;
+    for (Eigen::Index b = 0; b < batch; ++b) {
+      const Eigen::Index j = col + b;
+      const bool active = mask(t, b) != T(0);
+      for (Eigen::Index i = 0; i < H; ++i) {
+        const T dh = d_out(i, j) + c.d_carry(i, b);
+        if (!active) {
+          c.d_xproj(i, j) = c.d_xproj(H + i, j) = c.d_xproj(2 * H + i, j) = T(0);
+          c.d_hproj(i, j) = c.d_hproj(H + i, j) = c.d_hproj(2 * H + i, j) = T(0);
+          c.d_carry(i, b) = dh;
+          continue;
+        }
+        const T r = c.gates(i, j), z = c.gates(H + i, j), nn = c.gates(2 * H + i, j);
+        const T hprev = c.h_prev(i, j);
+        const T dn = dh * (T(1) - z);
+        const T dz = dh * (hprev - nn);
+        const T dan = dn * (T(1) - nn * nn);
+        const T dr = dan * c.hproj(2 * H + i, j);
+        const T dar = dr * r * (T(1) - r);
+        const T daz = dz * z * (T(1) - z);
+        c.d_xproj(i, j) = dar;
+        c.d_xproj(H + i, j) = daz;
+        c.d_xproj(2 * H + i, j) = dan;
+        c.d_hproj(i, j) = dar;
+        c.d_hproj(H + i, j) = daz;
+        c.d_hproj(2 * H + i, j) = dan * r;
+        c.d_carry(i, b) = dh * z;
+      }
+    }
+    c.d_carry.leftCols(batch).noalias() += w.wh.transpose() * c.d_hproj.middleCols(col, batch);
+  }
+  c.d_h0.leftCols(batch) = c.d_carry.leftCols(batch);
+  // Weight gradients for all steps at once: two big GEMMs instead of T small ones.
+  g.wh.noalias() += c.d_hproj.leftCols(n) * c.h_prev.leftCols(n).transpose();
+  g.bh += c.d_hproj.leftCols(n).rowwise().sum();
+  g.wx.noalias() += c.d_xproj.leftCols(n) * x.leftCols(n).transpose();
+  g.bx += c.d_xproj.leftCols(n).rowwise().sum();
+  reserve(d_x, x.rows(), n);
+  d_x.leftCols(n).noalias() = w.wx.transpose() * c.d_xproj.leftCols(n);
+}
+
+// ---------------------------------------------------------------- attention
+
+// Dot-product (Luong) attention of each decoder state over the encoder states
+// of its own batch item: a = softmax(enc^T dec) over unmasked source steps,
+// context = enc a.
+template <class T>
+struct AttentionCache {
+  std::vector<Mat<T>> weights;  // per batch item: Tx x Ty
+  Mat<T> d_weights;             // scratch Tx x Ty
+  Mat<T> d_scores;
+};
+
+template <class T>
+void attention_forward(const Mat<T>& enc, const Mat<T>& src_mask, Eigen::Index src_steps, const Mat<T>& dec,
+                       Eigen::Index tgt_steps, Eigen::Index batch, AttentionCache<T>& c, Mat<T>& context) {
+  const Eigen::Index H = enc.rows();
+  reserve(context, H, tgt_steps * batch);
+  if (static_cast<Eigen::Index>(c.weights.size()) < batch) c.weights.resize(static_cast<std::size_t>(batch));
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    Mat<T>& a = c.weights[static_cast<std::size_t>(b)];
+    a.resize(src_steps, tgt_steps);
+    auto e = batch_item(enc, src_steps, batch, b);
+    auto d = batch_item(dec, tgt_steps, batch, b);
+    a.noalias() = e.transpose() * d;
+    for (Eigen::Index j = 0; j < tgt_steps; ++j) {
+      T best = -std::numeric_limits<T>::infinity();
+      for (Eigen::Index i = 0; i < src_steps; ++i)
+        if (src_mask(i, b) != T(0)) best = std::max(best, a(i, j));
+      T sum = 0;
+      for (Eigen::Index i = 0; i < src_steps; ++i) {
+        const T v = src_mask(i, b) != T(0) ? std::exp(a(i, j) - best) : T(0);
+        a(i, j) = v;
+        sum += v;
+      }
+      a.col(j) /= sum;
+    }
+    auto ctx = batch_item(context, tgt_steps, batch, b);
+    ctx.noalias() = e * a;
+  }
+}
+
+// Accumulates into d_enc (H x TxB) and d_dec (H x TyB).
+template <class T>
+void attention_backward(const Mat<T>& enc, Eigen::Index src_steps, const Mat<T>& dec, Eigen::Index tgt_steps,
+                        Eigen::Index batch, const Mat<T>& d_context, AttentionCache<T>& c, Mat<T>& d_enc,
+                        Mat<T>& d_dec) {
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    const Mat<T>& a = c.weights[static_cast<std::size_t>(b)];
+    auto e = batch_item(enc, src_steps, batch, b);
+    auto d = batch_item(dec, tgt_steps, batch, b);
+    auto dc = batch_item(d_context, tgt_steps, batch, b);
+    auto de = batch_item(d_enc, src_steps, batch, b);
+    auto dd = batch_item(d_dec, tgt_steps, batch, b);
+    c.d_weights.resize(src_steps, tgt_steps);
+    c.d_weights.noalias() = e.transpose() * dc;
+    de.noalias() += dc * a.transpose();
+    // Softmax backward: ds = a * (da - sum(a * da)); masked entries have a = 0.
+    c.d_scores.resize(src_steps, tgt_steps);
+    for (Eigen::Index j = 0; j < tgt_steps; ++j) {
+      const T dot = a.col(j).dot(c.d_weights.col(j));
+      c.d_scores.col(j) = a.col(j).array() * (c.d_weights.col(j).array() - dot);
+    }
+    de.noalias() += d * c.d_scores.transpose();
+    dd.noalias() += e * c.d_scores;
+  }
+}
+
+// ---------------------------------------------------------------- attentional hidden layer
+
+// h_att = tanh(ws s + wc c + b): combines the decoder state with its context.
+template <class T>
+void combine_forward(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const ConstMatMap<T>& bias,
+                     const Mat<T>& s, const Mat<T>& ctx, Eigen::Index n, Mat<T>& out) {
+  reserve(out, ws.rows(), n);
+  out.leftCols(n).noalias() = ws * s.leftCols(n);
+  out.leftCols(n).noalias() += wc * ctx.leftCols(n);
+  out.leftCols(n).colwise() += bias.col(0);
+  out.leftCols(n) = out.leftCols(n).array().tanh().matrix();
+}
+
+// d_out is overwritten with the pre-activation gradient. Writes d_s and d_ctx.
+template <class T>
+void combine_backward(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const Mat<T>& s, const Mat<T>& ctx,
+                      const Mat<T>& out, Eigen::Index n, Mat<T>& d_out, MatMap<T>& g_ws, MatMap<T>& g_wc,
+                      MatMap<T>& g_b, Mat<T>& d_s, Mat<T>& d_ctx) {
+  d_out.leftCols(n).array() *= T(1) - out.leftCols(n).array().square();
+  g_ws.noalias() += d_out.leftCols(n) * s.leftCols(n).transpose();
+  g_wc.noalias() += d_out.leftCols(n) * ctx.leftCols(n).transpose();
+  g_b += d_out.leftCols(n).rowwise().sum();
+  reserve(d_s, s.rows(), n);
+  reserve(d_ctx, ctx.rows(), n);
+  d_s.leftCols(n).noalias() = ws.transpose() * d_out.leftCols(n);
+  d_ctx.leftCols(n).noalias() = wc.transpose() * d_out.leftCols(n);
+}
+
+// ---------------------------------------------------------------- output softmax + cross-entropy
+
+// logits = w h + b; loss = sum over columns with weight(j) > 0 of
+// -weight(j) * log softmax(logits)[target(j)]. Returns the loss; d_h gets its
+// gradient, g_w / g_b accumulate.
+template <class T>
+struct OutputCache {
+  Mat<T> probs;  // V x n
+};
+
+template <class T>
+T softmax_xent_forward_backward(const ConstMatMap<T>& w, const ConstMatMap<T>& bias, const Mat<T>& h,
+                                Eigen::Index n, const std::vector<int>& targets, const std::vector<T>& weight,
+                                OutputCache<T>& c, MatMap<T>& g_w, MatMap<T>& g_b, Mat<T>& d_h) {
+  reserve(c.probs, w.rows(), n);
+  auto p = c.probs.leftCols(n);
+  p.noalias() = w * h.leftCols(n);
+  p.colwise() += bias.col(0);
+  T loss = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const T wj = weight[static_cast<std::size_t>(j)];
+    if (wj == T(0)) {
+      p.col(j).setZero();
+      continue;
+    }
+    const T best = p.col(j).maxCoeff();
+    p.col(j).array() = (p.col(j).array() - best).exp();
+    const T sum = p.col(j).sum();
+    p.col(j) /= sum;
+    const int y = targets[static_cast<std::size_t>(j)];
+    loss -= wj * std::log(std::max(p(y, j), std::numeric_limits<T>::min()));
+    p.col(j) *= wj;  // becomes the logit gradient: w * (p - onehot)
+    p(y, j) -= wj;
+  }
+  g_w.noalias() += p * h.leftCols(n).transpose();
+  g_b += p.rowwise().sum();
+  reserve(d_h, h.rows(), n);
+  d_h.leftCols(n).noalias() = w.transpose() * p;
+  return loss;
+}
+
+}  // namespace nlbtc::nn::detail

@@ -1,0 +1,321 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "model_impl.hpp"
+
+namespace nlbtc::nn {
+
+using detail::Mat;
+
+std::vector<std::string> tokenize(std::string_view text) {
+  std::vector<std::string> tokens;
+  std::size_t i = 0;
+  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; };
+  while (i < text.size()) {
+    while (i < text.size() && is_space(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !is_space(text[i])) ++i;
+    if (i > start) tokens.emplace_back(text.substr(start, i - start));
+  }
+  return tokens;
+}
+
+// ---------------------------------------------------------------- Vocabulary
+
+namespace {
+const std::vector<std::string> kSpecials = {"<pad>", "<unk>", "<s>", "</s>"};
+}
+
+Vocabulary::Vocabulary() : Vocabulary(from_tokens(kSpecials)) {}
+
+Vocabulary Vocabulary::from_tokens(std::vector<std::string> tokens) {
+  if (tokens.size() < kSpecials.size() || !std::equal(kSpecials.begin(), kSpecials.end(), tokens.begin()))
+    throw std::invalid_argument("vocabulary does not start with <pad> <unk> <s> </s>");
+  Vocabulary v;
+  v.tokens_.clear();
+  v.ids_.clear();
+  for (std::string& t : tokens) {
+    if (!v.ids_.emplace(t, static_cast<int>(v.tokens_.size())).second)
+      throw std::invalid_argument("duplicate vocabulary token '" + t + "'");
+    v.tokens_.push_back(std::move(t));
+  }
+  return v;
+}
+
+Vocabulary Vocabulary::build(std::span<const std::vector<std::string>> sentences, int min_frequency) {
+  std::map<std::string, int, std::less<>> counts;
+  for (const auto& sentence : sentences)
+    for (const std::string& token : sentence) ++counts[token];
+  std::vector<std::pair<std::string, int>> ranked;
+  for (const auto& [token, count] : counts) {
+    if (count >= min_frequency && std::find(kSpecials.begin(), kSpecials.end(), token) == kSpecials.end())
+      ranked.emplace_back(token, count);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::vector<std::string> tokens = kSpecials;
+  for (auto& [token, count] : ranked) tokens.push_back(token);
+  return from_tokens(std::move(tokens));
+}
+
+int Vocabulary::id(std::string_view token) const {
+  const auto it = ids_.find(token);
+  return it == ids_.end() ? kUnknown : it->second;
+}
+
+bool Vocabulary::contains(std::string_view token) const { return ids_.find(token) != ids_.end(); }
+
+const std::string& Vocabulary::token(int id) const {
+  if (id < 0 || id >= size()) return tokens_[kUnknown];
+  return tokens_[static_cast<std::size_t>(id)];
+}
+
+// ---------------------------------------------------------------- Model
+
+void Model::Impl::prepare_inference() {
+  const detail::Shapes s = shapes();
+  const auto w = weights();
+  enc_fwd_table = w.enc_fwd[0] * w.src_embedding;
+  enc_fwd_table.colwise() += w.enc_fwd[2].col(0);
+  if (s.bidirectional) {
+    enc_bwd_table = w.enc_bwd[0] * w.src_embedding;
+    enc_bwd_table.colwise() += w.enc_bwd[2].col(0);
+  } else {
+    enc_bwd_table.resize(0, 0);
+  }
+  dec_table = w.dec[0] * w.tgt_embedding;
+  dec_table.colwise() += w.dec[2].col(0);
+}
+
+Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, std::vector<float> params) {
+  Model::Impl impl;
+  impl.hyper = hyper;
+  impl.source = std::move(source);
+  impl.target = std::move(target);
+  impl.params = std::move(params);
+  if (impl.params.size() != detail::parameter_count(impl.shapes()))
+    throw std::logic_error("parameter count does not match the hyperparameters");
+  impl.prepare_inference();
+  return impl;
+}
+
+Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Model::Model(Model&&) noexcept = default;
+Model& Model::operator=(Model&&) noexcept = default;
+Model::~Model() = default;
+
+Model Model::from_bytes(std::string_view bytes, const std::string& name) {
+  return Model(std::make_unique<Impl>(deserialize_model(bytes, name)));
+}
+
+std::string Model::to_bytes() const { return serialize_model(*impl_); }
+
+const Vocabulary& Model::source_vocabulary() const { return impl_->source; }
+const Vocabulary& Model::target_vocabulary() const { return impl_->target; }
+const Hyperparameters& Model::hyperparameters() const { return impl_->hyper; }
+const std::string& Model::metadata() const { return impl_->metadata; }
+void Model::set_metadata(std::string metadata) { impl_->metadata = std::move(metadata); }
+std::span<const float> Model::parameters() const { return impl_->params; }
+
+std::string Model::join(const Hypothesis& hypothesis) const {
+  std::string out;
+  for (int id : hypothesis.tokens) {
+    if (!out.empty()) out += ' ';
+    out += impl_->target.token(id);
+  }
+  return out;
+}
+
+std::string Model::translate(std::string_view source, const DecodeOptions& options) const {
+  const std::vector<std::string> tokens = tokenize(source);
+  const std::vector<Hypothesis> best = decode(tokens, options);
+  return best.empty() ? std::string() : join(best.front());
+}
+
+// ---------------------------------------------------------------- decoding
+
+namespace {
+
+// One GRU step for `cols` states given their input projections.
+void gru_step(const detail::GruWeights<float>& w, const Mat<float>& xproj_table, const int* tokens, int cols,
+              const Mat<float>& h, Mat<float>& hproj, Mat<float>& h_next) {
+  const Eigen::Index H = w.hidden();
+  hproj.leftCols(cols).noalias() = w.wh * h.leftCols(cols);
+  for (int k = 0; k < cols; ++k) {
+    const float* x = xproj_table.col(tokens[k]).data();
+    const float* hp = hproj.col(k).data();
+    const float* bh = w.bh.data();
+    const float* hprev = h.col(k).data();
+    float* out = h_next.col(k).data();
+    for (Eigen::Index i = 0; i < H; ++i) {
+      const float r = detail::sigmoid(x[i] + hp[i] + bh[i]);
+      const float z = detail::sigmoid(x[H + i] + hp[H + i] + bh[H + i]);
+      const float n = std::tanh(x[2 * H + i] + r * (hp[2 * H + i] + bh[2 * H + i]));
+      out[i] = (1.0f - z) * n + z * hprev[i];
+    }
+  }
+}
+
+struct Candidate {
+  double log_prob;
+  int parent;
+  int token;
+};
+
+}  // namespace
+
+std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens, const DecodeOptions& options) const {
+  const Impl& m = *impl_;
+  const detail::Shapes s = m.shapes();
+  const auto w = m.weights();
+  const int K = std::max(1, options.beam_size);
+  const int V = s.tgt_vocab;
+  const Eigen::Index H = s.hidden, he = s.encoder_hidden();
+  const int max_length = std::max(0, options.max_length);
+
+  // Encoder (an empty utterance still gets one </s> so attention has a target).
+  std::vector<int> src;
+  for (const std::string& t : source_tokens) src.push_back(m.source.id(t));
+  if (src.empty()) src.push_back(Vocabulary::kEnd);
+  const int Tx = static_cast<int>(src.size());
+  Mat<float> enc(H, Tx), h0(H, 1);
+  {
+    Mat<float> h = Mat<float>::Zero(he, 1), hproj(3 * he, 1), next(he, 1);
+    const auto fwd = detail::gru_weights(w.enc_fwd);
+    for (int t = 0; t < Tx; ++t) {
+      gru_step(fwd, m.enc_fwd_table, &src[t], 1, h, hproj, next);
+      h = next;
+      enc.col(t).head(he) = h;
+    }
+    h0.topRows(he) = h;
+    if (s.bidirectional) {
+      const auto bwd = detail::gru_weights(w.enc_bwd);
+      h.setZero();
+      for (int t = Tx - 1; t >= 0; --t) {
+        gru_step(bwd, m.enc_bwd_table, &src[t], 1, h, hproj, next);
+        h = next;
+        enc.col(t).tail(he) = h;
+      }
+      h0.bottomRows(he) = h;
+    }
+  }
+  // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
+  const Mat<float> wc_enc = w.combine_wc * enc;
+
+  Mat<float> state(H, K), next(H, K), hproj(3 * H, K), scores(Tx, K), combined(H, K), logits(V, K);
+  state.col(0) = h0;
+  std::vector<std::vector<int>> alive(1);
+  std::vector<double> alive_log_prob(1, 0.0);
+  std::vector<int> last_token(K, Vocabulary::kBegin);
+  std::vector<Hypothesis> finished;
+  std::vector<std::uint8_t> allowed(static_cast<std::size_t>(V));
+  std::vector<Candidate> candidates;
+  candidates.reserve(static_cast<std::size_t>(K) * V);
+  const auto dec = detail::gru_weights(w.dec);
+
+  for (int step = 0; step < max_length + 1 && !alive.empty(); ++step) {
+    const int n = static_cast<int>(alive.size());
+    gru_step(dec, m.dec_table, last_token.data(), n, state, hproj, next);
+    // Attention, combination, output distribution for all n hypotheses at once.
+    scores.leftCols(n).noalias() = enc.transpose() * next.leftCols(n);
+    for (int k = 0; k < n; ++k) {
+      auto col = scores.col(k);
+      col.array() = (col.array() - col.maxCoeff()).exp();
+      col /= col.sum();
+    }
+    combined.leftCols(n).noalias() = w.combine_ws * next.leftCols(n);
+    combined.leftCols(n).noalias() += wc_enc * scores.leftCols(n);
+    combined.leftCols(n).colwise() += w.combine_b.col(0);
+    combined.leftCols(n) = combined.leftCols(n).array().tanh().matrix();
+    logits.leftCols(n).noalias() = w.out_w * combined.leftCols(n);
+    logits.leftCols(n).colwise() += w.out_b.col(0);
+
+    candidates.clear();
+    const bool last_step = step == max_length;
+    for (int k = 0; k < n; ++k) {
+      auto col = logits.col(k);
+      const float best = col.maxCoeff();
+      const double log_sum = best + std::log(static_cast<double>((col.array() - best).exp().sum()));
+      if (options.constraint) {
+        std::fill(allowed.begin(), allowed.end(), std::uint8_t{0});
+        options.constraint(alive[static_cast<std::size_t>(k)], allowed);
+      } else {
+        std::fill(allowed.begin(), allowed.end(), std::uint8_t{1});
+      }
+      allowed[Vocabulary::kPad] = allowed[Vocabulary::kBegin] = 0;
+      for (int v = 0; v < V; ++v) {
+        if (!allowed[static_cast<std::size_t>(v)]) continue;
+        if (last_step && v != Vocabulary::kEnd) continue;  // only completion fits in max_length
+        candidates.push_back({alive_log_prob[static_cast<std::size_t>(k)] + (col(v) - log_sum), k, v});
+      }
+    }
+    // Best candidates first; ties broken by position so results are deterministic.
+    const std::size_t keep = std::min(candidates.size(), static_cast<std::size_t>(2 * K));
+    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end(),
+                      [](const Candidate& a, const Candidate& b) {
+                        if (a.log_prob != b.log_prob) return a.log_prob > b.log_prob;
+                        if (a.parent != b.parent) return a.parent < b.parent;
+                        return a.token < b.token;
+                      });
+    std::vector<std::vector<int>> new_alive;
+    std::vector<double> new_log_prob;
+    for (std::size_t c = 0; c < keep && static_cast<int>(new_alive.size()) < K; ++c) {
+      const Candidate& cand = candidates[c];
+      const std::vector<int>& prefix = alive[static_cast<std::size_t>(cand.parent)];
+      if (cand.token == Vocabulary::kEnd) {
+        if (static_cast<int>(finished.size()) < K) {
+          Hypothesis h;
+          h.tokens = prefix;
+          h.log_prob = cand.log_prob;
+          h.score = cand.log_prob / static_cast<double>(prefix.size() + 1);
+          h.complete = true;
+          finished.push_back(std::move(h));
+        }
+        continue;
+      }
+      const int slot = static_cast<int>(new_alive.size());
+      std::vector<int> extended = prefix;
+      extended.push_back(cand.token);
+      new_alive.push_back(std::move(extended));
+      new_log_prob.push_back(cand.log_prob);
+      state.col(slot) = next.col(cand.parent);
+      last_token[static_cast<std::size_t>(slot)] = cand.token;
+    }
+    if (static_cast<int>(finished.size()) >= K || last_step) break;
+    alive = std::move(new_alive);
+    alive_log_prob = std::move(new_log_prob);
+  }
+  if (finished.empty()) {
+    // Nothing completed within max_length: return the cut-off hypotheses.
+    for (std::size_t k = 0; k < alive.size(); ++k) {
+      Hypothesis h;
+      h.tokens = alive[k];
+      h.log_prob = alive_log_prob[k];
+      h.score = alive_log_prob[k] / static_cast<double>(std::max<std::size_t>(1, alive[k].size()));
+      finished.push_back(std::move(h));
+    }
+  }
+  std::stable_sort(finished.begin(), finished.end(),
+                   [](const Hypothesis& a, const Hypothesis& b) { return a.score > b.score; });
+  finished.resize(std::min(finished.size(), static_cast<std::size_t>(std::max(1, options.n_best))));
+  return finished;
+}
+
+double exact_match(const Model& model, std::span<const TrainingPair> pairs, int max_length) {
+  if (pairs.empty()) return 0.0;
+  DecodeOptions options;
+  options.max_length = max_length;
+  std::size_t hits = 0;
+  for (const TrainingPair& pair : pairs) {
+    const std::vector<std::string> gold = tokenize(pair.target);
+    std::string gold_text;
+    for (const std::string& t : gold) gold_text += (gold_text.empty() ? "" : " ") + t;
+    if (model.translate(pair.source, options) == gold_text) ++hits;
+  }
+  return static_cast<double>(hits) / static_cast<double>(pairs.size());
+}
+
+}  // namespace nlbtc::nn

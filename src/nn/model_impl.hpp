@@ -1,0 +1,40 @@
+// Model::Impl: hyperparameters, vocabularies, the flat float parameters and
+// the inference-only tables derived from them. Internal header.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "network.hpp"
+#include "nlbtc/nn.hpp"
+
+namespace nlbtc::nn {
+
+struct Model::Impl {
+  Hyperparameters hyper;
+  Vocabulary source;
+  Vocabulary target;
+  std::string metadata;
+  std::vector<float> params;
+
+  // Input projections of every vocabulary entry (wx * embedding + bx): with
+  // no dropout at inference a token's projection is a lookup, not a GEMV.
+  detail::Mat<float> enc_fwd_table, enc_bwd_table, dec_table;
+
+  detail::Shapes shapes() const {
+    return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional};
+  }
+  detail::WeightViews<float> weights() const {
+    return detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes());
+  }
+  // Call after params change.
+  void prepare_inference();
+};
+
+Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, std::vector<float> params);
+
+// The file format (model_file.cpp).
+std::string serialize_model(const Model::Impl& impl);
+Model::Impl deserialize_model(std::string_view bytes, const std::string& name);
+
+}  // namespace nlbtc::nn

@@ -1,0 +1,205 @@
+// The whole encoder-decoder for training: parameters as one flat array (so the
+// optimizer, clipping, checkpoints and the file format treat them uniformly),
+// and a batched forward + backward pass built from layers.hpp. Internal header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "layers.hpp"
+
+namespace nlbtc::nn::detail {
+
+struct Shapes {
+  int src_vocab = 0;
+  int tgt_vocab = 0;
+  int embedding = 200;
+  int hidden = 200;
+  bool bidirectional = false;
+  int encoder_hidden() const { return bidirectional ? hidden / 2 : hidden; }
+};
+
+struct TensorShape {
+  std::string name;
+  int rows = 0;
+  int cols = 0;
+};
+
+// Every parameter tensor, in storage order. The file format stores the same list.
+inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
+  const int he = s.encoder_hidden(), h = s.hidden, e = s.embedding;
+  std::vector<TensorShape> t = {
+      {"src_embedding", e, s.src_vocab},
+      {"enc_fwd.wx", 3 * he, e}, {"enc_fwd.wh", 3 * he, he}, {"enc_fwd.bx", 3 * he, 1}, {"enc_fwd.bh", 3 * he, 1}};
+  if (s.bidirectional) {
+    t.insert(t.end(), {{"enc_bwd.wx", 3 * he, e}, {"enc_bwd.wh", 3 * he, he},
+                       {"enc_bwd.bx", 3 * he, 1}, {"enc_bwd.bh", 3 * he, 1}});
+  }
+  t.insert(t.end(), {{"tgt_embedding", e, s.tgt_vocab},
+                     {"dec.wx", 3 * h, e}, {"dec.wh", 3 * h, h}, {"dec.bx", 3 * h, 1}, {"dec.bh", 3 * h, 1},
+                     {"combine.ws", h, h}, {"combine.wc", h, h}, {"combine.b", h, 1},
+                     {"out.w", s.tgt_vocab, h}, {"out.b", s.tgt_vocab, 1}});
+  return t;
+}
+
+inline std::size_t parameter_count(const Shapes& s) {
+  std::size_t n = 0;
+  for (const TensorShape& t : parameter_shapes(s)) n += static_cast<std::size_t>(t.rows) * t.cols;
+  return n;
+}
+
+// Named views into a flat parameter (or gradient) array. Ptr is `const T*`
+// for weights and `T*` for gradients.
+template <class T, class MapType>
+struct Views {
+  MapType src_embedding{nullptr, 0, 0};
+  MapType enc_fwd[4] = {{nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}};
+  MapType enc_bwd[4] = {{nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}};
+  MapType tgt_embedding{nullptr, 0, 0};
+  MapType dec[4] = {{nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}};
+  MapType combine_ws{nullptr, 0, 0}, combine_wc{nullptr, 0, 0}, combine_b{nullptr, 0, 0};
+  MapType out_w{nullptr, 0, 0}, out_b{nullptr, 0, 0};
+};
+
+template <class T, class MapType, class Ptr>
+Views<T, MapType> bind_views(Ptr data, const Shapes& s) {
+  Views<T, MapType> v;
+  std::vector<MapType*> slots = {&v.src_embedding, &v.enc_fwd[0], &v.enc_fwd[1], &v.enc_fwd[2], &v.enc_fwd[3]};
+  if (s.bidirectional) slots.insert(slots.end(), {&v.enc_bwd[0], &v.enc_bwd[1], &v.enc_bwd[2], &v.enc_bwd[3]});
+  slots.insert(slots.end(), {&v.tgt_embedding, &v.dec[0], &v.dec[1], &v.dec[2], &v.dec[3], &v.combine_ws,
+                             &v.combine_wc, &v.combine_b, &v.out_w, &v.out_b});
+  const std::vector<TensorShape> shapes = parameter_shapes(s);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    new (slots[i]) MapType(data, shapes[i].rows, shapes[i].cols);
+    data += static_cast<std::size_t>(shapes[i].rows) * shapes[i].cols;
+  }
+  return v;
+}
+
+template <class T>
+using WeightViews = Views<T, ConstMatMap<T>>;
+template <class T>
+using GradViews = Views<T, MatMap<T>>;
+
+template <class T>
+GruWeights<T> gru_weights(const ConstMatMap<T> (&m)[4]) {
+  return GruWeights<T>{m[0], m[1], m[2], m[3]};
+}
+template <class T>
+GruGrads<T> gru_grads(MatMap<T> (&m)[4]) {
+  return GruGrads<T>{m[0], m[1], m[2], m[3]};
+}
+
+// A padded, time-major batch. Target step t predicts tgt_out from tgt_in
+// (<s> y1 ... yn  ->  y1 ... yn </s>).
+template <class T>
+struct Batch {
+  Eigen::Index size = 0, src_steps = 0, tgt_steps = 0;
+  std::vector<int> src;      // src_steps * size, column t * size + b
+  Mat<T> src_mask;           // src_steps x size
+  std::vector<int> tgt_in;   // tgt_steps * size
+  std::vector<int> tgt_out;  // tgt_steps * size
+  Mat<T> tgt_mask;           // tgt_steps x size
+  std::vector<T> tgt_weight; // per column: mask * loss scale
+};
+
+template <class T>
+struct DropoutMasks {
+  Mat<T> src, tgt, combined;  // same shapes as what they multiply; empty = no dropout
+};
+
+template <class T>
+struct Workspace {
+  Mat<T> src_x, tgt_x, d_src_x, d_tgt_x, d_src_x_bwd;
+  GruCache<T> enc_fwd, enc_bwd, dec;
+  Mat<T> enc_out, dec_h0, d_enc_out, d_enc_half, d_dec_out;
+  AttentionCache<T> attention;
+  Mat<T> context, combined, d_combined, d_context, d_dec_from_combine;
+  OutputCache<T> output;
+  Mat<T> zero_state, combined_dropped;
+};
+
+// Loss (sum of token cross-entropies, each weighted by tgt_weight) of one batch;
+// accumulates d loss / d params into `g`.
+template <class T>
+T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& batch, const DropoutMasks<T>& drop,
+                   Workspace<T>& ws, GradViews<T>& g) {
+  const Eigen::Index B = batch.size, Tx = batch.src_steps, Ty = batch.tgt_steps;
+  const Eigen::Index nx = Tx * B, ny = Ty * B;
+  const Eigen::Index he = s.encoder_hidden(), H = s.hidden;
+
+  // Encoder.
+  embedding_forward(w.src_embedding, batch.src, ws.src_x);
+  if (drop.src.size() > 0) dropout_apply(ws.src_x, nx, drop.src);
+  reserve(ws.dec_h0, H, B);
+  reserve(ws.zero_state, he, B);
+  ws.zero_state.setZero();
+  const Mat<T>& zero_he = ws.zero_state;
+  const GruWeights<T> enc_fwd = gru_weights(w.enc_fwd);
+  gru_forward(enc_fwd, ws.src_x, batch.src_mask, zero_he, Tx, B, false, ws.enc_fwd);
+  reserve(ws.enc_out, H, nx);
+  if (s.bidirectional) {
+    const GruWeights<T> enc_bwd = gru_weights(w.enc_bwd);
+    gru_forward(enc_bwd, ws.src_x, batch.src_mask, zero_he, Tx, B, true, ws.enc_bwd);
+    ws.enc_out.topRows(he).leftCols(nx) = ws.enc_fwd.out.leftCols(nx);
+    ws.enc_out.bottomRows(he).leftCols(nx) = ws.enc_bwd.out.leftCols(nx);
+    ws.dec_h0.topRows(he).leftCols(B) = ws.enc_fwd.out.middleCols((Tx - 1) * B, B);
+    ws.dec_h0.bottomRows(he).leftCols(B) = ws.enc_bwd.out.leftCols(B);
+  } else {
+    ws.enc_out.leftCols(nx) = ws.enc_fwd.out.leftCols(nx);
+    ws.dec_h0.leftCols(B) = ws.enc_fwd.out.middleCols((Tx - 1) * B, B);
+  }
+
+  // Decoder, attention, combination, output.
+  embedding_forward(w.tgt_embedding, batch.tgt_in, ws.tgt_x);
+  if (drop.tgt.size() > 0) dropout_apply(ws.tgt_x, ny, drop.tgt);
+  const GruWeights<T> dec = gru_weights(w.dec);
+  gru_forward(dec, ws.tgt_x, batch.tgt_mask, ws.dec_h0, Ty, B, false, ws.dec);
+  attention_forward(ws.enc_out, batch.src_mask, Tx, ws.dec.out, Ty, B, ws.attention, ws.context);
+  combine_forward(w.combine_ws, w.combine_wc, w.combine_b, ws.dec.out, ws.context, ny, ws.combined);
+  if (drop.combined.size() > 0) {
+    reserve(ws.combined_dropped, H, ny);
+    ws.combined_dropped.leftCols(ny) = ws.combined.leftCols(ny);
+    dropout_apply(ws.combined_dropped, ny, drop.combined);
+  }
+  const Mat<T>& output_input = drop.combined.size() > 0 ? ws.combined_dropped : ws.combined;
+  const T loss = softmax_xent_forward_backward(w.out_w, w.out_b, output_input, ny, batch.tgt_out,
+                                               batch.tgt_weight, ws.output, g.out_w, g.out_b, ws.d_combined);
+
+  // Backward.
+  if (drop.combined.size() > 0) dropout_apply(ws.d_combined, ny, drop.combined);
+  combine_backward(w.combine_ws, w.combine_wc, ws.dec.out, ws.context, ws.combined, ny, ws.d_combined,
+                   g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
+  reserve(ws.d_enc_out, H, nx);
+  ws.d_enc_out.leftCols(nx).setZero();
+  attention_backward(ws.enc_out, Tx, ws.dec.out, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
+  GruGrads<T> g_dec = gru_grads(g.dec);
+  gru_backward(dec, ws.tgt_x, batch.tgt_mask, ws.d_dec_out, ws.dec, g_dec, ws.d_tgt_x);
+  if (drop.tgt.size() > 0) dropout_apply(ws.d_tgt_x, ny, drop.tgt);
+  embedding_backward(batch.tgt_in, ws.d_tgt_x, g.tgt_embedding);
+
+  // The decoder's initial state is the encoder's final state.
+  const Mat<T>& d_h0 = ws.dec.d_h0;
+  GruGrads<T> g_fwd = gru_grads(g.enc_fwd);
+  if (s.bidirectional) {
+    ws.d_enc_out.topRows(he).middleCols((Tx - 1) * B, B) += d_h0.topRows(he).leftCols(B);
+    ws.d_enc_out.bottomRows(he).leftCols(B) += d_h0.bottomRows(he).leftCols(B);
+    reserve(ws.d_enc_half, he, nx);
+    ws.d_enc_half.leftCols(nx) = ws.d_enc_out.topRows(he).leftCols(nx);
+    gru_backward(enc_fwd, ws.src_x, batch.src_mask, ws.d_enc_half, ws.enc_fwd, g_fwd, ws.d_src_x);
+    ws.d_enc_half.leftCols(nx) = ws.d_enc_out.bottomRows(he).leftCols(nx);
+    const GruWeights<T> enc_bwd = gru_weights(w.enc_bwd);
+    GruGrads<T> g_bwd = gru_grads(g.enc_bwd);
+    gru_backward(enc_bwd, ws.src_x, batch.src_mask, ws.d_enc_half, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
+    ws.d_src_x.leftCols(nx) += ws.d_src_x_bwd.leftCols(nx);
+  } else {
+    ws.d_enc_out.middleCols((Tx - 1) * B, B) += d_h0.leftCols(B);
+    gru_backward(enc_fwd, ws.src_x, batch.src_mask, ws.d_enc_out, ws.enc_fwd, g_fwd, ws.d_src_x);
+  }
+  if (drop.src.size() > 0) dropout_apply(ws.d_src_x, nx, drop.src);
+  embedding_backward(batch.src, ws.d_src_x, g.src_embedding);
+  return loss;
+}
+
+}  // namespace nlbtc::nn::detail

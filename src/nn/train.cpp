@@ -1,0 +1,277 @@
+// The trainer: RMSProp on mini-batches, each batch split across worker threads
+// (data parallel; every worker owns its workspace and gradient buffer and the
+// gradients are summed in worker order, so a seed and thread count give
+// bit-identical models).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+#include "model_impl.hpp"
+#include "random.hpp"
+
+namespace nlbtc::nn {
+
+namespace {
+
+using detail::Mat;
+
+struct EncodedPair {
+  std::vector<int> src;
+  std::vector<int> tgt;  // without <s> / </s>
+};
+
+std::vector<int> encode(const std::vector<std::string>& tokens, const Vocabulary& v) {
+  std::vector<int> ids;
+  ids.reserve(tokens.size());
+  for (const std::string& t : tokens) ids.push_back(v.id(t));
+  return ids;
+}
+
+struct Worker {
+  detail::Workspace<float> workspace;
+  detail::Batch<float> batch;
+  detail::DropoutMasks<float> dropout;
+  std::vector<float> grad;
+  double loss = 0;
+};
+
+// Dropout mask for one batch item's columns; padding columns stay 1 (unused).
+void fill_mask(Mat<float>& mask, Eigen::Index rows, Eigen::Index steps, Eigen::Index batch, Eigen::Index b,
+               Eigen::Index length, float keep, std::uint64_t key) {
+  detail::SplitMix64 rng{key};
+  const float scale = 1.0f / keep;
+  for (Eigen::Index t = 0; t < steps; ++t) {
+    float* col = mask.col(t * batch + b).data();
+    for (Eigen::Index i = 0; i < rows; ++i) col[i] = t < length ? (rng.uniform01() < keep ? scale : 0.0f) : 1.0f;
+  }
+}
+
+void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size_t> items, float token_weight,
+                 double dropout, int embedding, int hidden, std::uint64_t epoch_key, Worker& w) {
+  detail::Batch<float>& b = w.batch;
+  const Eigen::Index B = static_cast<Eigen::Index>(items.size());
+  Eigen::Index tx = 1, ty = 1;
+  for (std::size_t i : items) {
+    tx = std::max<Eigen::Index>(tx, static_cast<Eigen::Index>(data[i].src.size()));
+    ty = std::max<Eigen::Index>(ty, static_cast<Eigen::Index>(data[i].tgt.size()) + 1);
+  }
+  b.size = B;
+  b.src_steps = tx;
+  b.tgt_steps = ty;
+  b.src.assign(static_cast<std::size_t>(tx * B), Vocabulary::kPad);
+  b.tgt_in.assign(static_cast<std::size_t>(ty * B), Vocabulary::kPad);
+  b.tgt_out.assign(static_cast<std::size_t>(ty * B), Vocabulary::kPad);
+  b.tgt_weight.assign(static_cast<std::size_t>(ty * B), 0.0f);
+  b.src_mask.setZero(tx, B);
+  b.tgt_mask.setZero(ty, B);
+  for (Eigen::Index k = 0; k < B; ++k) {
+    const EncodedPair& p = data[items[static_cast<std::size_t>(k)]];
+    // An empty utterance is encoded as a lone </s> so attention has something to attend to.
+    const std::vector<int> empty_src = {Vocabulary::kEnd};
+    const std::vector<int>& src = p.src.empty() ? empty_src : p.src;
+    for (std::size_t t = 0; t < src.size(); ++t) {
+      b.src[t * B + k] = src[t];
+      b.src_mask(static_cast<Eigen::Index>(t), k) = 1;
+    }
+    const std::size_t n = p.tgt.size() + 1;
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t col = t * B + k;
+      b.tgt_in[col] = t == 0 ? Vocabulary::kBegin : p.tgt[t - 1];
+      b.tgt_out[col] = t < p.tgt.size() ? p.tgt[t] : Vocabulary::kEnd;
+      b.tgt_mask(static_cast<Eigen::Index>(t), k) = 1;
+      b.tgt_weight[col] = token_weight;
+    }
+  }
+  if (dropout <= 0) {
+    w.dropout = {};
+    return;
+  }
+  const float keep = static_cast<float>(1.0 - dropout);
+  w.dropout.src.resize(embedding, tx * B);
+  w.dropout.tgt.resize(embedding, ty * B);
+  w.dropout.combined.resize(hidden, ty * B);
+  for (Eigen::Index k = 0; k < B; ++k) {
+    const std::size_t example = items[static_cast<std::size_t>(k)];
+    const std::uint64_t key = detail::mix_key(epoch_key, example);
+    const EncodedPair& p = data[example];
+    const Eigen::Index src_len = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(p.src.size()));
+    const Eigen::Index tgt_len = static_cast<Eigen::Index>(p.tgt.size()) + 1;
+    fill_mask(w.dropout.src, embedding, tx, B, k, src_len, keep, detail::mix_key(key, 1));
+    fill_mask(w.dropout.tgt, embedding, ty, B, k, tgt_len, keep, detail::mix_key(key, 2));
+    fill_mask(w.dropout.combined, hidden, ty, B, k, tgt_len, keep, detail::mix_key(key, 3));
+  }
+}
+
+void validate(const TrainOptions& o) {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  require(o.epochs >= 0, "--epochs must be >= 0");
+  require(o.batch_size >= 1, "--batch must be >= 1");
+  require(o.model.hidden >= 1 && o.model.hidden <= 8192, "--hidden must be in 1..8192");
+  require(o.model.embedding >= 1 && o.model.embedding <= 8192, "--embedding must be in 1..8192");
+  require(!o.model.bidirectional || o.model.hidden % 2 == 0, "--bidirectional needs an even --hidden");
+  require(o.dropout >= 0 && o.dropout < 1, "--dropout must be in [0, 1)");
+  require(o.learning_rate > 0, "--lr must be > 0");
+  require(o.rmsprop_alpha >= 0 && o.rmsprop_alpha < 1, "--rmsprop-alpha must be in [0, 1)");
+  require(o.threads >= 1 && o.threads <= 256, "--threads must be in 1..256");
+  require(o.min_frequency >= 1, "--min-frequency must be >= 1");
+  require(o.init_scale >= 0, "--init-scale must be >= 0");
+}
+
+}  // namespace
+
+Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
+            const TrainOptions& options, const ProgressFn& progress) {
+  validate(options);
+  if (train_set.empty()) throw std::invalid_argument("the training set is empty");
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+
+  std::vector<std::vector<std::string>> src_tokens, tgt_tokens;
+  for (const TrainingPair& p : train_set) {
+    src_tokens.push_back(tokenize(p.source));
+    tgt_tokens.push_back(tokenize(p.target));
+  }
+  Vocabulary source = Vocabulary::build(src_tokens, options.min_frequency);
+  Vocabulary target = Vocabulary::build(tgt_tokens, options.min_frequency);
+  std::vector<EncodedPair> data;
+  for (std::size_t i = 0; i < train_set.size(); ++i)
+    data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
+
+  const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
+                              options.model.bidirectional};
+  const std::size_t n_params = detail::parameter_count(shapes);
+  std::mt19937_64 rng(options.seed);
+  std::vector<float> params(n_params);
+  for (float& p : params) p = static_cast<float>((2.0 * detail::uniform01(rng) - 1.0) * options.init_scale);
+  std::vector<float> grad(n_params), mean_square(n_params, 0.0f);
+
+  const int threads = options.threads;
+  std::vector<Worker> workers(static_cast<std::size_t>(threads));
+  for (Worker& w : workers) w.grad.assign(n_params, 0.0f);
+
+  std::vector<std::size_t> order(data.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const int batches = static_cast<int>((data.size() + options.batch_size - 1) / options.batch_size);
+  double learning_rate = options.learning_rate;
+  std::vector<float> best_params;
+  double best_dev = -1;
+  int best_epoch = 0;
+
+  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+    const auto epoch_start = clock::now();
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[detail::uniform_below(rng, i)]);
+    const std::uint64_t epoch_key = detail::mix_key(options.seed, static_cast<std::uint64_t>(epoch));
+    double epoch_loss = 0, epoch_tokens = 0;
+    for (int bi = 0; bi < batches; ++bi) {
+      const std::size_t lo = static_cast<std::size_t>(bi) * options.batch_size;
+      const std::size_t hi = std::min(order.size(), lo + static_cast<std::size_t>(options.batch_size));
+      const std::size_t count = hi - lo;
+      const float token_weight = 1.0f / static_cast<float>(count);
+      const std::size_t used = std::min<std::size_t>(static_cast<std::size_t>(threads), count);
+      auto work = [&](std::size_t k) {
+        Worker& w = workers[k];
+        const std::size_t a = lo + count * k / used, b = lo + count * (k + 1) / used;
+        std::span<const std::size_t> items(order.data() + a, b - a);
+        build_batch(data, items, token_weight, options.dropout, shapes.embedding, shapes.hidden, epoch_key, w);
+        std::fill(w.grad.begin(), w.grad.end(), 0.0f);
+        const auto weights = detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes);
+        auto grads = detail::bind_views<float, detail::MatMap<float>>(w.grad.data(), shapes);
+        w.loss = detail::forward_backward(weights, shapes, w.batch, w.dropout, w.workspace, grads);
+      };
+      {
+        std::vector<std::jthread> pool;
+        for (std::size_t k = 1; k < used; ++k) pool.emplace_back(work, k);
+        work(0);
+      }
+      std::copy(workers[0].grad.begin(), workers[0].grad.end(), grad.begin());
+      double batch_loss = workers[0].loss;
+      for (std::size_t k = 1; k < used; ++k) {
+        const std::vector<float>& g = workers[k].grad;
+        for (std::size_t i = 0; i < n_params; ++i) grad[i] += g[i];
+        batch_loss += workers[k].loss;
+      }
+      double tokens = 0;
+      for (std::size_t i = lo; i < hi; ++i) tokens += static_cast<double>(data[order[i]].tgt.size() + 1);
+      epoch_loss += batch_loss * static_cast<double>(count);
+      epoch_tokens += tokens;
+
+      // Global-norm clipping, then RMSProp (Tieleman & Hinton; as torch.optim.RMSprop).
+      double norm2 = 0;
+      for (float g : grad) norm2 += static_cast<double>(g) * g;
+      const double norm = std::sqrt(norm2);
+      const float clip = options.clip_norm > 0 && norm > options.clip_norm
+                             ? static_cast<float>(options.clip_norm / norm) : 1.0f;
+      const float alpha = static_cast<float>(options.rmsprop_alpha);
+      const float eps = static_cast<float>(options.rmsprop_epsilon);
+      const float lr = static_cast<float>(learning_rate);
+      for (std::size_t i = 0; i < n_params; ++i) {
+        const float g = grad[i] * clip;
+        mean_square[i] = alpha * mean_square[i] + (1.0f - alpha) * g * g;
+        params[i] -= lr * g / (std::sqrt(mean_square[i]) + eps);
+      }
+      if (progress) {
+        TrainingProgress p;
+        p.epoch = epoch;
+        p.epochs = options.epochs;
+        p.batch = bi + 1;
+        p.batches = batches;
+        p.loss = epoch_loss / std::max(1.0, epoch_tokens);
+        const double seconds = std::chrono::duration<double>(clock::now() - epoch_start).count();
+        p.tokens_per_second = seconds > 0 ? epoch_tokens / seconds : 0;
+        p.elapsed_seconds = std::chrono::duration<double>(clock::now() - start).count();
+        p.learning_rate = learning_rate;
+        progress(p);
+      }
+    }
+    learning_rate *= options.learning_rate_decay;
+
+    TrainingProgress p;
+    p.epoch = epoch;
+    p.epochs = options.epochs;
+    p.batch = p.batches = batches;
+    p.epoch_done = true;
+    p.loss = epoch_loss / std::max(1.0, epoch_tokens);
+    const double seconds = std::chrono::duration<double>(clock::now() - epoch_start).count();
+    p.tokens_per_second = seconds > 0 ? epoch_tokens / seconds : 0;
+    p.learning_rate = learning_rate;
+    const bool evaluate = !dev_set.empty() && (epoch % std::max(1, options.eval_every) == 0 || epoch == options.epochs);
+    if (evaluate) {
+      const Model snapshot(std::make_unique<Model::Impl>(make_model_impl(options.model, source, target, params)));
+      const double score = exact_match(snapshot, dev_set, options.max_output_length);
+      p.dev_exact_match = score;
+      if (score > best_dev) {
+        best_dev = score;
+        best_params = params;
+        best_epoch = epoch;
+        p.new_best = true;
+      }
+    }
+    p.elapsed_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    if (progress) progress(p);
+  }
+
+  const bool use_best = !best_params.empty();
+  Model model(std::make_unique<Model::Impl>(
+      make_model_impl(options.model, std::move(source), std::move(target), use_best ? best_params : params)));
+  std::string meta = "trainer=nlbtc train\n";
+  meta += "examples=" + std::to_string(train_set.size()) + "\n";
+  meta += "epochs=" + std::to_string(options.epochs) + "\n";
+  meta += "seed=" + std::to_string(options.seed) + "\n";
+  meta += "threads=" + std::to_string(options.threads) + "\n";
+  meta += "batch=" + std::to_string(options.batch_size) + "\n";
+  meta += "dropout=" + std::to_string(options.dropout) + "\n";
+  meta += "lr=" + std::to_string(options.learning_rate) + "\n";
+  if (use_best) {
+    meta += "best_epoch=" + std::to_string(best_epoch) + "\n";
+    meta += "dev_exact_match=" + std::to_string(best_dev) + "\n";
+  }
+  model.set_metadata(std::move(meta));
+  return model;
+}
+
+}  // namespace nlbtc::nn

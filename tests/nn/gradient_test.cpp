@@ -1,0 +1,290 @@
+// Numeric gradient checks (central differences, double precision) for every
+// layer on its own and for the whole model: these prove the backward passes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "network.hpp"
+
+namespace nlbtc::nn::detail {
+namespace {
+
+using M = Mat<double>;
+constexpr double kStep = 1e-5;
+constexpr double kTolerance = 1e-6;
+
+struct Rng {
+  std::mt19937_64 engine{12345};
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(engine() >> 11) * 0x1.0p-53;
+  }
+  M matrix(Eigen::Index rows, Eigen::Index cols, double scale = 0.5) {
+    M m(rows, cols);
+    for (Eigen::Index j = 0; j < cols; ++j)
+      for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = uniform(-scale, scale);
+    return m;
+  }
+  std::vector<double> vector(std::size_t n, double scale = 0.5) {
+    std::vector<double> v(n);
+    for (double& x : v) x = uniform(-scale, scale);
+    return v;
+  }
+};
+
+// Relative error |a - n| / max(|a|, |n|), with a floor so that entries whose
+// gradient is ~0 are compared absolutely.
+double relative_error(double analytic, double numeric) {
+  return std::abs(analytic - numeric) / std::max({std::abs(analytic), std::abs(numeric), 1e-3});
+}
+
+// Perturbs each entry of `values` and compares the central difference of
+// `loss` with `analytic`. Reports the worst entry.
+void expect_gradient(const char* what, double* values, std::size_t n, const std::vector<double>& analytic,
+                     const std::function<double()>& loss) {
+  ASSERT_EQ(analytic.size(), n) << what;
+  double worst = 0;
+  std::size_t worst_at = 0;
+  bool any_nonzero = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double saved = values[i];
+    values[i] = saved + kStep;
+    const double up = loss();
+    values[i] = saved - kStep;
+    const double down = loss();
+    values[i] = saved;
+    const double numeric = (up - down) / (2 * kStep);
+    const double err = relative_error(analytic[i], numeric);
+    if (std::abs(numeric) > 1e-6) any_nonzero = true;
+    if (err > worst) {
+      worst = err;
+      worst_at = i;
+    }
+  }
+  EXPECT_LT(worst, kTolerance) << what << ": worst relative error at entry " << worst_at << " of " << n;
+  EXPECT_TRUE(any_nonzero) << what << ": the gradient is identically zero, the check proves nothing";
+}
+
+std::vector<double> as_vector(const M& m, Eigen::Index cols) {
+  const M block = m.leftCols(cols);
+  return std::vector<double>(block.data(), block.data() + block.size());
+}
+
+double weighted_sum(const M& out, Eigen::Index cols, const M& weights) {
+  return (out.leftCols(cols).array() * weights.array()).sum();
+}
+
+TEST(GradientCheck, Embedding) {
+  Rng rng;
+  M table = rng.matrix(4, 6);
+  const std::vector<int> ids = {0, 3, 3, 5, 1};
+  const M upstream = rng.matrix(4, 5);
+  auto loss = [&] {
+    M out;
+    embedding_forward(ConstMatMap<double>(table.data(), 4, 6), ids, out);
+    return weighted_sum(out, 5, upstream);
+  };
+  M grad = M::Zero(4, 6);
+  MatMap<double> grad_map(grad.data(), 4, 6);
+  embedding_backward(ids, upstream, grad_map);
+  expect_gradient("embedding table", table.data(), table.size(), as_vector(grad, 6), loss);
+}
+
+TEST(GradientCheck, DropoutWithFixedMask) {
+  Rng rng;
+  M x = rng.matrix(5, 4);
+  M mask(5, 4);
+  for (Eigen::Index j = 0; j < 4; ++j)
+    for (Eigen::Index i = 0; i < 5; ++i) mask(i, j) = (i + 2 * j) % 3 == 0 ? 0.0 : 2.0;
+  const M upstream = rng.matrix(5, 4);
+  auto loss = [&] {
+    M y = x;
+    dropout_apply(y, 4, mask);
+    return weighted_sum(y, 4, upstream);
+  };
+  M dx = upstream;
+  dropout_apply(dx, 4, mask);
+  expect_gradient("dropout input", x.data(), x.size(), as_vector(dx, 4), loss);
+}
+
+// A GRU over a padded batch: 3 items of lengths 4, 2 and 3 (mask zeros).
+struct GruSetup {
+  Eigen::Index D = 3, H = 4, T = 4, B = 3;
+  M wx, wh, bx, bh, x, h0, mask, upstream;
+  explicit GruSetup(Rng& rng) {
+    wx = rng.matrix(3 * H, D);
+    wh = rng.matrix(3 * H, H);
+    bx = rng.matrix(3 * H, 1);
+    bh = rng.matrix(3 * H, 1);
+    x = rng.matrix(D, T * B, 1.0);
+    h0 = rng.matrix(H, B);
+    mask = M::Ones(T, B);
+    mask(2, 1) = mask(3, 1) = 0;
+    mask(3, 2) = 0;
+    upstream = rng.matrix(H, T * B);
+  }
+  GruWeights<double> weights() const {
+    return {ConstMatMap<double>(wx.data(), wx.rows(), wx.cols()), ConstMatMap<double>(wh.data(), wh.rows(), wh.cols()),
+            ConstMatMap<double>(bx.data(), bx.rows(), 1), ConstMatMap<double>(bh.data(), bh.rows(), 1)};
+  }
+};
+
+void check_gru(bool reverse) {
+  Rng rng;
+  GruSetup s(rng);
+  auto loss = [&] {
+    GruCache<double> cache;
+    gru_forward(s.weights(), s.x, s.mask, s.h0, s.T, s.B, reverse, cache);
+    return weighted_sum(cache.out, s.T * s.B, s.upstream);
+  };
+  GruCache<double> cache;
+  gru_forward(s.weights(), s.x, s.mask, s.h0, s.T, s.B, reverse, cache);
+  M gwx = M::Zero(s.wx.rows(), s.wx.cols()), gwh = M::Zero(s.wh.rows(), s.wh.cols());
+  M gbx = M::Zero(s.bx.rows(), 1), gbh = M::Zero(s.bh.rows(), 1), dx;
+  GruGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
+                     MatMap<double>(gwh.data(), gwh.rows(), gwh.cols()), MatMap<double>(gbx.data(), gbx.rows(), 1),
+                     MatMap<double>(gbh.data(), gbh.rows(), 1)};
+  gru_backward(s.weights(), s.x, s.mask, s.upstream, cache, g, dx);
+  expect_gradient("gru wx", s.wx.data(), s.wx.size(), as_vector(gwx, gwx.cols()), loss);
+  expect_gradient("gru wh", s.wh.data(), s.wh.size(), as_vector(gwh, gwh.cols()), loss);
+  expect_gradient("gru bx", s.bx.data(), s.bx.size(), as_vector(gbx, 1), loss);
+  expect_gradient("gru bh", s.bh.data(), s.bh.size(), as_vector(gbh, 1), loss);
+  expect_gradient("gru input", s.x.data(), s.x.size(), as_vector(dx, s.T * s.B), loss);
+  expect_gradient("gru initial state", s.h0.data(), s.h0.size(), as_vector(cache.d_h0, s.B), loss);
+}
+
+TEST(GradientCheck, GruForwardDirectionWithPadding) { check_gru(false); }
+TEST(GradientCheck, GruReverseDirectionWithPadding) { check_gru(true); }
+
+TEST(GradientCheck, PaddingNeitherChangesNorReceives) {
+  Rng rng;
+  GruSetup s(rng);
+  GruCache<double> cache;
+  gru_forward(s.weights(), s.x, s.mask, s.h0, s.T, s.B, false, cache);
+  // Item 1 has length 2: its state after step 1 is carried to steps 2 and 3.
+  for (Eigen::Index i = 0; i < s.H; ++i) {
+    EXPECT_EQ(cache.out(i, 3 * s.B + 1), cache.out(i, 1 * s.B + 1));
+  }
+}
+
+TEST(GradientCheck, Attention) {
+  Rng rng;
+  const Eigen::Index H = 4, Tx = 3, Ty = 2, B = 2;
+  M enc = rng.matrix(H, Tx * B, 1.0), dec = rng.matrix(H, Ty * B, 1.0);
+  M src_mask = M::Ones(Tx, B);
+  src_mask(2, 1) = 0;  // item 1 has a two-token source
+  const M upstream = rng.matrix(H, Ty * B);
+  auto loss = [&] {
+    AttentionCache<double> cache;
+    M ctx;
+    attention_forward(enc, src_mask, Tx, dec, Ty, B, cache, ctx);
+    return weighted_sum(ctx, Ty * B, upstream);
+  };
+  AttentionCache<double> cache;
+  M ctx;
+  attention_forward(enc, src_mask, Tx, dec, Ty, B, cache, ctx);
+  M d_enc = M::Zero(H, Tx * B), d_dec = M::Zero(H, Ty * B);
+  attention_backward(enc, Tx, dec, Ty, B, upstream, cache, d_enc, d_dec);
+  expect_gradient("attention encoder states", enc.data(), enc.size(), as_vector(d_enc, Tx * B), loss);
+  expect_gradient("attention decoder states", dec.data(), dec.size(), as_vector(d_dec, Ty * B), loss);
+  // A masked source position gets no attention and no gradient.
+  EXPECT_EQ(cache.weights[1](2, 0), 0.0);
+  EXPECT_EQ(d_enc.col(2 * B + 1).norm(), 0.0);
+}
+
+TEST(GradientCheck, AttentionalHiddenLayer) {
+  Rng rng;
+  const Eigen::Index H = 4, n = 5;
+  M ws = rng.matrix(H, H), wc = rng.matrix(H, H), b = rng.matrix(H, 1), s = rng.matrix(H, n), c = rng.matrix(H, n);
+  const M upstream = rng.matrix(H, n);
+  auto cmap = [](const M& m) { return ConstMatMap<double>(m.data(), m.rows(), m.cols()); };
+  auto loss = [&] {
+    M out;
+    combine_forward(cmap(ws), cmap(wc), cmap(b), s, c, n, out);
+    return weighted_sum(out, n, upstream);
+  };
+  M out;
+  combine_forward(cmap(ws), cmap(wc), cmap(b), s, c, n, out);
+  M gws = M::Zero(H, H), gwc = M::Zero(H, H), gb = M::Zero(H, 1), ds, dc, d_out = upstream;
+  MatMap<double> mws(gws.data(), H, H), mwc(gwc.data(), H, H), mb(gb.data(), H, 1);
+  combine_backward(cmap(ws), cmap(wc), s, c, out, n, d_out, mws, mwc, mb, ds, dc);
+  expect_gradient("combine ws", ws.data(), ws.size(), as_vector(gws, H), loss);
+  expect_gradient("combine wc", wc.data(), wc.size(), as_vector(gwc, H), loss);
+  expect_gradient("combine b", b.data(), b.size(), as_vector(gb, 1), loss);
+  expect_gradient("combine state", s.data(), s.size(), as_vector(ds, n), loss);
+  expect_gradient("combine context", c.data(), c.size(), as_vector(dc, n), loss);
+}
+
+TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
+  Rng rng;
+  const Eigen::Index V = 6, H = 4, n = 5;
+  M w = rng.matrix(V, H), b = rng.matrix(V, 1), h = rng.matrix(H, n, 1.0);
+  const std::vector<int> targets = {0, 5, 2, 2, 4};
+  const std::vector<double> weight = {0.5, 0.5, 0.0, 0.5, 0.5};  // column 2 is padding
+  auto cmap = [](const M& m) { return ConstMatMap<double>(m.data(), m.rows(), m.cols()); };
+  auto loss = [&] {
+    OutputCache<double> cache;
+    M gw = M::Zero(V, H), gb = M::Zero(V, 1), dh;
+    MatMap<double> mw(gw.data(), V, H), mb(gb.data(), V, 1);
+    return softmax_xent_forward_backward(cmap(w), cmap(b), h, n, targets, weight, cache, mw, mb, dh);
+  };
+  OutputCache<double> cache;
+  M gw = M::Zero(V, H), gb = M::Zero(V, 1), dh;
+  MatMap<double> mw(gw.data(), V, H), mb(gb.data(), V, 1);
+  softmax_xent_forward_backward(cmap(w), cmap(b), h, n, targets, weight, cache, mw, mb, dh);
+  expect_gradient("output w", w.data(), w.size(), as_vector(gw, H), loss);
+  expect_gradient("output b", b.data(), b.size(), as_vector(gb, 1), loss);
+  expect_gradient("output input", h.data(), h.size(), as_vector(dh, n), loss);
+  EXPECT_EQ(dh.col(2).norm(), 0.0);
+}
+
+// The whole model on a tiny padded batch, dropout masks fixed.
+void check_whole_model(bool bidirectional) {
+  Rng rng;
+  const Shapes shapes{7, 8, 3, 4, bidirectional};
+  std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
+  Batch<double> batch;
+  batch.size = 2;
+  batch.src_steps = 3;
+  batch.tgt_steps = 4;
+  batch.src = {4, 5, 6, 6, 5, 0};  // item 1: two tokens
+  batch.src_mask = M::Ones(3, 2);
+  batch.src_mask(2, 1) = 0;
+  batch.tgt_in = {2, 2, 4, 7, 5, 3, 6, 0};
+  batch.tgt_out = {4, 7, 5, 3, 6, 0, 3, 0};
+  batch.tgt_mask = M::Ones(4, 2);
+  batch.tgt_mask(3, 1) = 0;
+  batch.tgt_weight = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.0};
+  DropoutMasks<double> drop;
+  auto fixed_mask = [&](Eigen::Index rows, Eigen::Index cols) {
+    M m(rows, cols);
+    for (Eigen::Index j = 0; j < cols; ++j)
+      for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = rng.uniform(0, 1) < 0.25 ? 0.0 : 1.0 / 0.75;
+    return m;
+  };
+  drop.src = fixed_mask(3, 6);
+  drop.tgt = fixed_mask(3, 8);
+  drop.combined = fixed_mask(4, 8);
+
+  auto run = [&](std::vector<double>& grad) {
+    Workspace<double> ws;
+    auto w = bind_views<double, ConstMatMap<double>>(params.data(), shapes);
+    auto g = bind_views<double, MatMap<double>>(grad.data(), shapes);
+    return forward_backward(w, shapes, batch, drop, ws, g);
+  };
+  std::vector<double> grad(params.size(), 0.0);
+  run(grad);
+  auto loss = [&] {
+    std::vector<double> scratch(params.size(), 0.0);
+    return run(scratch);
+  };
+  expect_gradient(bidirectional ? "bidirectional model" : "unidirectional model", params.data(), params.size(),
+                  grad, loss);
+}
+
+TEST(GradientCheck, WholeModelUnidirectional) { check_whole_model(false); }
+TEST(GradientCheck, WholeModelBidirectional) { check_whole_model(true); }
+
+}  // namespace
+}  // namespace nlbtc::nn::detail
