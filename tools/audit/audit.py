@@ -60,7 +60,10 @@ def malformation(published):
         msg = str(e)
         m = re.match(r"unknown action `(\w+)`", msg)
         if m and m.group(1) in ("obj", "words"):
-            problems.append(f"malformed: action and parameter swapped (`( {m.group(1)} ( ...`)")
+            i = next(i for i in range(len(toks) - 3)
+                     if toks[i] == m.group(1) and toks[i + 2] in lf.ACTIONS and toks[i + 3] == "lambda")
+            problems.append(f"malformed: action and parameter swapped (`( {toks[i]} ( {toks[i + 2]} lambda` "
+                            f"for `( {toks[i + 2]} ( {toks[i]} lambda`)")
         elif m:
             problems.append(f"off-schema action `{m.group(1)}`")
         elif "has no parameter" in msg:
@@ -94,6 +97,8 @@ def lenient_parse(published):
             value = m.group(1) if m else None
             if param == "lambda":
                 param = {"bring": "val", "find": "val", "grab": "val"}.get(t, "?")
+            if t in ("obj", "words"):  # `( obj ( clean ...`: action and parameter swapped
+                t, param = param, t
             acts.append((t, param, value))
             i = j
         i += 1
@@ -207,10 +212,33 @@ def audit(name, path, decisions):
         reasons = list(problems)
         if published_acts != proposed:
             reasons.append(semantic_difference(utterance, published_acts, proposed, [c for _, c in clauses]))
+        reasons += [f"reading: {note}" for note in notes]
         why = "; ".join(r for r in reasons if r)
         rows.append((number, published, corrected, why))
         report.append((number, "CORRECTED", utterance, published, corrected + "  <- " + why))
     return rows, report, stats
+
+
+CATEGORIES = [  # (category, test on the reason text), in the order a row is counted under
+    ("dropped", lambda why, corrected: corrected == "DROP"),
+    ("shifted flatten/roll template", lambda why, c: why.startswith("actions shifted") or "; actions shifted" in why),
+    ("off-schema action or parameter", lambda why, c: "off-schema" in why or "swapped" in why),
+    ("malformed LF", lambda why, c: "malformed" in why),
+    ("clean without a value bound to a placeholder", lambda why, c: "gives no value" in why),
+    ("wrong axis or rotation", lambda why, c: "axis, label says" in why or re.search(r"is move \w+, label says move", why)),
+    ("wrong placeholder", lambda why, c: "utterance has s" in why),
+    ("missing or extra action", lambda why, c: "label lacks" in why or "label has extra" in why),
+    ("`locate` labelled bring (read: find)", lambda why, c: re.search(r"`locate[^`]*` is find s\d, label says bring", why)),
+    ("`go grab` labelled find (read: grab)", lambda why, c: re.search(r"`go grab[^`]*` is grab s\d, label says find", why)),
+    ("wrong action", lambda why, c: ", label says" in why),
+]
+
+
+def category(why, corrected):
+    for name, test in CATEGORIES:
+        if test(why, corrected):
+            return name
+    return "other"
 
 
 def check(rows, path):
@@ -243,9 +271,15 @@ def main():
                 for field in (published, corrected, why):
                     assert "\t" not in field and "\n" not in field
                 f.write(f"{number}\t{published}\t{corrected}\t{why}\n")
+        counts = {}
+        for _, _, corrected, why in rows:
+            counts[category(why, corrected)] = counts.get(category(why, corrected), 0) + 1
         print(f"{name}: {stats['lines']} lines, reader covers {stats['read']}, "
               f"reader agrees with the published label on {stats['agree']}, {len(rows)} correction rows, "
               f"{sum(1 for r in report if r[1] == 'UNREAD')} unread without a decision")
+        for cat, _ in CATEGORIES + [("other", None)]:
+            if cat in counts:
+                print(f"  {counts[cat]:4d}  {cat}")
         for number, kind, utterance, published, what in report:
             report_lines.append(f"{name}:{number}\t{kind}\t{utterance}\n\tpublished: {published}\n\t{what}\n")
     if args.report:

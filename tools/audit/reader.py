@@ -68,7 +68,7 @@ PHRASES = [
         rf"flatten {V}(?: units| feet| meters)? in the [xyz] direction"]),
     ("flatten-novalue", "flatten", "num", "flatten without a depth", [r"execute the flatten job"]),
     ("clean", "clean", "obj", None, [rf"{CLEAN_VERB}{CLEAN_OBJ} {V}(?: up)?(?: units)?"]),
-    ("clean-novalue", "clean", "obj", "no value in the utterance: clean without obj (the area)", [
+    ("clean-novalue", "clean", "obj", None, [  # no value: "( clean )", obj defaults to the area
         rf"{CLEAN_VERB}{CLEAN_OBJ}"]),
     ("bring", "bring", "val", None, [
         rf"(?:bring|bring item|bring object|bring the thing|bring thing|bring target|bring me|give to me|"
