@@ -253,9 +253,7 @@ struct Loader {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(source.text().data(), source.text().size()) != tinyxml2::XML_SUCCESS) {
       const int line = std::max(doc.ErrorLineNum(), 1);
-      std::string what = doc.ErrorName();
-      if (const char* detail = doc.ErrorStr()) what = detail;
-      error(locate.whole_line(line), "malformed schema XML: " + what);
+      error(locate.whole_line(line), std::string("malformed schema XML (") + doc.ErrorName() + ")");
       return std::nullopt;
     }
     const tinyxml2::XMLElement* root = doc.RootElement();
