@@ -44,4 +44,14 @@ struct PrefixAnalysis {
 };
 PrefixAnalysis analyze_lf_prefix(std::span<const std::string> tokens);
 
+// One token as the scanner sees it, for tests and tooling. Lexical errors are
+// reported to `diagnostics` and appear as Terminal::Invalid; the list ends
+// with EndOfInput.
+struct LfToken {
+  Terminal terminal = Terminal::Invalid;
+  SourceRange range;
+  std::string spelling;
+};
+std::vector<LfToken> lex_lf(const SourceFile& source, DiagnosticList& diagnostics, const ParseOptions& options = {});
+
 }  // namespace nlbtc

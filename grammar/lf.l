@@ -1,0 +1,55 @@
+/* Scanner of the LF language. Reentrant: all state lives in the
+   FlexTokenSource passed as yyextra (src/grammar/scanner.hpp). */
+%{
+#include "scanner.hpp"
+
+using nlbtc::lf::Parser;
+
+// Every rule advances the position first, so each action sees its own range.
+#define YY_USER_ACTION yyextra->advance(yytext, static_cast<std::size_t>(yyleng));
+%}
+
+%option reentrant noyywrap nounistd never-interactive batch 8bit nodefault warn
+%option noinput nounput noyy_top_state
+%option prefix="nlbtc_lf_"
+%option extra-type="nlbtc::lf::FlexTokenSource*"
+
+DIGIT     [0-9]
+ID_START  [A-Za-z_]
+ID_CHAR   [A-Za-z0-9_]
+STR_CHAR  ([^"\\\n]|\\[^\n])
+
+%%
+
+[ \t\r\f\v\n]+    { /* whitespace */ }
+";"[^\n]*         { /* comment to end of line */ }
+
+"("               { return yyextra->token(Parser::make_LPAREN); }
+")"               { return yyextra->token(Parser::make_RPAREN); }
+"seq"             { return yyextra->token(Parser::make_SEQ); }
+"fallback"        { return yyextra->token(Parser::make_FALLBACK); }
+"repeat"          { return yyextra->token(Parser::make_REPEAT); }
+"retry"           { return yyextra->token(Parser::make_RETRY); }
+"subtree"         { return yyextra->token(Parser::make_SUBTREE); }
+"run"             { return yyextra->token(Parser::make_RUN); }
+"lambda"          { return yyextra->token(Parser::make_LAMBDA); }
+
+"s"{DIGIT}+       { return yyextra->placeholder(); }
+"$"{DIGIT}+       { return yyextra->lambda_var(); }
+{ID_START}{ID_CHAR}* { return yyextra->identifier(); }
+
+[+-]?{DIGIT}+     { return yyextra->integer(); }
+[+-]?({DIGIT}+"."{DIGIT}+|"."{DIGIT}+) { return yyextra->decimal(); }
+  /* Anything else that starts like a number ("2.", "5abc", "1.2.3"). */
+[+-]?({DIGIT}|"."{DIGIT})[A-Za-z0-9_.]* { return yyextra->malformed("malformed number"); }
+"$"{ID_CHAR}*     { return yyextra->malformed("malformed lambda variable (expected '$' and digits)"); }
+
+\"{STR_CHAR}*\"   { return yyextra->string_literal(); }
+\"{STR_CHAR}*\\?  { return yyextra->unterminated_string(); }
+
+[\xC2-\xF4][\x80-\xBF]+ { yyextra->stray(); }
+.                 { yyextra->stray(); }
+
+<<EOF>>           { return yyextra->end_of_input(); }
+
+%%

@@ -1,0 +1,134 @@
+// The LF (logical form) language: S-expressions that describe a behaviour tree.
+// See grammar/README.md for how the grammar is organised and how to add a rule.
+%skeleton "lalr1.cc"
+%require "3.8"
+%header
+%expect 0
+
+%define api.namespace {nlbtc::lf}
+%define api.parser.class {Parser}
+%define api.value.type variant
+%define api.token.constructor
+%define api.token.prefix {TOK_}
+%define api.location.type {nlbtc::SourceRange}
+%define parse.assert
+// `custom`, not `detailed`: detailed stops after 4 expected tokens, but the
+// decoder's prefix constraint needs the full set (see grammar/README.md).
+%define parse.error custom
+%define parse.lac full
+%locations
+%param {Driver& driver}
+
+%code requires {
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "nlbtc/ast.hpp"
+#include "nlbtc/source.hpp"
+
+namespace nlbtc::lf {
+class Driver;
+}
+}
+
+%code {
+#include "driver.hpp"
+
+namespace nlbtc::lf {
+// The driver sits between scanner and parser: it tracks nesting depth and
+// skips the rest of a broken top-level form during error recovery.
+inline Parser::symbol_type yylex(Driver& driver) { return driver.next_token(); }
+}  // namespace nlbtc::lf
+}
+
+// Token order is the order of "expected ..." lists in diagnostics.
+%token END 0 "end of input"
+%token LPAREN "(" RPAREN ")"
+%token SEQ "seq" FALLBACK "fallback" REPEAT "repeat" RETRY "retry"
+%token SUBTREE "subtree" RUN "run" LAMBDA "lambda"
+%token <std::string> IDENTIFIER "identifier"
+%token <int> LAMBDA_VAR "lambda variable"
+%token <int> PLACEHOLDER "placeholder"
+%token <std::string> INTEGER "integer"
+%token <std::string> DECIMAL "decimal number"
+%token <std::string> STRING "string"
+// Never produced by the scanner: the driver sends it once it has skipped to
+// the end of a broken top-level form, so recovery resumes at a form boundary.
+%token RESYNC "end of skipped form"
+
+%type <ast::NodePtr> node
+%type <std::vector<ast::NodePtr>> children
+%type <std::vector<ast::Param>> params
+%type <ast::Param> param
+%type <ast::Value> value
+
+%%
+
+program:
+  forms
+;
+
+// Right recursion keeps the start state able to shift `error`, so even a
+// file whose first token is wrong recovers and reports later forms.
+forms:
+  form
+| form forms
+;
+
+form:
+  node
+    { driver.add_form({}, {}, std::move($1), @$); }
+| "(" "subtree" IDENTIFIER node ")"
+    { driver.add_form(std::move($3), @3, std::move($4), @$); }
+| error RESYNC
+    { yyerrok; }
+;
+
+node:
+  "(" "seq" children ")"
+    { $$ = driver.make_node(ast::Sequence{std::move($3)}, @$); }
+| "(" "fallback" children ")"
+    { $$ = driver.make_node(ast::Fallback{std::move($3)}, @$); }
+| "(" "repeat" INTEGER node ")"
+    { $$ = driver.make_node(ast::Repeat{driver.count($3, @3), @3, std::move($4)}, @$); }
+| "(" "retry" INTEGER node ")"
+    { $$ = driver.make_node(ast::Retry{driver.count($3, @3), @3, std::move($4)}, @$); }
+| "(" "run" IDENTIFIER ")"
+    { $$ = driver.make_node(ast::SubTreeCall{std::move($3), @3}, @$); }
+| "(" IDENTIFIER params ")"
+    { $$ = driver.make_node(ast::Action{std::move($2), @2, std::move($3)}, @$); }
+;
+
+// An empty seq/fallback parses; sema reports it with its location.
+children:
+  %empty
+    {}
+| children node
+    { $$ = std::move($1); $$.push_back(std::move($2)); }
+;
+
+params:
+  %empty
+    {}
+| params param
+    { $$ = std::move($1); $$.push_back(std::move($2)); }
+;
+
+param:
+  "(" IDENTIFIER "lambda" "(" LAMBDA_VAR "(" value ")" ")" ")"
+    { $$ = ast::Param{std::move($2), @2, $5, @5, std::move($7), @$}; }
+;
+
+value:
+  PLACEHOLDER
+    { $$ = ast::Value{ast::Placeholder{$1}, @1}; }
+| INTEGER
+    { $$ = driver.number(std::move($1), @1); }
+| DECIMAL
+    { $$ = driver.number(std::move($1), @1); }
+| STRING
+    { $$ = ast::Value{ast::String{std::move($1)}, @1}; }
+;
+
+%%

@@ -1,0 +1,24 @@
+# The LF front end: Flex scanner + Bison parser (grammar/lf.{l,y}) -> typed AST.
+BISON_TARGET(lf_parser ${PROJECT_SOURCE_DIR}/grammar/lf.y ${CMAKE_CURRENT_BINARY_DIR}/lf_parser.cpp
+             DEFINES_FILE ${CMAKE_CURRENT_BINARY_DIR}/lf_parser.hpp
+             COMPILE_FLAGS "-Wall -Werror")
+FLEX_TARGET(lf_scanner ${PROJECT_SOURCE_DIR}/grammar/lf.l ${CMAKE_CURRENT_BINARY_DIR}/lf_scanner.cpp
+            DEFINES_FILE ${CMAKE_CURRENT_BINARY_DIR}/lf_scanner.hpp)
+ADD_FLEX_BISON_DEPENDENCY(lf_scanner lf_parser)
+
+add_library(nlbtc_grammar
+  ast.cpp
+  classify.cpp
+  driver.cpp
+  prefix.cpp
+  scanner.cpp
+  ${BISON_lf_parser_OUTPUTS}
+  ${FLEX_lf_scanner_OUTPUTS})
+target_include_directories(nlbtc_grammar
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(nlbtc_grammar PUBLIC nlbtc_diagnostics PRIVATE nlbtc_warnings)
+
+# Generated code is not ours to keep warning-free; everything else is.
+set_source_files_properties(${BISON_lf_parser_OUTPUTS} ${FLEX_lf_scanner_OUTPUTS}
+  PROPERTIES COMPILE_OPTIONS "-Wno-error;-Wno-unused-parameter;-Wno-sign-compare;-Wno-unused-function")

@@ -1,0 +1,94 @@
+// Internal to nlbtc_grammar: the state of one parse, shared by the Bison
+// parser (through yylex and the grammar actions) and the token sources.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lf_parser.hpp"
+#include "nlbtc/ast.hpp"
+#include "nlbtc/parser.hpp"
+#include "nlbtc/source.hpp"
+
+namespace nlbtc::lf {
+
+// Deeper input is rejected: the AST, sema and codegen all recurse.
+inline constexpr int kMaxNesting = 200;
+
+// Where the parser's tokens come from: the Flex scanner for files, a token
+// list for the decoder's prefix analysis.
+class TokenSource {
+ public:
+  virtual ~TokenSource() = default;
+  virtual Parser::symbol_type next() = 0;
+  // Spelling of the token last returned by next().
+  virtual std::string_view lexeme() const = 0;
+};
+
+Terminal terminal_of(Parser::symbol_kind_type kind);
+
+// A token's spelling in double quotes for a message, shortened when long.
+std::string quoted(std::string_view spelling);
+
+class Driver {
+ public:
+  // With `diagnostics` set, errors are reported there and forms collected in
+  // `program`. Without, the driver only records that an error happened
+  // (prefix analysis: no messages are built).
+  Driver(DiagnosticList* diagnostics, ast::Program* program) : diagnostics_(diagnostics), program_(program) {}
+
+  void set_tokens(TokenSource& tokens) { tokens_ = &tokens; }
+
+  // The parser's yylex.
+  Parser::symbol_type next_token();
+
+  void error(const SourceRange& range, std::string message);
+  bool failed() const { return error_count_ > 0; }
+
+  // Called for the first syntax error of a form (Parser::report_syntax_error).
+  void syntax_error(const Parser::context& context);
+
+  // Grammar actions.
+  void add_form(std::optional<std::string> subtree_name, SourceRange name_range, ast::NodePtr body,
+                SourceRange range);
+  template <typename Kind>
+  ast::NodePtr make_node(Kind&& kind, const SourceRange& range) {
+    return std::make_unique<ast::Node>(ast::Node{std::forward<Kind>(kind), range});
+  }
+  long long count(const std::string& spelling, const SourceRange& range);
+  ast::Value number(std::string spelling, const SourceRange& range);
+
+  // Prefix analysis: the parse has consumed the given number of tokens and
+  // the next one is the end-of-prefix sentinel.
+  void expect_sentinel() { sentinel_expected_ = true; }
+  const std::vector<Terminal>& expected_after_prefix() const { return expected_; }
+  bool reached_sentinel() const { return reached_sentinel_; }
+
+ private:
+  // Skip the rest of the current top-level form; the parser gets RESYNC.
+  void begin_recovery();
+  // A clause explaining the usual cause of a syntax error, or "".
+  std::string hint(Parser::symbol_kind_type found, std::span<const Parser::symbol_kind_type> expected) const;
+
+  DiagnosticList* diagnostics_;
+  ast::Program* program_;
+  TokenSource* tokens_ = nullptr;
+  int depth_ = 0;
+  std::size_t error_count_ = 0;
+  std::size_t errors_before_form_ = 0;
+  bool skipping_ = false;
+  bool resync_now_ = false;
+  bool sentinel_expected_ = false;
+  bool reached_sentinel_ = false;
+  bool finished_ = false;
+  bool had_syntax_error_ = false;
+  bool saw_token_ = false;
+  bool unmatched_close_ = false;  // the last ')' closed nothing
+  std::vector<Terminal> expected_;
+};
+
+}  // namespace nlbtc::lf

@@ -1,0 +1,87 @@
+// The decoder's grammar constraint: which terminals may follow a prefix,
+// read from the Bison automaton by feeding it an end-of-prefix sentinel and
+// capturing the LAC-checked expected set of the resulting syntax error.
+#include <charconv>
+
+#include "driver.hpp"
+
+namespace nlbtc::lf {
+namespace {
+
+class TokenListSource final : public TokenSource {
+ public:
+  TokenListSource(std::span<const std::string> tokens, Driver& driver) : tokens_(tokens), driver_(driver) {}
+
+  Parser::symbol_type next() override {
+    // Ranges only tell tokens apart: token i sits at column i + 1.
+    const int column = static_cast<int>(next_) + 1;
+    const SourceRange range{{1, column}, {1, column + 1}};
+    if (next_ == tokens_.size()) {
+      ++next_;
+      return Parser::make_YYUNDEF(range);
+    }
+    if (next_ > tokens_.size()) return Parser::make_END(range);
+    const std::string& token = tokens_[next_++];
+    switch (classify_lf_token(token)) {
+      case Terminal::LParen: return Parser::make_LPAREN(range);
+      case Terminal::RParen: return Parser::make_RPAREN(range);
+      case Terminal::Seq: return Parser::make_SEQ(range);
+      case Terminal::Fallback: return Parser::make_FALLBACK(range);
+      case Terminal::Repeat: return Parser::make_REPEAT(range);
+      case Terminal::Retry: return Parser::make_RETRY(range);
+      case Terminal::SubTree: return Parser::make_SUBTREE(range);
+      case Terminal::Run: return Parser::make_RUN(range);
+      case Terminal::Lambda: return Parser::make_LAMBDA(range);
+      case Terminal::Identifier: return Parser::make_IDENTIFIER(token, range);
+      case Terminal::LambdaVar: return Parser::make_LAMBDA_VAR(index(token, range), range);
+      case Terminal::Placeholder: return Parser::make_PLACEHOLDER(index(token, range), range);
+      case Terminal::Integer: return Parser::make_INTEGER(token, range);
+      case Terminal::Decimal: return Parser::make_DECIMAL(token, range);
+      // The value is never used: prefix analysis builds no program.
+      case Terminal::String: return Parser::make_STRING(std::string(), range);
+      case Terminal::EndOfInput:
+      case Terminal::Invalid: break;
+    }
+    driver_.error(range, "invalid token");
+    return Parser::make_YYerror(range);
+  }
+
+  std::string_view lexeme() const override {
+    return next_ > 0 && next_ <= tokens_.size() ? std::string_view(tokens_[next_ - 1]) : std::string_view();
+  }
+
+ private:
+  int index(const std::string& token, const SourceRange& range) {
+    int value = 0;
+    const auto [end, status] = std::from_chars(token.data() + 1, token.data() + token.size(), value);
+    if (status != std::errc{} || end != token.data() + token.size()) driver_.error(range, "index out of range");
+    return value;
+  }
+
+  std::span<const std::string> tokens_;
+  Driver& driver_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace
+}  // namespace nlbtc::lf
+
+namespace nlbtc {
+
+PrefixAnalysis analyze_lf_prefix(std::span<const std::string> tokens) {
+  lf::Driver driver(nullptr, nullptr);
+  lf::TokenListSource source(tokens, driver);
+  driver.set_tokens(source);
+  driver.expect_sentinel();
+  lf::Parser parser(driver);
+  parser.parse();
+
+  PrefixAnalysis analysis;
+  if (driver.reached_sentinel()) {
+    analysis.viable = true;
+    analysis.expected = driver.expected_after_prefix();
+  }
+  return analysis;
+}
+
+}  // namespace nlbtc
