@@ -14,7 +14,7 @@ struct Example {
   std::string utterance;     // whitespace-normalized
   std::string logical_form;  // whitespace-normalized
   int lf_column = 1;         // column where the LF starts in the file line
-  bool tab_recovered = false;  // the line had no TAB and was split before "( "
+  bool tab_recovered = false;  // the line had no TAB, or a TAB inside its LF, and was split before " ("
 };
 
 struct Corpus {
@@ -25,8 +25,8 @@ struct Corpus {
 // Collapses runs of whitespace to single spaces and trims both ends.
 std::string squeeze_whitespace(std::string_view text);
 
-// Reads every line. Blank lines are skipped. A line without a TAB is split
-// before its first " ( " (the published data's form) with a warning; a line
+// Reads every line. Blank lines are skipped. A line without a TAB, or whose
+// TAB stands inside the LF, is split before its first " (" with a warning; a line
 // that still has no utterance or no LF is an error and is left out, never
 // used silently. Works for any corpus, not only the robot one.
 Corpus read_corpus(const SourceFile& source, DiagnosticList& diagnostics);

@@ -64,7 +64,12 @@ Corpus read_corpus(const SourceFile& source, DiagnosticList& diagnostics) {
     Example example;
     example.line = line_number;
     std::size_t lf_begin = 0;
-    const std::size_t tab = line.find('\t');
+    std::size_t tab = line.find('\t');
+    // Five published lines have their TAB inside the LF ("… degrees ( seq ( say
+    // ( words lambda<TAB>( $0 …"): an utterance part that already holds " ("
+    // means the LF began before the TAB, so split at the parenthesis instead.
+    const bool tab_misplaced = tab != std::string_view::npos && line.substr(0, tab).find(" (") != std::string_view::npos;
+    if (tab_misplaced) tab = std::string_view::npos;
     if (tab != std::string_view::npos) {
       example.utterance = squeeze_whitespace(line.substr(0, tab));
       lf_begin = first_non_space(line, tab + 1);
@@ -82,7 +87,8 @@ Corpus read_corpus(const SourceFile& source, DiagnosticList& diagnostics) {
       lf_begin = paren + 1;
       example.tab_recovered = true;
       diagnostics.warning(line_range(line_number, lf_begin + 1, lf_begin + 2),
-                          "line has no TAB; logical form taken to start here");
+                          tab_misplaced ? "TAB stands inside the logical form; logical form taken to start here"
+                                        : "line has no TAB; logical form taken to start here");
     }
     example.logical_form = squeeze_whitespace(line.substr(lf_begin));
     example.lf_column = static_cast<int>(lf_begin) + 1;

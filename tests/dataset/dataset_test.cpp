@@ -42,6 +42,18 @@ TEST(ReadCorpus, RecoversMissingTabWithWarning) {
             "        ^\n");
 }
 
+TEST(ReadCorpus, RecoversTabInsideTheLogicalForm) {
+  SourceFile file("c.tsv", "flatten s0 ( seq ( flatten ( num lambda\t( $0 ( s0 ) ) ) ) )\n");
+  DiagnosticList diags;
+  const Corpus corpus = read_corpus(file, diags);
+  ASSERT_EQ(corpus.examples.size(), 1u);
+  EXPECT_EQ(corpus.examples[0].utterance, "flatten s0");
+  EXPECT_EQ(corpus.examples[0].logical_form, "( seq ( flatten ( num lambda ( $0 ( s0 ) ) ) ) )");
+  EXPECT_EQ(corpus.examples[0].lf_column, 12);
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message, "TAB stands inside the logical form; logical form taken to start here");
+}
+
 TEST(ReadCorpus, ReportsEveryUnusableLine) {
   SourceFile file("c.tsv", "no logical form here\n\t( seq ( gate ) )\nok\t( seq ( gate ) )\nutterance only\t  \n");
   DiagnosticList diags;
@@ -117,7 +129,8 @@ TEST(SeedData, LoaderSeesEveryPublishedLine) {
   EXPECT_EQ(read_corpus(train, diags).examples.size(), 1000u);
   EXPECT_EQ(read_corpus(test, diags).examples.size(), 250u);
   EXPECT_EQ(diags.error_count(), 0u);
-  EXPECT_EQ(diags.all().size(), 7u);  // the seven lines that lost their TAB
+  // Seven lines lost their TAB; five have it inside the LF.
+  EXPECT_EQ(diags.all().size(), 12u);
 }
 
 }  // namespace

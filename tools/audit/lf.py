@@ -23,7 +23,9 @@ def squeeze(text):
 
 def load(path):
     """[(line_number, utterance, published_lf, had_tab)] as the loader sees them:
-    split at the first TAB, else before the first " (" ; whitespace collapsed."""
+    split at the first TAB, else before the first " (" ; whitespace collapsed.
+    A TAB that stands after the LF has begun (the utterance part already holds
+    " (") is misplaced: the line is split before its first " (" instead."""
     rows = []
     with open(path, "rb") as f:
         data = f.read().decode("utf-8")
@@ -33,6 +35,8 @@ def load(path):
         if not squeeze(line):
             continue
         tab = line.find("\t")
+        if tab >= 0 and " (" in line[:tab]:
+            tab = -1
         if tab >= 0:
             rows.append((number, squeeze(line[:tab]), squeeze(line[tab + 1:]), True))
         else:
