@@ -1,0 +1,95 @@
+// Text stage: turns what a person types into the anonymized token sequence the
+// model was trained on ("move s0 feet in the x direction then say s1"), and
+// remembers each value it took out (s0 -> 2.5, s1 -> "gate passed") with the
+// bytes it came from. No dependency on the model.
+//
+// The word tables (spelling fixes, polite prefixes, connectors, trigger verbs)
+// are documented in src/text/lexicon.cpp; every choice there was checked
+// against the seed utterances.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nlbtc/sema.hpp"
+#include "nlbtc/source.hpp"
+
+namespace nlbtc::text {
+
+// Half-open byte range [begin, end) into the text given to anonymize().
+struct ByteRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  friend bool operator==(const ByteRange&, const ByteRange&) = default;
+};
+
+// One value taken out of the utterance; the k-th value is placeholder s<k>.
+// Numbers keep the user's digits (a leading '+' dropped); number words get
+// digits ("twenty five" -> 25, spelling "25"). Quoted strings are taken
+// verbatim; unquoted phrases keep the user's case with spaces collapsed.
+struct ExtractedValue {
+  BoundValue value;
+  ByteRange source;  // the whole value as written, quotes included
+};
+
+// "3 times", "twice": the count of a repeat/retry. How it reaches the model is
+// AnonymizeOptions::counts; it is always listed here with its source.
+struct RepeatCount {
+  long long count = 0;
+  ByteRange source;
+};
+
+struct TextError {
+  std::size_t offset = 0;  // byte offset into the text; column = offset + 1
+  std::string message;
+};
+
+enum class CountStyle {
+  Literal,      // "3 times" stays the tokens "3 times" (number words -> digits)
+  Placeholder,  // the count becomes a Number value too: "s1 times"
+};
+
+struct AnonymizeOptions {
+  CountStyle counts = CountStyle::Literal;
+  // "or else", "if that fails", "else", ... all become "otherwise".
+  bool canonical_fallback = true;
+  // "find the orange buoy": keep "the" as a token ("find the s0", as in the
+  // seed's "go find the s0 in the pool"); the value never includes it.
+  bool keep_articles = true;
+};
+
+struct Utterance {
+  std::vector<std::string> tokens;      // what the model reads
+  std::vector<ExtractedValue> values;   // values[k] is s<k>
+  std::vector<RepeatCount> counts;      // in order of appearance
+  std::optional<std::string> label;     // "patrol: ..." defines routine "patrol"
+  ByteRange label_source;
+
+  std::string joined() const;                  // tokens separated by single spaces
+  std::vector<BoundValue> bound_values() const;  // for nlbtc::bind_placeholders
+};
+
+struct AnonymizeResult {
+  Utterance utterance;  // best effort even when there are errors
+  std::vector<TextError> errors;
+  bool ok() const { return errors.empty(); }
+};
+
+// Never throws on bad input, linear in the input size. Errors: invalid UTF-8,
+// control characters, unterminated quotes, numbers out of range.
+AnonymizeResult anonymize(std::string_view text, const AnonymizeOptions& options = {});
+
+// The same word normalization applied to an already anonymized utterance
+// (its s<k> tokens are kept as they are): run it over training utterances so
+// that the model trains on exactly what anonymize() produces at run time.
+std::string normalize_anonymized(std::string_view utterance, const AnonymizeOptions& options = {});
+
+// Adds each error as a diagnostic on `line` of a file (column = offset + 1 +
+// column_offset, for text that starts mid-line).
+void report(const std::vector<TextError>& errors, int line, DiagnosticList& diagnostics,
+            int column_offset = 0);
+
+}  // namespace nlbtc::text

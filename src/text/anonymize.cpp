@@ -1,0 +1,500 @@
+// From typed text to the seed's anonymized form. Decisions (see also lexicon.cpp):
+// - Numbers are always values, wherever they stand, except a repeat count
+//   ("3 times", "twice"), which AnonymizeOptions::counts controls.
+// - After a speech verb (say, speak, tell me, utter, ...) the value is the
+//   phrase up to the next connector; numbers and number words inside it are
+//   text ("say 3 cheers" -> "3 cheers"). Articles belong to speech.
+// - After find / bring / grab / clean verbs the value is the object phrase
+//   without a leading article and without a tail the seed keeps as words
+//   ("in the pool", "to me", a final "up" / "object").
+// - Speech ends before an addressee, as in the seed: "say hi to the judges"
+//   -> "hi". To say "welcome to the pool", quote it.
+// - "and", "after", "next", "or" end a phrase only before a command verb, so
+//   "say salt and pepper then ..." keeps "salt and pepper" (quote to be sure).
+// - A comma, semicolon or sentence end before a command verb reads as "then".
+// - Quoted text is one value, never split, never lower-cased.
+#include <algorithm>
+#include <charconv>
+#include <span>
+
+#include "lexer.hpp"
+#include "lexicon.hpp"
+#include "nlbtc/text.hpp"
+
+namespace nlbtc::text {
+namespace {
+
+using detail::Item;
+using detail::ItemKind;
+using lexicon::ConnectorStrength;
+using lexicon::ValueKind;
+
+enum class Mode {
+  Anonymize,      // typed text: take values out
+  NormalizeOnly,  // already anonymized text: s<k> stay, nothing is taken out
+};
+
+bool is_placeholder_word(std::string_view word) {
+  if (word.size() < 2 || word[0] != 's') return false;
+  return std::all_of(word.begin() + 1, word.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool is_connector_token(std::string_view token) {
+  for (const auto& connector : lexicon::connectors())
+    if (connector.canonical == token || connector.words == token) return true;
+  return token == "addition";
+}
+
+bool is_ascii_identifier(std::string_view word) {
+  if (word.empty()) return false;
+  return std::all_of(word.begin(), word.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+// Built by append: GCC 12 -O3 warns (-Wrestrict, a false positive) on "-" + s.
+std::string negated(const std::string& spelling) {
+  std::string out;
+  out.reserve(spelling.size() + 1);
+  out.push_back('-');
+  out.append(spelling);
+  return out;
+}
+
+struct NumberWords {
+  std::size_t consumed = 0;
+  double value = 0.0;
+  std::string spelling;
+};
+
+class Scanner {
+ public:
+  Scanner(std::string_view text, const AnonymizeOptions& options, Mode mode)
+      : text_(text), options_(options), mode_(mode) {}
+
+  AnonymizeResult run() {
+    detail::ErrorSink sink(result_.errors);
+    detail::LexedText lexed = detail::lex(text_, sink);
+    unusable_ = std::move(lexed.unusable);
+    items_ = std::move(lexed.items);
+    respell_words();
+    if (mode_ == Mode::Anonymize) merge_number_words();
+    std::size_t i = take_label();
+    while (i < items_.size()) i = step(i);
+    return std::move(result_);
+  }
+
+ private:
+  // ---- preparation -------------------------------------------------------
+
+  void respell_words() {
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+      Item& item = items_[i];
+      if (item.kind != ItemKind::Word) continue;
+      const bool after_number = i > 0 && items_[i - 1].kind == ItemKind::Number;
+      const std::string_view fixed = lexicon::respell(item.text, after_number);
+      if (fixed != item.text) item.text = std::string(fixed);
+    }
+  }
+
+  bool word_is(std::size_t k, std::string_view word) const {
+    return k < items_.size() && items_[k].kind == ItemKind::Word && items_[k].text == word;
+  }
+
+  std::optional<int> small_at(std::size_t k) const {
+    if (k >= items_.size() || items_[k].kind != ItemKind::Word) return std::nullopt;
+    return lexicon::small_number_word(items_[k].text);
+  }
+
+  std::optional<int> tens_at(std::size_t k) const {
+    if (k >= items_.size() || items_[k].kind != ItemKind::Word) return std::nullopt;
+    return lexicon::tens_word(items_[k].text);
+  }
+
+  // zero .. one hundred, "a hundred", "twenty five", "two point five", "half",
+  // "two and a half", "minus three", "minus 3".
+  std::optional<NumberWords> number_words_at(std::size_t i) const {
+    std::size_t k = i;
+    const bool negative = word_is(k, "minus") || word_is(k, "negative");
+    if (negative) ++k;
+    if (negative && k < items_.size() && items_[k].kind == ItemKind::Number && items_[k].text[0] != '-')
+      return NumberWords{2, -items_[k].number, negated(items_[k].text)};
+    std::string spelling;
+    if ((word_is(k, "a") || word_is(k, "one")) && word_is(k + 1, "hundred")) {
+      spelling = "100", k += 2;
+    } else if (word_is(k, "hundred")) {
+      spelling = "100", k += 1;
+    } else if (word_is(k, "a") && word_is(k + 1, "half")) {
+      spelling = "0.5", k += 2;
+    } else if (word_is(k, "half")) {
+      spelling = "0.5", k += 1;
+    } else if (auto tens = tens_at(k)) {
+      int value = *tens;
+      ++k;
+      if (auto unit = small_at(k); unit && *unit >= 1 && *unit <= 9) value += *unit, ++k;
+      spelling = std::to_string(value);
+    } else if (auto small = small_at(k)) {
+      spelling = std::to_string(*small);
+      ++k;
+    } else {
+      return std::nullopt;
+    }
+    if (spelling != "0.5") {
+      if (word_is(k, "point") && small_at(k + 1).value_or(10) <= 9) {
+        spelling.push_back('.');
+        ++k;
+        while (small_at(k).value_or(10) <= 9) spelling += std::to_string(*small_at(k++));
+      } else if (word_is(k, "and") && word_is(k + 1, "a") && word_is(k + 2, "half")) {
+        spelling += ".5";
+        k += 3;
+      }
+    }
+    if (negative) spelling = negated(spelling);
+    double value = 0.0;
+    std::from_chars(spelling.data(), spelling.data() + spelling.size(), value);
+    return NumberWords{k - i, value, spelling};
+  }
+
+  void merge_number_words() {
+    std::vector<Item> merged;
+    merged.reserve(items_.size());
+    for (std::size_t i = 0; i < items_.size();) {
+      if (auto number = number_words_at(i)) {
+        const std::size_t last = i + number->consumed - 1;
+        merged.push_back(Item{ItemKind::Number, number->spelling, number->value,
+                              ByteRange{items_[i].source.begin, items_[last].source.end}});
+        i += number->consumed;
+      } else {
+        merged.push_back(std::move(items_[i++]));
+      }
+    }
+    items_ = std::move(merged);
+  }
+
+  // "patrol: move 5 feet ..." names a routine; the label is not for the model.
+  std::size_t take_label() {
+    if (items_.size() < 3 || items_[0].kind != ItemKind::Word || items_[1].kind != ItemKind::Punct ||
+        items_[1].text != ":")
+      return 0;
+    const std::string& word = items_[0].text;
+    if (!is_ascii_identifier(word) || lexicon::is_command_verb(word) || is_placeholder_word(word)) return 0;
+    result_.utterance.label = word;
+    result_.utterance.label_source = items_[0].source;
+    return 2;
+  }
+
+  // ---- matching ----------------------------------------------------------
+
+  // How many items the words of `pattern` cover at k, or 0.
+  std::size_t match(std::size_t k, std::string_view pattern) const {
+    std::size_t count = 0;
+    while (!pattern.empty()) {
+      const std::size_t space = pattern.find(' ');
+      const std::string_view word = pattern.substr(0, space);
+      if (!word_is(k + count, word)) return 0;
+      ++count;
+      pattern = space == std::string_view::npos ? std::string_view{} : pattern.substr(space + 1);
+    }
+    return count;
+  }
+
+  template <typename Range>
+  std::size_t longest_match(std::size_t k, const Range& patterns) const {
+    std::size_t best = 0;
+    for (std::string_view pattern : patterns) best = std::max(best, match(k, pattern));
+    return best;
+  }
+
+  // The first entry of a longest-first table whose words stand at k.
+  template <typename Entry>
+  const Entry* first_match(std::size_t k, std::span<const Entry> table, std::size_t& length) const {
+    for (const Entry& entry : table)
+      if (std::size_t n = match(k, entry.words)) {
+        length = n;
+        return &entry;
+      }
+    return nullptr;
+  }
+
+  const lexicon::Connector* connector_at(std::size_t k, std::size_t& length) const {
+    return first_match(k, lexicon::connectors(), length);
+  }
+
+  const lexicon::Trigger* trigger_at(std::size_t k, std::size_t& length) const {
+    return first_match(k, lexicon::triggers(), length);
+  }
+
+  // Looks past at most a few polite words ("and please could you say"), so a
+  // megabyte of "please" stays linear.
+  bool starts_command(std::size_t k) const {
+    for (int skipped = 0; skipped < 4; ++skipped) {
+      if (k >= items_.size() || items_[k].kind != ItemKind::Word) return false;
+      if (lexicon::is_command_verb(items_[k].text)) return true;
+      const std::size_t n = longest_match(k, lexicon::polite_prefixes());
+      if (n == 0) return false;
+      k += n;
+    }
+    return false;
+  }
+
+  // The seed runs commands together without a connector ("say s3 do the goal
+  // task", "say s3 bring thing s4"); inside a phrase only these shapes end it:
+  // a command verb before a number ("say hello move 3 feet"), a task
+  // ("do the gate task"), an object verb with its seed qualifier ("bring thing").
+  bool unmistakable_command_at(std::size_t k) const {
+    const std::string& word = items_[k].text;
+    if (!lexicon::is_command_verb(word)) return false;
+    if (k + 1 < items_.size() && items_[k + 1].kind == ItemKind::Number) return true;
+    if (word == "do" || word == "perform" || word == "execute" || word == "complete") {
+      const std::size_t task = word_is(k + 1, "the") ? k + 2 : k + 1;
+      for (std::string_view name : {"gate", "goal", "competition", "pool", "flatten", "move"})
+        if (word_is(task, name)) return true;
+      return false;
+    }
+    std::size_t length = 0;
+    const auto* trigger = trigger_at(k, length);
+    if (trigger == nullptr || trigger->kind == ValueKind::Words) return false;
+    for (std::string_view qualifier : {"thing", "item", "object", "the thing", "target", "obj", "area"})
+      if (match(k + length, qualifier)) return true;
+    return false;
+  }
+
+  // Does a clause boundary stand at k (end, punctuation, connector, command)?
+  bool boundary_at(std::size_t k) const {
+    for (int skipped = 0; skipped < 4 && k < items_.size(); ++skipped) {
+      const std::size_t n = longest_match(k, lexicon::filler_words());
+      if (n == 0) break;
+      k += n;
+    }
+    if (k >= items_.size()) return true;
+    const Item& item = items_[k];
+    if (item.kind == ItemKind::Punct || item.kind == ItemKind::Quoted) return true;
+    if (item.kind != ItemKind::Word) return count_at(k).has_value();
+    std::size_t length = 0;
+    if (const auto* connector = connector_at(k, length))
+      return connector->strength == ConnectorStrength::Strong || starts_command(k + length);
+    return starts_command(k) || count_at(k).has_value();
+  }
+
+  struct Count {
+    long long count = 0;
+    std::size_t items = 0;  // items covered before "times" (or the word "twice")
+    bool word_form = false;
+  };
+
+  std::optional<Count> count_at(std::size_t k) const {
+    if (k >= items_.size()) return std::nullopt;
+    const Item& item = items_[k];
+    if (item.kind == ItemKind::Number) {
+      if (!word_is(k + 1, "times")) return std::nullopt;
+      if (item.text.find_first_not_of("0123456789") != std::string::npos || item.number > 1e9) return std::nullopt;
+      return Count{static_cast<long long>(item.number), 1, false};
+    }
+    if (word_is(k, "twice")) return Count{2, 1, true};
+    if (word_is(k, "thrice")) return Count{3, 1, true};
+    return std::nullopt;
+  }
+
+  // ---- emission ----------------------------------------------------------
+
+  void emit_token(std::string token) {
+    auto& tokens = result_.utterance.tokens;
+    if (pending_break_ && !tokens.empty() && !is_connector_token(tokens.back()) &&
+        lexicon::is_command_verb(token))
+      tokens.emplace_back("then");
+    pending_break_ = false;
+    clause_start_ = false;
+    tokens.push_back(std::move(token));
+  }
+
+  void emit_value(BoundValue value, ByteRange source) {
+    auto& utterance = result_.utterance;
+    pending_break_ = false;
+    clause_start_ = false;
+    std::string token = "s";
+    token.append(std::to_string(utterance.values.size()));
+    utterance.tokens.push_back(std::move(token));
+    utterance.values.push_back(ExtractedValue{std::move(value), source});
+  }
+
+  void emit_words(std::size_t k, std::size_t count) {
+    for (std::size_t n = 0; n < count; ++n) emit_token(items_[k + n].text);
+  }
+
+  std::size_t emit_count(std::size_t k, const Count& count) {
+    const Item& item = items_[k];
+    result_.utterance.counts.push_back(RepeatCount{count.count, item.source});
+    if (options_.counts == CountStyle::Placeholder) {
+      emit_value(ast::Number{static_cast<double>(count.count), std::to_string(count.count)}, item.source);
+    } else {
+      emit_token(std::to_string(count.count));
+    }
+    if (count.word_form) emit_token("times");
+    return k + count.items;
+  }
+
+  // ---- scanning ----------------------------------------------------------
+
+  std::size_t step(std::size_t i) {
+    const Item& item = items_[i];
+    switch (item.kind) {
+      case ItemKind::Punct:
+        if (item.text != ":") pending_break_ = true;
+        clause_start_ = true;
+        return i + 1;
+      case ItemKind::Quoted:
+        if (mode_ == Mode::NormalizeOnly) {
+          emit_token(item.text);
+        } else {
+          emit_value(ast::String{item.text}, item.source);
+        }
+        return i + 1;
+      case ItemKind::Number:
+        if (auto count = count_at(i)) return emit_count(i, *count);
+        if (mode_ == Mode::NormalizeOnly) {
+          emit_token(item.text);
+        } else {
+          emit_value(ast::Number{item.number, item.text}, item.source);
+        }
+        return i + 1;
+      case ItemKind::Word:
+        break;
+    }
+    if (mode_ == Mode::NormalizeOnly && is_placeholder_word(item.text)) {
+      emit_token(item.text);
+      return i + 1;
+    }
+    if (clause_start_) {
+      if (std::size_t kept = longest_match(i, lexicon::kept_polite_openings())) {
+        emit_words(i, kept - 1);  // the verb itself is read by the next step
+        return i + kept - 1;
+      }
+      if (std::size_t n = longest_match(i, lexicon::polite_prefixes())) return i + n;
+    }
+    if (std::size_t n = longest_match(i, lexicon::filler_words())) return i + n;
+    std::size_t length = 0;
+    if (const auto* connector = connector_at(i, length)) {
+      const bool weak_fallback = connector->strength == ConnectorStrength::Weak && connector->fallback;
+      if (!weak_fallback || starts_command(i + length)) {
+        const bool canonical = !connector->fallback || options_.canonical_fallback;
+        if (canonical) {
+          emit_connector(connector->canonical);
+        } else {
+          for (std::size_t n = 0; n < length; ++n) emit_connector(items_[i + n].text);
+        }
+        return i + length;
+      }
+    }
+    if (auto count = count_at(i)) return emit_count(i, *count);
+    if (const auto* trigger = trigger_at(i, length)) {
+      emit_words(i, length);
+      return value_after(trigger->kind, i + length);
+    }
+    emit_token(item.text);
+    return i + 1;
+  }
+
+  void emit_connector(std::string_view words) {
+    std::string_view rest = words;
+    while (!rest.empty()) {
+      const std::size_t space = rest.find(' ');
+      result_.utterance.tokens.emplace_back(rest.substr(0, space));
+      rest = space == std::string_view::npos ? std::string_view{} : rest.substr(space + 1);
+    }
+    pending_break_ = false;
+    clause_start_ = true;
+  }
+
+  bool phrase_stop(std::size_t k, ValueKind kind, std::size_t phrase_begin) const {
+    if (k >= items_.size()) return true;
+    const Item& item = items_[k];
+    switch (item.kind) {
+      case ItemKind::Quoted:
+        return true;
+      case ItemKind::Punct:
+        return boundary_at(k + 1);
+      case ItemKind::Number:
+        return count_at(k).has_value();
+      case ItemKind::Word:
+        break;
+    }
+    std::size_t length = 0;
+    if (const auto* connector = connector_at(k, length))
+      if (connector->strength == ConnectorStrength::Strong || starts_command(k + length)) return true;
+    if (k > phrase_begin && unmistakable_command_at(k)) return true;
+    if (count_at(k) && boundary_at(k + 1)) return true;
+    if (std::size_t n = match(k, "up to"); n > 0 && count_at(k + n)) return true;
+    if (std::size_t n = longest_match(k, lexicon::filler_words()); n > 0 && boundary_at(k + n)) return true;
+    if (kind == ValueKind::Words) return k > phrase_begin && longest_match(k, lexicon::speech_tails()) > 0;
+    if (longest_match(k, lexicon::object_tails()) > 0) return true;
+    return k > phrase_begin && longest_match(k, lexicon::object_final_words()) > 0 && boundary_at(k + 1);
+  }
+
+  std::size_t value_after(ValueKind kind, std::size_t j) {
+    for (int round = 0; round < 3; ++round) {
+      const std::size_t n = longest_match(j, lexicon::qualifiers(kind));
+      if (n == 0) break;
+      emit_words(j, n);
+      j += n;
+    }
+    if (mode_ == Mode::NormalizeOnly || j >= items_.size()) return j;
+    const bool quote_follows = j + 1 < items_.size() && items_[j + 1].kind == ItemKind::Quoted;
+    if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_article(items_[j].text) &&
+        (quote_follows || !phrase_stop(j + 1, kind, j + 1))) {
+      if (options_.keep_articles) emit_token(items_[j].text);
+      ++j;
+    }
+    if (phrase_stop(j, kind, j)) return j;  // no phrase: a quote, a number, or nothing at all
+    std::size_t k = j;
+    while (!phrase_stop(k, kind, j)) ++k;
+    std::size_t last = k - 1;
+    while (last > j && items_[last].kind == ItemKind::Punct) --last;
+    const ByteRange source{items_[j].source.begin, items_[last].source.end};
+    emit_value(ast::String{detail::collapse_spaces(text_, unusable_, source.begin, source.end)}, source);
+    return k;
+  }
+
+  std::string_view text_;
+  const AnonymizeOptions& options_;
+  Mode mode_;
+  std::vector<Item> items_;
+  std::vector<bool> unusable_;
+  AnonymizeResult result_;
+  bool pending_break_ = false;
+  bool clause_start_ = true;
+};
+
+}  // namespace
+
+std::string Utterance::joined() const {
+  std::string out;
+  for (const std::string& token : tokens) {
+    if (!out.empty()) out.push_back(' ');
+    out += token;
+  }
+  return out;
+}
+
+std::vector<BoundValue> Utterance::bound_values() const {
+  std::vector<BoundValue> out;
+  out.reserve(values.size());
+  for (const ExtractedValue& value : values) out.push_back(value.value);
+  return out;
+}
+
+AnonymizeResult anonymize(std::string_view text, const AnonymizeOptions& options) {
+  return Scanner(text, options, Mode::Anonymize).run();
+}
+
+std::string normalize_anonymized(std::string_view utterance, const AnonymizeOptions& options) {
+  return Scanner(utterance, options, Mode::NormalizeOnly).run().utterance.joined();
+}
+
+void report(const std::vector<TextError>& errors, int line, DiagnosticList& diagnostics, int column_offset) {
+  for (const TextError& error : errors) {
+    const int column = static_cast<int>(error.offset) + 1 + column_offset;
+    diagnostics.error(SourceRange{SourcePosition{line, column}, SourcePosition{line, column + 1}}, error.message);
+  }
+}
+
+}  // namespace nlbtc::text

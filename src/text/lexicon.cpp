@@ -1,0 +1,230 @@
+// Every table here was checked against the 1249 seed utterances
+// (data/seed/{train,test}_data.txt); counts in comments are seed occurrences.
+#include "lexicon.hpp"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+
+namespace nlbtc::text::lexicon {
+namespace {
+
+struct Rewrite {
+  std::string_view from;
+  std::string_view to;
+};
+
+// Spelling noise. Direction: what people type -> what the seed spells.
+// The seed's own misspellings ("foward" 9, "ay" 8, "aquire" 8) are kept as
+// they are; where the seed has ONLY the misspelled form, the correct spelling
+// is mapped to it ("acquire" -> "aquire", "sentence" -> "senetence"). Rare seed
+// typos whose correct form the seed also has are fixed ("taks" 1 -> "task" 366,
+// "degreess" 1, "witth" 1, "pelase" 1), so normalize_anonymized() of the seed
+// and anonymize() of typed text agree.
+constexpr std::array spelling = {
+    Rewrite{"acquire", "aquire"},     Rewrite{"sentence", "senetence"}, Rewrite{"taks", "task"},
+    Rewrite{"tsak", "task"},          Rewrite{"degreess", "degrees"},   Rewrite{"degree", "degrees"},
+    Rewrite{"degress", "degrees"},    Rewrite{"degres", "degrees"},     Rewrite{"witth", "with"},
+    Rewrite{"pelase", "please"},      Rewrite{"plz", "please"},         Rewrite{"pls", "please"},
+    Rewrite{"forwards", "forward"},   Rewrite{"foreward", "forward"},   Rewrite{"fwd", "forward"},
+    Rewrite{"upward", "upwards"},     Rewrite{"downward", "downwards"}, Rewrite{"backward", "backwards"},
+    Rewrite{"unit", "units"},         Rewrite{"untis", "units"},        Rewrite{"meter", "meters"},
+    Rewrite{"metre", "meters"},       Rewrite{"metres", "meters"},      Rewrite{"inch", "inches"},
+    Rewrite{"directon", "direction"}, Rewrite{"dirction", "direction"}, Rewrite{"drection", "direction"},
+    Rewrite{"axis", "direction"},     Rewrite{"flaten", "flatten"},     Rewrite{"teh", "the"},
+    Rewrite{"thne", "then"},          Rewrite{"ara", "area"},          Rewrite{"manoeuvre", "maneuver"}, Rewrite{"afterward", "afterwards"},
+};
+
+// Short unit forms, only right after a number ("3 m", "3m"): "m" alone is no word.
+constexpr std::array units_after_number = {
+    Rewrite{"ft", "feet"},     Rewrite{"foot", "feet"},   Rewrite{"m", "meters"},
+    Rewrite{"deg", "degrees"}, Rewrite{"degs", "degrees"}, Rewrite{"time", "times"},
+};
+
+// Verbs that start a command: a comma or "and" before one of these ends a
+// phrase value, and a comma before one reads as "then".
+constexpr std::string_view command_verbs[] = {
+    "advance", "ascend", "announce", "aquire",   "ay",       "bring",     "carry",     "clean",    "collect",
+    "communicate", "conclude", "declutter", "deliver", "descend", "detect", "dive",  "do",        "escort",
+    "execute", "fetch",   "find",     "flatten",  "get",      "give",      "go",        "grab",     "greet",
+    "guide",   "head",    "keep",     "locate",   "look",     "maneuver",  "mention",   "move",     "perform",
+    "pick",    "pitch",   "pivot",    "prance",   "proceed",  "repeat",    "retrieve",  "retry",    "rise",
+    "roll",    "rotate",  "run",      "say",      "scrub",    "search",    "seek",      "shout",    "sink",
+    "skidaddle", "speak", "spin",     "spot",     "stroll",   "surface",   "swerve",    "swim",     "take",
+    "talk",    "tell",    "tidy",     "tip",      "try",      "turn",      "utter",     "veer",     "vocalize",
+    "walk",    "wash",    "weave",    "yaw",      "zigzag",   "complete",  "call",      "climb",
+};
+
+// Connectors, longest first so "and then" wins over "and". "then" 3004,
+// "next" 134, "subsequently" 88, "afterwards" 34, "after" 8, "in addition" 4
+// are in the seed and stay; other ways of saying them map onto those. The
+// fallback words come from issue 5 and all read as "otherwise".
+constexpr std::array connector_table = {
+    Connector{"and if that fails", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"if that doesn't work", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"if that does not work", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"and after that", "afterwards", ConnectorStrength::Strong, false},
+    Connector{"if that fails", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"if this fails", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"if it fails", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"if unsuccessful", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"failing that", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"and finally", "then", ConnectorStrength::Strong, false},
+    Connector{"after that", "afterwards", ConnectorStrength::Strong, false},
+    Connector{"after which", "then", ConnectorStrength::Strong, false},
+    Connector{"followed by", "then", ConnectorStrength::Strong, false},
+    Connector{"in addition", "in addition", ConnectorStrength::Weak, false},
+    Connector{"and then", "then", ConnectorStrength::Strong, false},
+    Connector{"or else", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"if not", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"then", "then", ConnectorStrength::Strong, false},
+    Connector{"subsequently", "subsequently", ConnectorStrength::Strong, false},
+    Connector{"afterwards", "afterwards", ConnectorStrength::Strong, false},
+    Connector{"otherwise", "otherwise", ConnectorStrength::Strong, false},
+    Connector{"else", "otherwise", ConnectorStrength::Strong, true},
+    Connector{"finally", "then", ConnectorStrength::Strong, false},
+    Connector{"lastly", "then", ConnectorStrength::Strong, false},
+    Connector{"next", "next", ConnectorStrength::Weak, false},
+    Connector{"after", "after", ConnectorStrength::Weak, false},
+    Connector{"and", "and", ConnectorStrength::Weak, false},
+    Connector{"or", "otherwise", ConnectorStrength::Weak, true},
+};
+
+// Dropped at the start of a clause, longest first. "please" 3, "could you" 8,
+// "can you" 7, "may you" 4 and "robot" 3 are in the seed, but only before a
+// few verbs (kept_openings); everywhere else the model never saw them.
+constexpr std::string_view polite_table[] = {
+    "i would like you to", "i'd like you to", "would you please", "could you please", "can you please",
+    "will you please",     "would you kindly", "i want you to",   "i need you to",    "go ahead and",
+    "may you please",      "robot please",     "hey robot",       "ok robot",         "okay robot",
+    "could you",           "can you",          "would you",       "will you",         "may you",
+    "you should",          "please",           "kindly",          "robot",            "hey",
+    "okay",                "ok",               "first",
+};
+
+// polite prefix + next word exactly as in the seed: these stay untouched.
+constexpr std::string_view kept_openings[] = {
+    "can you bring",  "can you clean",  "can you speak",      "could you deliver", "could you give",
+    "may you give",   "may you please clean", "robot please utter", "please rotate",
+};
+
+constexpr std::string_view fillers[] = {"please", "kindly", "thanks", "thank you"};
+
+// Longest first. "carry" is no trigger: the seed says "carry out the gate task" (5).
+// Seed counts: say 739, speak 85, detect 106, locate 32, utter 13,
+// tell me 10, aquire 8, look for 7, ay 8, communicate 5, vocalize 2, saying 4.
+constexpr std::array trigger_table = {
+    Trigger{"look for", ValueKind::Object},  Trigger{"search for", ValueKind::Object},
+    Trigger{"pick up", ValueKind::Object},   Trigger{"clean up", ValueKind::Clean},
+    Trigger{"tidy up", ValueKind::Clean},    Trigger{"say", ValueKind::Words},
+    Trigger{"speak", ValueKind::Words},      Trigger{"tell", ValueKind::Words},
+    Trigger{"utter", ValueKind::Words},      Trigger{"vocalize", ValueKind::Words},
+    Trigger{"communicate", ValueKind::Words}, Trigger{"announce", ValueKind::Words},
+    Trigger{"shout", ValueKind::Words},      Trigger{"mention", ValueKind::Words},
+    Trigger{"saying", ValueKind::Words},     Trigger{"ay", ValueKind::Words},
+    Trigger{"find", ValueKind::Object},      Trigger{"locate", ValueKind::Object},
+    Trigger{"detect", ValueKind::Object},    Trigger{"aquire", ValueKind::Object},
+    Trigger{"seek", ValueKind::Object},      Trigger{"spot", ValueKind::Object},
+    Trigger{"bring", ValueKind::Object},     Trigger{"give", ValueKind::Object},
+    Trigger{"deliver", ValueKind::Object},   Trigger{"fetch", ValueKind::Object},
+    Trigger{"grab", ValueKind::Object},      Trigger{"get", ValueKind::Object},
+    Trigger{"escort", ValueKind::Object},
+    Trigger{"guide", ValueKind::Object},     Trigger{"retrieve", ValueKind::Object},
+    Trigger{"collect", ValueKind::Object},   Trigger{"clean", ValueKind::Clean},
+    Trigger{"wash", ValueKind::Clean},       Trigger{"scrub", ValueKind::Clean},
+    Trigger{"declutter", ValueKind::Clean},  Trigger{"tidy", ValueKind::Clean},
+};
+
+// "tell me s0", "utter this statement s0", "by saying the phrase s0".
+constexpr std::string_view words_qualifiers[] = {
+    "me", "us", "the phrase", "the words", "the word", "the message", "this statement", "this senetence",
+};
+// "grab item s2" 59, "the thing s5" 79, "give to me s0" 14, "bring me s0" 7,
+// "declutter area s3" 8, "wash this object s0" 3, "scrub obj s3" 1 ...
+constexpr std::string_view object_qualifiers[] = {
+    "to me",      "the thing", "the object", "the item", "the area",    "the target", "this object", "this thing",
+    "this area",  "this room", "this space", "thing",    "object",      "item",       "target",      "area",
+    "obj",        "me",        "us",         "up",
+};
+
+// "go find the s0 in the pool", "go bring the s0 from the pool", "detect s0 in
+// the x direction", "give s0 to me", "bring object s0 over to me".
+constexpr std::string_view tails[] = {
+    "in the pool",        "from the pool",      "in the water",       "from the water", "in the tank",
+    "in the x direction", "in the y direction", "in the z direction", "over to me",     "to me",
+    "for me",             "over there",
+};
+
+// "clean s3 up" 20, "guide s4 over" 14, "go grab the s0 object" 10, "clean up s3 units" 4 (all clean obj).
+constexpr std::string_view final_words[] = {"up", "over", "object", "item", "thing", "units"};
+
+// The seed addresses speech: "say s0 to the girl", "say s1 to that person over
+// there", "mention s0 to the judges" -- the value is s0 alone.
+constexpr std::string_view addressees[] = {"to the", "to that", "to those"};
+
+constexpr std::string_view small_numbers[] = {
+    "zero",    "one",     "two",       "three",    "four",     "five",    "six",
+    "seven",   "eight",   "nine",      "ten",      "eleven",   "twelve",  "thirteen",
+    "fourteen", "fifteen", "sixteen",  "seventeen", "eighteen", "nineteen",
+};
+constexpr std::string_view tens[] = {"twenty", "thirty", "forty",  "fifty",
+                                                  "sixty",  "seventy", "eighty", "ninety"};
+
+template <typename Table>
+std::string_view lookup(const Table& table, std::string_view word) {
+  for (const Rewrite& entry : table)
+    if (entry.from == word) return entry.to;
+  return {};
+}
+
+}  // namespace
+
+std::string_view unit_suffix(std::string_view suffix) {
+  if (auto unit = lookup(units_after_number, suffix); !unit.empty()) return unit;
+  for (std::string_view full : {"feet", "meters", "degrees", "units", "inches"})
+    if (suffix == full) return full;
+  if (auto unit = lookup(spelling, suffix); unit == "meters" || unit == "degrees" || unit == "units") return unit;
+  return {};
+}
+
+std::string_view respell(std::string_view word, bool after_number) {
+  if (after_number)
+    if (auto unit = lookup(units_after_number, word); !unit.empty()) return unit;
+  if (auto fixed = lookup(spelling, word); !fixed.empty()) return fixed;
+  return word;
+}
+
+bool is_command_verb(std::string_view word) {
+  return std::find(std::begin(command_verbs), std::end(command_verbs), word) != std::end(command_verbs);
+}
+
+bool is_article(std::string_view word) { return word == "the" || word == "a" || word == "an"; }
+
+std::optional<int> small_number_word(std::string_view word) {
+  for (std::size_t i = 0; i < std::size(small_numbers); ++i)
+    if (small_numbers[i] == word) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> tens_word(std::string_view word) {
+  for (std::size_t i = 0; i < std::size(tens); ++i)
+    if (tens[i] == word) return static_cast<int>(20 + 10 * i);
+  return std::nullopt;
+}
+
+std::span<const Connector> connectors() { return connector_table; }
+std::span<const std::string_view> polite_prefixes() { return polite_table; }
+std::span<const std::string_view> kept_polite_openings() { return kept_openings; }
+std::span<const std::string_view> filler_words() { return fillers; }
+std::span<const Trigger> triggers() { return trigger_table; }
+
+std::span<const std::string_view> qualifiers(ValueKind kind) {
+  if (kind == ValueKind::Words) return words_qualifiers;
+  return object_qualifiers;
+}
+
+std::span<const std::string_view> object_tails() { return tails; }
+std::span<const std::string_view> object_final_words() { return final_words; }
+std::span<const std::string_view> speech_tails() { return addressees; }
+
+}  // namespace nlbtc::text::lexicon
