@@ -11,7 +11,6 @@
 %define api.token.constructor
 %define api.token.prefix {TOK_}
 %define api.location.type {nlbtc::SourceRange}
-%define parse.assert
 // `custom`, not `detailed`: detailed stops after 4 expected tokens, but the
 // decoder's prefix constraint needs the full set (see grammar/README.md).
 %define parse.error custom
@@ -60,7 +59,6 @@ inline Parser::symbol_type yylex(Driver& driver) { return driver.next_token(); }
 %type <ast::NodePtr> node
 %type <std::vector<ast::NodePtr>> children
 %type <std::vector<ast::Param>> params
-%type <ast::Param> param
 %type <ast::Value> value
 
 %%
@@ -108,16 +106,17 @@ children:
     { $$ = std::move($1); $$.push_back(std::move($2)); }
 ;
 
+// A parameter is built in place rather than as a `param` value: the largest
+// semantic type sets the size of every parser stack slot.
 params:
   %empty
     {}
-| params param
-    { $$ = std::move($1); $$.push_back(std::move($2)); }
-;
-
-param:
-  "(" IDENTIFIER "lambda" "(" LAMBDA_VAR "(" value ")" ")" ")"
-    { $$ = ast::Param{std::move($2), @2, $5, @5, std::move($7), @$}; }
+| params "(" IDENTIFIER "lambda" "(" LAMBDA_VAR "(" value ")" ")" ")"
+    {
+      $$ = std::move($1);
+      const SourceRange range{@2.begin, @11.end};
+      $$.push_back(ast::Param{std::move($3), @3, $6, @6, std::move($8), range});
+    }
 ;
 
 value:
