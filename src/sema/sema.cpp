@@ -80,7 +80,7 @@ class Validator {
       diagnostics_.error(where, "no main tree: the input defines no top-level form outside a subtree");
     }
     check_recursion();
-    check_unused();
+    if (has_main) check_unused();
   }
 
  private:
@@ -96,11 +96,18 @@ class Validator {
       diagnostics_.error(form.name_range, "duplicate definition of subtree " + quoted(name));
       diagnostics_.note(first->name_range, "first defined here");
     }
-    bool is_node_id = is_builtin_node_id(name);
-    for (const ActionSpec& action : schema_.actions()) is_node_id = is_node_id || action.node_id == name;
-    if (is_node_id) {
+    const ActionSpec* action_with_id = nullptr;
+    for (const ActionSpec& action : schema_.actions()) {
+      if (action.node_id == name) action_with_id = &action;
+    }
+    if (name == "MainTree") {
+      diagnostics_.error(form.name_range, "subtree name \"MainTree\" is reserved for the main tree; choose another name");
+    } else if (is_builtin_node_id(name)) {
       diagnostics_.error(form.name_range, "subtree name " + quoted(name) +
-                                              " is a BehaviorTree.CPP node ID; choose another name");
+                                              " is a BehaviorTree.CPP built-in node; choose another name");
+    } else if (action_with_id != nullptr) {
+      diagnostics_.error(form.name_range, "subtree name " + quoted(name) + " is the node ID of action " +
+                                              quoted(action_with_id->lf_name) + "; choose another name");
     } else if (is_generated_tree_name(name)) {
       diagnostics_.error(form.name_range, "subtree name " + quoted(name) +
                                               " is reserved for main trees (Line<N>); choose another name");
@@ -169,9 +176,11 @@ class Validator {
     for (const PortSpec& port : spec->ports) port_names.push_back(port.lf_name);
 
     std::map<std::string, const ast::Param*> given;
+    bool bad_params = false;  // already reported: a "needs at least N" on top would be noise
     for (const ast::Param& param : action.params) {
       const PortSpec* port = spec->find_port_by_lf_name(param.name);
       if (port == nullptr) {
+        bad_params = true;
         std::string message = "unknown parameter " + quoted(param.name) + " for action " + quoted(action.name);
         if (port_names.empty()) {
           message += ": it takes no parameters";
@@ -197,7 +206,7 @@ class Validator {
                                                   quoted(port.lf_name));
       }
     }
-    if (given.size() < static_cast<std::size_t>(spec->min_params)) {
+    if (!bad_params && given.size() < static_cast<std::size_t>(spec->min_params)) {
       diagnostics_.error(action.name_range, "action " + quoted(action.name) + " needs at least " +
                                                 std::to_string(spec->min_params) + " parameter" +
                                                 (spec->min_params == 1 ? "" : "s") + " of: " + joined(port_names));
