@@ -56,8 +56,9 @@ struct AnonymizeOptions {
   CountStyle counts = CountStyle::Literal;
   // "or else", "if that fails", "else", ... all become "otherwise".
   bool canonical_fallback = true;
-  // "find the orange buoy": keep "the" as a token ("find the s0", as in the
-  // seed's "go find the s0 in the pool"); the value never includes it.
+  // "find the orange buoy": keep the article as the token "the" ("find the
+  // s0", as in the seed's "go find the s0 in the pool"; "a"/"an" also read
+  // "the"); the value never includes it. Off: "find s0".
   bool keep_articles = true;
 };
 

@@ -437,11 +437,16 @@ class Scanner {
       emit_words(j, n);
       j += n;
     }
-    if (mode_ == Mode::NormalizeOnly || j >= items_.size()) return j;
-    const bool quote_follows = j + 1 < items_.size() && items_[j + 1].kind == ItemKind::Quoted;
-    if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_article(items_[j].text) &&
-        (quote_follows || !phrase_stop(j + 1, kind, j + 1))) {
-      if (options_.keep_articles) emit_token(items_[j].text);
+    if (mode_ == Mode::NormalizeOnly) return j;
+    while (j < items_.size() && items_[j].kind == ItemKind::Punct && !boundary_at(j + 1)) ++j;  // "say: hi"
+    if (j >= items_.size()) return j;
+    if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_article(items_[j].text)) {
+      const bool quote_follows = j + 1 < items_.size() && items_[j + 1].kind == ItemKind::Quoted;
+      if (!quote_follows && phrase_stop(j + 1, kind, j + 1)) {  // "find the": no value
+        emit_token(items_[j].text);
+        return j + 1;
+      }
+      if (options_.keep_articles) emit_token("the");  // the seed has "the s0", never "a s0" / "an s0"
       ++j;
     }
     if (phrase_stop(j, kind, j)) return j;  // no phrase: a quote, a number, or nothing at all
