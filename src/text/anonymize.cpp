@@ -360,8 +360,13 @@ class Scanner {
       case ItemKind::Word:
         break;
     }
-    if (mode_ == Mode::NormalizeOnly && is_placeholder_word(item.text)) {
-      emit_token(item.text);
+    if (is_placeholder_word(item.text)) {
+      if (mode_ == Mode::NormalizeOnly) {
+        emit_token(item.text);
+      } else {  // typed "s4" must not pose as a placeholder: it is a value of its own
+        emit_value(ast::String{std::string(text_.substr(item.source.begin, item.source.end - item.source.begin))},
+                   item.source);
+      }
       return i + 1;
     }
     if (clause_start_) {
