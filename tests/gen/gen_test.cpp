@@ -1,0 +1,410 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gen_command.hpp"
+#include "nlbtc/dataset.hpp"
+#include "nlbtc/gen.hpp"
+#include "nlbtc/io.hpp"
+
+namespace nlbtc::gen {
+namespace {
+
+const std::string kRoot = NLBTC_SOURCE_DIR;
+
+std::vector<std::string> words_of(const std::string& text) {
+  std::vector<std::string> words;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t end = std::min(text.find(' ', i), text.size());
+    if (end > i) words.push_back(text.substr(i, end - i));
+    i = end + 1;
+  }
+  return words;
+}
+
+bool is_number_token(const std::string& word, char prefix) {
+  return word.size() >= 2 && word[0] == prefix &&
+         word.find_first_not_of("0123456789", 1) == std::string::npos;
+}
+
+TemplateSet parse_ok(const std::string& text) {
+  SourceFile file("t.txt", text);
+  DiagnosticList diagnostics;
+  std::optional<TemplateSet> set = parse_templates(file, diagnostics);
+  EXPECT_EQ(render_all(diagnostics, file), "");
+  return set.value_or(TemplateSet{});
+}
+
+constexpr const char* kSmallTemplates =
+    "# comment\n"
+    "separators: then | and | after that\n"
+    "joins: then\n"
+    "verbs: say | find | do\n"
+    "fallback train: {A} otherwise {B}\n"
+    "repeat train: repeat {N} times {STEPS}\n"
+    "repeat train: {A} {N} times\n"
+    "retry heldout: try up to {N} times to {A}\n"
+    "run train: do {R}\n";
+
+TEST(Templates, ParsesPiecesAndLists) {
+  const TemplateSet set = parse_ok(kSmallTemplates);
+  ASSERT_EQ(set.phrases.size(), 5u);
+  EXPECT_EQ(set.separators, (std::vector<std::vector<std::string>>{{"then"}, {"and"}, {"after", "that"}}));
+  EXPECT_EQ(set.verbs, (std::vector<std::string>{"say", "find", "do"}));
+  const PhraseTemplate& fallback = set.phrases[0];
+  EXPECT_EQ(fallback.kind, ConstructKind::Fallback);
+  EXPECT_EQ(fallback.line, 5);
+  ASSERT_EQ(fallback.pieces.size(), 3u);
+  EXPECT_EQ(fallback.pieces[0].kind, TemplatePiece::Kind::Step);
+  EXPECT_EQ(fallback.pieces[1].word, "otherwise");
+  EXPECT_EQ(fallback.pieces[2].step, 1);
+  EXPECT_FALSE(fallback.ends_utterance);
+  EXPECT_TRUE(set.phrases[1].ends_utterance);   // repeat {N} times {STEPS}
+  EXPECT_FALSE(set.phrases[2].ends_utterance);  // {A} {N} times
+  EXPECT_TRUE(set.phrases[3].ends_utterance);
+  EXPECT_EQ(set.phrases[3].split, Split::Heldout);
+  EXPECT_EQ(set.phrases[3].text, "try up to {N} times to {A}");
+}
+
+TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
+  SourceFile file("bad.txt",
+                  "separators: then | | and\n"
+                  "joins: then\n"
+                  "verbs: move | Say | go home\n"
+                  "fallback train {A} otherwise {B}\n"
+                  "fallback trian: {A} otherwise {B}\n"
+                  "loop train: {A} again\n"
+                  "repeat train: {A} times\n"
+                  "retry heldout: keep trying to {A} up to {N} times {B}\n"
+                  "fallback train: {B} otherwise {A}\n"
+                  "fallback train: {A} {B} now\n"
+                  "run train: do {R} {N} times\n"
+                  "fallback train: {A} otherwise {X}\n"
+                  "fallback train: {A} otherwise {B\n"
+                  "repeat heldout: {A} {N} times\n"
+                  "repeat train: {A}  {N} times\n");
+  DiagnosticList diagnostics;
+  EXPECT_FALSE(parse_templates(file, diagnostics).has_value());
+  EXPECT_EQ(render_all(diagnostics, file),
+            "bad.txt:1:20: error: empty item in the 'separators' list\n"
+            "separators: then | | and\n"
+            "                   ^\n"
+            "bad.txt:3:15: error: list items are lower-case words (a-z), found 'Say'\n"
+            "verbs: move | Say | go home\n"
+            "              ^~~\n"
+            "bad.txt:3:24: error: a verb is a single word, found a second word 'home'\n"
+            "verbs: move | Say | go home\n"
+            "                       ^~~~\n"
+            "bad.txt:4:1: error: expected 'KIND SPLIT: pattern' or 'LIST: item | item', found no ':'\n"
+            "fallback train {A} otherwise {B}\n"
+            "^~~~~~~~\n"
+            "bad.txt:5:10: error: expected 'train' or 'heldout' after 'fallback', found 'trian'\n"
+            "fallback trian: {A} otherwise {B}\n"
+            "         ^~~~~\n"
+            "bad.txt:6:1: error: unknown keyword 'loop'; expected fallback, repeat, retry, run, separators, joins or "
+            "verbs\n"
+            "loop train: {A} again\n"
+            "^~~~\n"
+            "bad.txt:7:15: error: a repeat phrase needs a count {N}\n"
+            "repeat train: {A} times\n"
+            "              ^~~~~~~~~\n"
+            "bad.txt:8:51: error: only one body slot is allowed: {A}, {STEPS} or {R}\n"
+            "retry heldout: keep trying to {A} up to {N} times {B}\n"
+            "                                                  ^~~\n"
+            "bad.txt:9:17: error: slot '{B}' comes before {A}; step slots appear in the order {A} {B} {C}\n"
+            "fallback train: {B} otherwise {A}\n"
+            "                ^~~\n"
+            "bad.txt:10:21: error: slots '{A}' and '{B}' need words between them\n"
+            "fallback train: {A} {B} now\n"
+            "                    ^~~\n"
+            "bad.txt:11:19: error: a run phrase has no count; write it as 'repeat train: run {R} {N} times'\n"
+            "run train: do {R} {N} times\n"
+            "                  ^~~\n"
+            "bad.txt:12:31: error: unknown slot '{X}'; expected {A} {B} {C} {STEPS} {N} or {R}\n"
+            "fallback train: {A} otherwise {X}\n"
+            "                              ^~~\n"
+            "bad.txt:13:31: error: malformed slot '{B'; a slot is a whole word: {A} {B} {C} {STEPS} {N} {R}\n"
+            "fallback train: {A} otherwise {B\n"
+            "                              ^~\n"
+            "bad.txt:15:15: error: phrase is both 'train' and 'heldout' (other at line 14); a held-out phrase must "
+            "never be trained on\n"
+            "repeat train: {A}  {N} times\n"
+            "              ^~~~~~~~~~~~~~\n"
+            "bad.txt:1:1: error: the file has no 'train' phrase\n"
+            "separators: then | | and\n"
+            "^\n");
+}
+
+TEST(Templates, ShippedFileParses) {
+  const std::string path = kRoot + "/data/templates/constructs.txt";
+  SourceFile file(path, read_file(path));
+  DiagnosticList diagnostics;
+  const std::optional<TemplateSet> set = parse_templates(file, diagnostics);
+  EXPECT_EQ(render_all(diagnostics, file), "");
+  ASSERT_TRUE(set.has_value());
+  for (ConstructKind kind : {ConstructKind::Fallback, ConstructKind::Repeat, ConstructKind::Retry, ConstructKind::Run}) {
+    for (Split split : {Split::Train, Split::Heldout}) {
+      const bool any = std::any_of(set->phrases.begin(), set->phrases.end(),
+                                   [&](const PhraseTemplate& p) { return p.kind == kind && p.split == split; });
+      EXPECT_TRUE(any) << "kind " << static_cast<int>(kind) << " split " << static_cast<int>(split);
+    }
+  }
+}
+
+TEST(Clauses, AlignsOnlyUnambiguousPairsAndRenumbersLocally) {
+  SourceFile file("seed.tsv",
+                  // aligned: two clauses, two steps
+                  "say s0 then find the s1\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( find ( val lambda ( $1 ( "
+                  "s1 ) ) ) ) )\n"
+                  // three clauses, two steps
+                  "say s0 then find s1 and do the gate task\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( gate ) )\n"
+                  // placeholders swapped between the steps
+                  "say s0 after that find s1\t( seq ( say ( words lambda ( $1 ( s1 ) ) ) ) ( find ( val lambda ( $0 ( "
+                  "s0 ) ) ) ) )\n"
+                  // aligned; the second clause does not start with a listed verb
+                  "do the gate task and then kindly say s0\t( seq ( gate ) ( say ( words lambda ( $0 ( s0 ) ) ) ) )\n"
+                  // unusable LF ($k and sk differ)
+                  "say s0\t( seq ( say ( words lambda ( $1 ( s0 ) ) ) ) )\n");
+  DiagnosticList diagnostics;
+  const Corpus corpus = read_corpus(file, diagnostics);
+  const TemplateSet set = parse_ok(kSmallTemplates);
+  AlignmentReport report;
+  const std::vector<SeedClause> clauses = extract_clauses(corpus, set, report);
+  EXPECT_EQ(report.examples, 5);
+  EXPECT_EQ(report.aligned_examples, 2);
+  EXPECT_EQ(report.clause_count_mismatch, 1);
+  EXPECT_EQ(report.placeholder_mismatch, 1);
+  EXPECT_EQ(report.lf_unusable, 1);
+  EXPECT_EQ(report.clauses_not_bare, 1);
+  ASSERT_EQ(clauses.size(), 3u);
+  EXPECT_EQ(clauses[0].words, (std::vector<std::string>{"say", "s0"}));
+  EXPECT_EQ(clauses[1].words, (std::vector<std::string>{"find", "the", "s0"}));  // s1 renumbered locally
+  EXPECT_EQ(clauses[1].step_lf,
+            (std::vector<std::string>{"(", "find", "(", "val", "lambda", "(", "$0", "(", "s0", ")", ")", ")", ")"}));
+  EXPECT_EQ(clauses[1].placeholder_count, 1);
+  EXPECT_EQ(clauses[2].words, (std::vector<std::string>{"do", "the", "gate", "task"}));
+  EXPECT_EQ(clauses[2].action, "gate");
+  EXPECT_EQ(clauses[2].seed_line, 4);
+}
+
+TEST(Clauses, DropsClauseTextsWithConflictingLabels) {
+  SourceFile file("seed.tsv",
+                  "grab s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
+                  "grab s0\t( seq ( find ( val lambda ( $0 ( s0 ) ) ) ) )\n"
+                  "say s0\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )\n");
+  DiagnosticList diagnostics;
+  const Corpus corpus = read_corpus(file, diagnostics);
+  TemplateSet set = parse_ok(kSmallTemplates);
+  set.verbs.push_back("grab");
+  AlignmentReport report;
+  const std::vector<SeedClause> clauses = extract_clauses(corpus, set, report);
+  EXPECT_EQ(report.conflicting_clauses, 1);
+  ASSERT_EQ(clauses.size(), 1u);
+  EXPECT_EQ(clauses[0].action, "say");
+}
+
+TEST(CombinationKeys, NamesActionsInsideEachConstruct) {
+  EXPECT_EQ(combination_keys("( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( fallback ( find ( val lambda ( $1 ( s1 "
+                             ") ) ) ) ( gate ) ) ( repeat 3 ( seq ( run r0 ) ( goal ) ) ) ( retry 2 ( run r1 ) ) )"),
+            (std::vector<std::string>{"fallback(find,gate)", "repeat(seq(run,goal))", "retry(run)"}));
+  GenOptions everything;
+  everything.heldout_combination_percent = 100;
+  EXPECT_TRUE(is_heldout_combination("repeat(seq(run,goal))", everything));
+  EXPECT_FALSE(is_heldout_combination("retry(run)", everything));  // routine calls only: shared
+  GenOptions nothing;
+  nothing.heldout_combination_percent = 0;
+  EXPECT_FALSE(is_heldout_combination("fallback(find,gate)", nothing));
+}
+
+// The real inputs, loaded once per test: seed train pairs with the label corrections.
+struct RealInputs {
+  TemplateSet templates;
+  std::vector<SeedClause> clauses;
+  std::vector<std::string> seed_utterances;
+};
+
+RealInputs load_real_inputs() {
+  RealInputs inputs;
+  const std::string seed_path = kRoot + "/data/seed/train_data.txt";
+  SourceFile seed_file(seed_path, read_file(seed_path));
+  DiagnosticList diagnostics;
+  Corpus seed = read_corpus(seed_file, diagnostics);
+  const std::string corrections_path = kRoot + "/data/corrections/train.tsv";
+  if (std::filesystem::exists(corrections_path)) {
+    SourceFile corrections_file(corrections_path, read_file(corrections_path));
+    apply_corrections(seed, read_corrections(corrections_file, diagnostics), corrections_file, diagnostics);
+  }
+  const std::string templates_path = kRoot + "/data/templates/constructs.txt";
+  SourceFile templates_file(templates_path, read_file(templates_path));
+  inputs.templates = parse_templates(templates_file, diagnostics).value();
+  AlignmentReport report;
+  inputs.clauses = extract_clauses(seed, inputs.templates, report);
+  for (const Example& example : seed.examples) inputs.seed_utterances.push_back(example.utterance);
+  return inputs;
+}
+
+Generated generate_small(const RealInputs& inputs, std::uint64_t seed) {
+  GenOptions options;
+  options.train_count = 400;
+  options.heldout_count = 120;
+  options.seed = seed;
+  return generate(inputs.templates, inputs.clauses, inputs.seed_utterances, options);
+}
+
+TEST(Generate, SameSeedSameBytesOtherSeedOtherBytes) {
+  const RealInputs inputs = load_real_inputs();
+  const Generated a = generate_small(inputs, 7);
+  const Generated b = generate_small(inputs, 7);
+  const Generated c = generate_small(inputs, 8);
+  ASSERT_EQ(a.train.size(), 400u);
+  ASSERT_EQ(a.heldout.size(), 120u);
+  EXPECT_EQ(to_tsv(a.train), to_tsv(b.train));
+  EXPECT_EQ(to_tsv(a.heldout), to_tsv(b.heldout));
+  EXPECT_NE(to_tsv(a.train), to_tsv(c.train));
+  EXPECT_NE(to_tsv(a.heldout), to_tsv(c.heldout));
+}
+
+// Utterance mentions s0..sK in order, once each; the LF binds exactly those,
+// "$k ( sk )"; routines r0.. appear in order of first mention, in both.
+void expect_consistent_numbering(const Pair& pair) {
+  SCOPED_TRACE(pair.utterance + "\t" + pair.logical_form);
+  const std::vector<std::string> utterance = words_of(pair.utterance);
+  const std::vector<std::string> lf = words_of(pair.logical_form);
+  std::vector<std::string> said_placeholders, said_routines, lf_placeholders, lf_routines;
+  std::multiset<std::string> said_counts, lf_counts;
+  for (const std::string& word : utterance) {
+    if (is_number_token(word, 's')) said_placeholders.push_back(word);
+    if (is_number_token(word, 'r') && std::find(said_routines.begin(), said_routines.end(), word) == said_routines.end())
+      said_routines.push_back(word);
+    if (word.size() == 1 && word[0] >= '0' && word[0] <= '9') said_counts.insert(word);
+    EXPECT_TRUE(std::regex_match(word, std::regex("[a-z]+|[sr][0-9]|[2-9]"))) << word;
+  }
+  for (std::size_t i = 0; i < lf.size(); ++i) {
+    if (is_number_token(lf[i], '$')) {
+      ASSERT_LT(i + 2, lf.size());
+      EXPECT_EQ(lf[i + 2], "s" + lf[i].substr(1));
+      lf_placeholders.push_back(lf[i + 2]);
+    }
+    if (lf[i] == "run") {
+      ASSERT_LT(i + 1, lf.size());
+      if (std::find(lf_routines.begin(), lf_routines.end(), lf[i + 1]) == lf_routines.end())
+        lf_routines.push_back(lf[i + 1]);
+    }
+    if ((lf[i] == "repeat" || lf[i] == "retry") && i + 1 < lf.size()) lf_counts.insert(lf[i + 1]);
+  }
+  for (std::size_t k = 0; k < said_placeholders.size(); ++k) EXPECT_EQ(said_placeholders[k], "s" + std::to_string(k));
+  for (std::size_t k = 0; k < said_routines.size(); ++k) EXPECT_EQ(said_routines[k], "r" + std::to_string(k));
+  EXPECT_EQ(lf_placeholders, said_placeholders);
+  EXPECT_EQ(lf_routines, said_routines);
+  EXPECT_EQ(lf_counts, said_counts);
+  ASSERT_GE(lf.size(), 4u);
+  EXPECT_EQ(lf[0], "(");
+  EXPECT_EQ(lf[1], "seq");
+}
+
+TEST(Generate, PlaceholdersRoutinesAndCountsAreConsistent) {
+  const RealInputs inputs = load_real_inputs();
+  const Generated generated = generate_small(inputs, 3);
+  for (const Pair& pair : generated.train) expect_consistent_numbering(pair);
+  for (const Pair& pair : generated.heldout) expect_consistent_numbering(pair);
+}
+
+TEST(Generate, NoDuplicatesNoSeedUtterancesHeldOutCombinationsUnseen) {
+  const RealInputs inputs = load_real_inputs();
+  const Generated generated = generate_small(inputs, 5);
+  std::set<std::string> seen(inputs.seed_utterances.begin(), inputs.seed_utterances.end());
+  std::set<std::string> seed_vocabulary;
+  for (const std::string& utterance : inputs.seed_utterances)
+    for (const std::string& word : words_of(utterance)) seed_vocabulary.insert(word);
+  std::set<std::string> train_keys;
+  for (const Pair& pair : generated.train)
+    for (const std::string& key : combination_keys(pair.logical_form)) train_keys.insert(key);
+  for (const auto* pairs : {&generated.train, &generated.heldout}) {
+    for (const Pair& pair : *pairs) {
+      EXPECT_TRUE(seen.insert(pair.utterance).second) << "repeated or seed utterance: " << pair.utterance;
+      const std::vector<std::string> words = words_of(pair.utterance);
+      EXPECT_TRUE(std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !seed_vocabulary.count(w); }))
+          << pair.utterance;
+    }
+  }
+  GenOptions all_heldout;
+  all_heldout.heldout_combination_percent = 100;  // true exactly for keys that name an action
+  int heldout_keys_with_actions = 0;
+  for (const Pair& pair : generated.heldout) {
+    for (const std::string& key : combination_keys(pair.logical_form)) {
+      if (!is_heldout_combination(key, all_heldout)) continue;
+      ++heldout_keys_with_actions;
+      EXPECT_FALSE(train_keys.count(key)) << key << " is in both splits";
+    }
+  }
+  EXPECT_GT(heldout_keys_with_actions, 60);
+}
+
+// A token-level regex for a template: step slots match one or more words.
+std::regex template_regex(const PhraseTemplate& phrase) {
+  std::string pattern = "(^| )";
+  bool first = true;
+  for (const TemplatePiece& piece : phrase.pieces) {
+    if (!first) pattern += ' ';
+    first = false;
+    switch (piece.kind) {
+      case TemplatePiece::Kind::Word: pattern += piece.word; break;
+      case TemplatePiece::Kind::Step:
+      case TemplatePiece::Kind::Steps: pattern += "[^ ]+( [^ ]+)*"; break;
+      case TemplatePiece::Kind::Count: pattern += "[2-9]"; break;
+      case TemplatePiece::Kind::Routine: pattern += "r[0-9]"; break;
+    }
+  }
+  return std::regex(pattern + "( |$)");
+}
+
+TEST(Generate, HeldOutPhrasingsNeverAppearInTrain) {
+  const RealInputs inputs = load_real_inputs();
+  const Generated generated = generate_small(inputs, 11);
+  for (const PhraseTemplate& phrase : inputs.templates.phrases) {
+    const std::regex regex = template_regex(phrase);
+    int in_train = 0, in_heldout = 0;
+    for (const Pair& pair : generated.train) in_train += std::regex_search(pair.utterance, regex) ? 1 : 0;
+    for (const Pair& pair : generated.heldout) in_heldout += std::regex_search(pair.utterance, regex) ? 1 : 0;
+    if (phrase.split == Split::Heldout) {
+      EXPECT_EQ(in_train, 0) << phrase.text;
+      EXPECT_GT(in_heldout, 0) << phrase.text;
+    } else {
+      EXPECT_GT(in_train, 0) << phrase.text;
+    }
+  }
+}
+
+// data/generated/ must be exactly what its README command produces from the
+// committed inputs; a stale corpus (e.g. after new label corrections) fails here.
+TEST(Generate, CommittedCorporaAreReproducible) {
+  const std::filesystem::path out = std::filesystem::path(NLBTC_BINARY_DIR) / "gen_test_out";
+  std::filesystem::create_directories(out);
+  cli::GenCommand command;
+  command.seed_data = kRoot + "/data/seed/train_data.txt";
+  command.corrections = kRoot + "/data/corrections/train.tsv";
+  command.templates = kRoot + "/data/templates/constructs.txt";
+  command.out_train = (out / "train.tsv").string();
+  command.out_heldout = (out / "heldout.tsv").string();
+  ASSERT_EQ(cli::run_gen(command), 0);
+  EXPECT_EQ(read_file(command.out_train), read_file(kRoot + "/data/generated/train.tsv"));
+  EXPECT_EQ(read_file(command.out_heldout), read_file(kRoot + "/data/generated/heldout.tsv"));
+}
+
+TEST(GenCommand, RefusesTheSeedTestSet) {
+  cli::GenCommand command;
+  command.seed_data = kRoot + "/data/seed/test_data.txt";
+  command.templates = kRoot + "/data/templates/constructs.txt";
+  command.out_train = command.out_heldout = "/nonexistent/never-written.tsv";
+  EXPECT_EQ(cli::run_gen(command), 1);
+}
+
+}  // namespace
+}  // namespace nlbtc::gen
