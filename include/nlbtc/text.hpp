@@ -52,6 +52,13 @@ enum class CountStyle {
   Placeholder,  // the count becomes a Number value too: "s1 times"
 };
 
+// A defined routine named in an utterance ("do patrol"): the model reads r<k>
+// instead, k in order of first appearance in this utterance.
+struct RoutineCall {
+  std::string name;  // as defined (lower case)
+  ByteRange source;  // the first mention
+};
+
 struct AnonymizeOptions {
   CountStyle counts = CountStyle::Literal;
   // "or else", "if that fails", "else", ... all become "otherwise".
@@ -60,12 +67,15 @@ struct AnonymizeOptions {
   // s0", as in the seed's "go find the s0 in the pool"; "a"/"an" also read
   // "the"); the value never includes it. Off: "find s0".
   bool keep_articles = true;
+  // Routine names defined so far (labels of earlier or later lines), lower case.
+  std::vector<std::string> routines;
 };
 
 struct Utterance {
   std::vector<std::string> tokens;      // what the model reads
   std::vector<ExtractedValue> values;   // values[k] is s<k>
   std::vector<RepeatCount> counts;      // in order of appearance
+  std::vector<RoutineCall> routines;    // routines[k] is r<k>
   std::optional<std::string> label;     // "patrol: ..." defines routine "patrol"
   ByteRange label_source;
 

@@ -259,6 +259,15 @@ class Scanner {
     return false;
   }
 
+  // After a weak connector: does a new clause start here ("and say ...",
+  // "and if that fails ...")?
+  bool clause_follows(std::size_t k) const {
+    if (starts_command(k)) return true;
+    std::size_t length = 0;
+    const auto* connector = connector_at(k, length);
+    return connector != nullptr && connector->strength == ConnectorStrength::Strong;
+  }
+
   // Does a clause boundary stand at k (end, punctuation, connector, command)?
   bool boundary_at(std::size_t k) const {
     for (int skipped = 0; skipped < 4 && k < items_.size(); ++skipped) {
@@ -272,7 +281,7 @@ class Scanner {
     if (item.kind != ItemKind::Word) return count_at(k).has_value();
     std::size_t length = 0;
     if (const auto* connector = connector_at(k, length))
-      return connector->strength == ConnectorStrength::Strong || starts_command(k + length);
+      return connector->strength == ConnectorStrength::Strong || clause_follows(k + length);
     return starts_command(k) || count_at(k).has_value();
   }
 
@@ -315,6 +324,16 @@ class Scanner {
     token.append(std::to_string(utterance.values.size()));
     utterance.tokens.push_back(std::move(token));
     utterance.values.push_back(ExtractedValue{std::move(value), source});
+  }
+
+  void emit_routine(const Item& item) {
+    auto& routines = result_.utterance.routines;
+    std::size_t index = 0;
+    while (index < routines.size() && routines[index].name != item.text) ++index;
+    if (index == routines.size()) routines.push_back(RoutineCall{item.text, item.source});
+    std::string token = "r";
+    token.append(std::to_string(index));
+    emit_token(std::move(token));
   }
 
   void emit_words(std::size_t k, std::size_t count) {
@@ -360,6 +379,10 @@ class Scanner {
       case ItemKind::Word:
         break;
     }
+    if (std::find(options_.routines.begin(), options_.routines.end(), item.text) != options_.routines.end()) {
+      emit_routine(item);
+      return i + 1;
+    }
     if (is_placeholder_word(item.text)) {
       if (mode_ == Mode::NormalizeOnly) {
         emit_token(item.text);
@@ -380,7 +403,7 @@ class Scanner {
     std::size_t length = 0;
     if (const auto* connector = connector_at(i, length)) {
       const bool weak_fallback = connector->strength == ConnectorStrength::Weak && connector->fallback;
-      if (!weak_fallback || starts_command(i + length)) {
+      if (!weak_fallback || clause_follows(i + length)) {
         const bool canonical = !connector->fallback || options_.canonical_fallback;
         if (canonical) {
           emit_connector(connector->canonical);
@@ -399,7 +422,18 @@ class Scanner {
     return i + 1;
   }
 
+  // Connectors in a row say one thing: "if that fails then" -> "otherwise",
+  // "and if it fails" -> "otherwise", ", and then" -> "then".
   void emit_connector(std::string_view words) {
+    auto& tokens = result_.utterance.tokens;
+    const bool after_connector = !tokens.empty() && is_connector_token(tokens.back());
+    if (words == "then" && after_connector) {
+      pending_break_ = false;
+      clause_start_ = true;
+      return;
+    }
+    if (words == "otherwise" && after_connector && (tokens.back() == "and" || tokens.back() == "then"))
+      tokens.pop_back();
     std::string_view rest = words;
     while (!rest.empty()) {
       const std::size_t space = rest.find(' ');
@@ -425,10 +459,11 @@ class Scanner {
     }
     std::size_t length = 0;
     if (const auto* connector = connector_at(k, length))
-      if (connector->strength == ConnectorStrength::Strong || starts_command(k + length)) return true;
+      if (connector->strength == ConnectorStrength::Strong || clause_follows(k + length)) return true;
     if (k > phrase_begin && unmistakable_command_at(k)) return true;
     if (count_at(k) && boundary_at(k + 1)) return true;
-    if (std::size_t n = match(k, "up to"); n > 0 && count_at(k + n)) return true;
+    for (std::string_view limit : {"up to", "at most"})
+      if (std::size_t n = match(k, limit); n > 0 && count_at(k + n)) return true;
     if (std::size_t n = longest_match(k, lexicon::filler_words()); n > 0 && boundary_at(k + n)) return true;
     if (kind == ValueKind::Words) return k > phrase_begin && longest_match(k, lexicon::speech_tails()) > 0;
     if (longest_match(k, lexicon::object_tails()) > 0) return true;

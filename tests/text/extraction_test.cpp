@@ -279,7 +279,34 @@ TEST(Extraction, RepeatRetryFallbackAndLabels) {
       {"find the green buoy, otherwise perform the goal task", "find the s0 otherwise perform the goal task",
        {S("green buoy")}},
       {"move 2.5 times in the x direction", "move s0 times in the x direction", {N(2.5, "2.5")}},
+      // the phrasings of data/templates/constructs.txt
+      {"find the buoy if that fails then say lost", "find the s0 otherwise say s1", {S("buoy"), S("lost")}},
+      {"find the buoy and if that does not work say lost", "find the s0 otherwise say s1", {S("buoy"), S("lost")}},
+      {"find the buoy and if it fails say lost", "find the s0 otherwise say s1", {S("buoy"), S("lost")}},
+      {"find the buoy failing that say lost", "find the s0 otherwise say s1", {S("buoy"), S("lost")}},
+      {"try to find the flare otherwise say lost", "try to find the s0 otherwise say s1", {S("flare"), S("lost")}},
+      {"keep trying to find the gate at most 4 times", "keep trying to find the s0 at most 4 times", {S("gate")}, {4}},
+      {"try up to 3 times to grab object net", "try up to 3 times to grab object s0", {S("net")}, {3}},
+      {"retry find the buoy up to 3 times", "retry find the s0 up to 3 times", {S("buoy")}, {3}},
+      {"say ping 3 times in a row", "say s0 3 times in a row", {S("ping")}, {3}},
+      {"flatten 2 once", "flatten s0 once", {N(2, "2")}},
   });
+}
+
+TEST(Extraction, RoutineNamesBecomeR) {
+  AnonymizeOptions options;
+  options.routines = {"patrol", "sweep"};
+  const std::string typed = "do patrol then run Sweep twice then do patrol, then say patrol";
+  const AnonymizeResult result = anonymize(typed, options);
+  ASSERT_TRUE(result.ok());
+  EXPECT_EQ(result.utterance.joined(), "do r0 then run r1 2 times then do r0 then say s0");
+  ASSERT_EQ(result.utterance.routines.size(), 2u);
+  EXPECT_EQ(result.utterance.routines[0].name, "patrol");
+  EXPECT_EQ(result.utterance.routines[0].source, (ByteRange{3, 9}));
+  EXPECT_EQ(result.utterance.routines[1].name, "sweep");
+  EXPECT_EQ(result.utterance.routines[1].source, (ByteRange{19, 24}));
+  EXPECT_EQ(result.utterance.bound_values(), std::vector<BoundValue>{ast::String{"patrol"}});  // speech stays speech
+  EXPECT_EQ(anonymize("do patrol").utterance.joined(), "do patrol");  // unknown routine: a plain word
 }
 
 TEST(Extraction, LabelsNameARoutine) {

@@ -192,8 +192,9 @@ TEST(SeedCoverage, NormalizationIsIdempotentOnTheSeed) {
   }
   std::cout << "seed train utterances changed by normalize_anonymized: " << changed << " / " << seeds.size() << "\n";
   // 3 x "move s0 x, move s1 z, and s2 y" (comma before a command reads "then"),
-  // "degreess", "taks", "witth", "ara" (spelling), "robot pelase give" (polite).
-  EXPECT_EQ(changed, 8u);
+  // "degreess", "taks", "witth", "ara" (spelling), "robot pelase give" (polite),
+  // "then then" (one connector).
+  EXPECT_EQ(changed, 9u);
 }
 
 }  // namespace
