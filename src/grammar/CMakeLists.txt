@@ -22,3 +22,8 @@ target_link_libraries(nlbtc_grammar PUBLIC nlbtc_diagnostics PRIVATE nlbtc_warni
 # Generated code is not ours to keep warning-free; everything else is.
 set_source_files_properties(${BISON_lf_parser_OUTPUTS} ${FLEX_lf_scanner_OUTPUTS}
   PROPERTIES COMPILE_OPTIONS "-Wno-error;-Wno-unused-parameter;-Wno-sign-compare;-Wno-unused-function")
+
+# libFuzzer needs coverage instrumentation in the code under test (tests/fuzz).
+if(NLBTC_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(nlbtc_grammar PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endif()
