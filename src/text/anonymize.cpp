@@ -310,7 +310,7 @@ class Scanner {
     auto& tokens = result_.utterance.tokens;
     if (pending_break_ && !tokens.empty() && !is_connector_token(tokens.back()) &&
         lexicon::is_command_verb(token))
-      tokens.emplace_back("then");
+      tokens.emplace_back(next_step_connector());
     pending_break_ = false;
     clause_start_ = false;
     tokens.push_back(std::move(token));
@@ -398,6 +398,10 @@ class Scanner {
         return i + kept - 1;
       }
       if (std::size_t n = longest_match(i, lexicon::polite_prefixes())) return i + n;
+      if (std::size_t n = longest_match(i, lexicon::failure_condition_prefixes())) {
+        failure_condition_ = true;
+        return i + n;
+      }
     }
     if (std::size_t n = longest_match(i, lexicon::filler_words())) return i + n;
     std::size_t length = 0;
@@ -424,8 +428,16 @@ class Scanner {
 
   // Connectors in a row say one thing: "if that fails then" -> "otherwise",
   // "and if it fails" -> "otherwise", ", and then" -> "then".
+  // "then" after "if you can't A" reads "otherwise".
+  std::string_view next_step_connector() {
+    if (!failure_condition_) return "then";
+    failure_condition_ = false;
+    return "otherwise";
+  }
+
   void emit_connector(std::string_view words) {
     auto& tokens = result_.utterance.tokens;
+    if (words == "then") words = next_step_connector();
     const bool after_connector = !tokens.empty() && is_connector_token(tokens.back());
     if (words == "then" && after_connector) {
       pending_break_ = false;
@@ -490,6 +502,8 @@ class Scanner {
       ++j;
     }
     if (phrase_stop(j, kind, j)) return j;  // no phrase: a quote, a number, or nothing at all
+    if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_pronoun(items_[j].text))
+      return j;  // "bring it back": no value, the words stay
     std::size_t k = j;
     while (!phrase_stop(k, kind, j)) ++k;
     std::size_t last = k - 1;
@@ -507,6 +521,7 @@ class Scanner {
   AnonymizeResult result_;
   bool pending_break_ = false;
   bool clause_start_ = true;
+  bool failure_condition_ = false;
 };
 
 }  // namespace

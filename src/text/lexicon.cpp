@@ -53,6 +53,10 @@ constexpr std::string_view command_verbs[] = {
     "skidaddle", "speak", "spin",     "spot",     "stroll",   "surface",   "swerve",    "swim",     "take",
     "talk",    "tell",    "tidy",     "tip",      "try",      "turn",      "utter",     "veer",     "vocalize",
     "walk",    "wash",    "weave",    "yaw",      "zigzag",   "complete",  "call",      "climb",
+    // not in the seed, but people chain them: "find the buoy and touch it"
+    "touch",   "hit",     "bump",     "ram",      "follow",   "track",     "approach",  "circle",   "hold",
+    "wait",    "stop",    "hover",    "face",     "push",     "pull",      "release",   "lift",     "raise",
+    "lower",   "inspect", "check",    "scan",     "return",   "come",      "stay",      "open",     "close",
 };
 
 // Connectors, longest first so "and then" wins over "and". "then" 3004,
@@ -107,6 +111,14 @@ constexpr std::string_view kept_openings[] = {
     "can you bring",  "can you clean",  "can you speak",      "could you deliver", "could you give",
     "may you give",   "may you please clean", "robot please utter", "please rotate",
 };
+
+// "if you can't find the buoy, say lost" is "find the buoy otherwise say lost".
+constexpr std::string_view failure_conditions[] = {
+    "if you are unable to", "if you can not", "if you cannot", "if you can't", "if you fail to", "if unable to",
+};
+
+// "bring it back": a pronoun is no value.
+constexpr std::string_view pronoun_words[] = {"it", "them", "that", "those", "these", "this", "one"};
 
 constexpr std::string_view fillers[] = {"please", "kindly", "thanks", "thank you"};
 
@@ -216,6 +228,10 @@ std::span<const Connector> connectors() { return connector_table; }
 std::span<const std::string_view> polite_prefixes() { return polite_table; }
 std::span<const std::string_view> kept_polite_openings() { return kept_openings; }
 std::span<const std::string_view> filler_words() { return fillers; }
+std::span<const std::string_view> failure_condition_prefixes() { return failure_conditions; }
+bool is_pronoun(std::string_view word) {
+  return std::find(std::begin(pronoun_words), std::end(pronoun_words), word) != std::end(pronoun_words);
+}
 std::span<const Trigger> triggers() { return trigger_table; }
 
 std::span<const std::string_view> qualifiers(ValueKind kind) {

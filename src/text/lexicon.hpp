@@ -40,6 +40,9 @@ std::span<const std::string_view> polite_prefixes();
 // A polite prefix followed by this word stays: the seed has exactly that phrase.
 std::span<const std::string_view> kept_polite_openings();
 std::span<const std::string_view> filler_words();  // dropped anywhere: "please", "thanks"
+// "if you can't": the clause it opens is the first step of a fallback.
+std::span<const std::string_view> failure_condition_prefixes();
+bool is_pronoun(std::string_view word);
 
 enum class ValueKind {
   Words,   // say: any phrase

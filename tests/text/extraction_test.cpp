@@ -174,6 +174,8 @@ TEST(Extraction, ObjectPhrasesAndArticles) {
       {"do the gate task", "do the gate task", {}},
       {"find", "find", {}},
       {"find the", "find the", {}},
+      {"grab the net and bring it back", "grab the s0 and bring it back", {S("net")}},
+      {"find the red buoy and touch it", "find the s0 and touch it", {S("red buoy")}},
   });
 }
 
@@ -290,6 +292,8 @@ TEST(Extraction, RepeatRetryFallbackAndLabels) {
       {"retry find the buoy up to 3 times", "retry find the s0 up to 3 times", {S("buoy")}, {3}},
       {"say ping 3 times in a row", "say s0 3 times in a row", {S("ping")}, {3}},
       {"flatten 2 once", "flatten s0 once", {N(2, "2")}},
+      {"If you can't find the buoy, say lost", "find the s0 otherwise say s1", {S("buoy"), S("lost")}},
+      {"if you cannot grab object net then say missing", "grab object s0 otherwise say s1", {S("net"), S("missing")}},
   });
 }
 
