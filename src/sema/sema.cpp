@@ -255,29 +255,46 @@ class Validator {
 
   // Depth-first search over "subtree A runs subtree B"; every back edge is one
   // cycle, reported at the call that closes it with the whole path.
+  // An explicit stack instead of recursion: a file may chain thousands of subtrees.
   void check_recursion() {
-    std::map<std::string, int> state;  // 0 unvisited, 1 on the stack, 2 done
-    std::vector<std::string> stack;
-    for (const std::string& name : definition_names_) visit(name, state, stack);
-  }
-
-  void visit(const std::string& name, std::map<std::string, int>& state, std::vector<std::string>& stack) {
-    if (state[name] != 0) return;
-    state[name] = 1;
-    stack.push_back(name);
-    for (const Call& call : calls_[name]) {
-      if (state[call.name] == 1) {
-        const auto start = std::find(stack.begin(), stack.end(), call.name);
-        std::string path;
-        for (auto it = start; it != stack.end(); ++it) path += *it + " -> ";
-        path += call.name;
-        diagnostics_.error(call.range, "subtree " + quoted(call.name) + " is recursive: " + path);
-      } else {
-        visit(call.name, state, stack);
+    std::map<std::string, int> state;  // 0 unvisited, 1 on the path, 2 done
+    struct Frame {
+      std::string name;
+      std::size_t next_call = 0;
+    };
+    for (const std::string& root : definition_names_) {
+      if (state[root] != 0) continue;
+      std::vector<Frame> path{{root}};
+      state[root] = 1;
+      while (!path.empty()) {
+        Frame& frame = path.back();
+        const std::vector<Call>& calls = calls_[frame.name];
+        if (frame.next_call == calls.size()) {
+          state[frame.name] = 2;
+          path.pop_back();
+          continue;
+        }
+        const Call& call = calls[frame.next_call++];
+        if (state[call.name] == 1) {
+          report_cycle(path, call);
+        } else if (state[call.name] == 0) {
+          state[call.name] = 1;
+          path.push_back({call.name});
+        }
       }
     }
-    stack.pop_back();
-    state[name] = 2;
+  }
+
+  template <class Path>
+  void report_cycle(const Path& path, const Call& call) {
+    std::string text;
+    bool on_cycle = false;
+    for (const auto& frame : path) {
+      on_cycle = on_cycle || frame.name == call.name;
+      if (on_cycle) text += frame.name + " -> ";
+    }
+    text += call.name;
+    diagnostics_.error(call.range, "subtree " + quoted(call.name) + " is recursive: " + text);
   }
 
   void check_unused() {

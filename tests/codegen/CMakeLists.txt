@@ -10,6 +10,8 @@ nlbtc_add_test(codegen_test SOURCES codegen_test.cpp rules_test.cpp LIBS nlbtc_c
 if(TARGET nlbtc_grammar)
   nlbtc_add_test(codegen_seed_test SOURCES seed_test.cpp
                  LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
+  nlbtc_add_test(codegen_robustness_test SOURCES robustness_test.cpp
+                 LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
   nlbtc_add_test(golden_test SOURCES golden_test.cpp
                  LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
 endif()
