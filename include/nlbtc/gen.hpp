@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -79,6 +80,10 @@ struct GenOptions {
   std::size_t heldout_count = 300;
   std::uint64_t seed = 1;
   int heldout_combination_percent = 25;  // share of action combinations reserved for held-out
+  // Applied to every composed utterance before the duplicate and seed checks,
+  // e.g. the text stage's normalize_anonymized, so the corpus holds what the
+  // model reads at run time. Empty: utterances are written as composed.
+  std::function<std::string(const std::string&)> normalize_utterance;
 };
 
 struct Pair {
@@ -94,7 +99,8 @@ struct Generated {
 
 // Deterministic for given inputs and options, across standard libraries.
 // `seed_utterances`: never reproduced; every output also contains a token
-// none of them has, so it cannot equal any utterance anonymised the same way.
+// none of them has, so it cannot equal any utterance anonymised the same way
+// (pass them through the same normalize_utterance).
 Generated generate(const TemplateSet& templates, std::span<const SeedClause> clauses,
                    std::span<const std::string> seed_utterances, const GenOptions& options);
 

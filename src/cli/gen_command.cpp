@@ -11,6 +11,7 @@
 #include "nlbtc/gen.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/source.hpp"
+#include "nlbtc/text.hpp"
 
 namespace nlbtc::cli {
 namespace {
@@ -44,6 +45,8 @@ void add_gen_command(CLI::App& app, GenCommand& command) {
                   "percent of action combinations reserved for the held-out file")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
+  gen->add_flag("--normalize", command.normalize,
+                "write utterances as the text stage normalises them (what the model reads at run time)");
 }
 
 int run_gen(const GenCommand& command) {
@@ -82,11 +85,18 @@ int run_gen(const GenCommand& command) {
               << alignment.clauses_not_bare << " clauses not starting with a listed verb, "
               << alignment.conflicting_clauses << " clause texts with conflicting labels dropped)\n";
 
+    gen::GenOptions options;
+    if (command.normalize) {
+      options.normalize_utterance = [](const std::string& utterance) {
+        return text::normalize_anonymized(utterance);
+      };
+    }
     std::vector<std::string> seed_utterances;
     seed_utterances.reserve(seed.examples.size());
-    for (const Example& example : seed.examples) seed_utterances.push_back(example.utterance);
+    for (const Example& example : seed.examples) {
+      seed_utterances.push_back(command.normalize ? options.normalize_utterance(example.utterance) : example.utterance);
+    }
 
-    gen::GenOptions options;
     options.train_count = command.count;
     options.heldout_count = command.heldout_count;
     options.seed = command.seed;

@@ -22,6 +22,9 @@ struct GenCommand {
   std::size_t heldout_count = 300;
   std::uint64_t seed = 1;
   int heldout_combination_percent = 25;
+  // Write utterances as the text stage normalises them (text::normalize_anonymized:
+  // "or else" -> "otherwise", "and then" -> "then" ...), i.e. what the model reads.
+  bool normalize = false;
 };
 
 // Adds the "gen" subcommand to `app`, its flags bound to `command`.

@@ -348,6 +348,7 @@ Generated generate(const TemplateSet& templates, std::span<const SeedClause> cla
       ++result.attempts;
       std::optional<Pair> pair = composer.compose();
       if (!pair) continue;
+      if (options.normalize_utterance) pair->utterance = options.normalize_utterance(pair->utterance);
       bool right_split = true;
       for (const std::string& key : combination_keys(pair->logical_form)) {
         // Keys of routine calls only (no action) belong to both splits.

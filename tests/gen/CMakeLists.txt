@@ -1,4 +1,4 @@
-nlbtc_add_test(gen_test SOURCES gen_test.cpp LIBS nlbtc_gen nlbtc_cli_gen nlbtc_io)
+nlbtc_add_test(gen_test SOURCES gen_test.cpp LIBS nlbtc_gen nlbtc_cli_gen nlbtc_text nlbtc_io)
 
 # Every generated LF must parse and validate against the shipped schema; the
 # grammar and sema stages land separately, so this suite follows them.

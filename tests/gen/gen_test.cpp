@@ -12,6 +12,7 @@
 #include "nlbtc/dataset.hpp"
 #include "nlbtc/gen.hpp"
 #include "nlbtc/io.hpp"
+#include "nlbtc/text.hpp"
 
 namespace nlbtc::gen {
 namespace {
@@ -382,10 +383,9 @@ TEST(Generate, HeldOutPhrasingsNeverAppearInTrain) {
   }
 }
 
-// data/generated/ must be exactly what its README command produces from the
-// committed inputs; a stale corpus (e.g. after new label corrections) fails here.
-TEST(Generate, CommittedCorporaAreReproducible) {
-  const std::filesystem::path out = std::filesystem::path(NLBTC_BINARY_DIR) / "gen_test_out";
+// The README command, writing into a folder of the build tree.
+cli::GenCommand command_writing_to(const std::string& folder) {
+  const std::filesystem::path out = std::filesystem::path(NLBTC_BINARY_DIR) / folder;
   std::filesystem::create_directories(out);
   cli::GenCommand command;
   command.seed_data = kRoot + "/data/seed/train_data.txt";
@@ -393,9 +393,50 @@ TEST(Generate, CommittedCorporaAreReproducible) {
   command.templates = kRoot + "/data/templates/constructs.txt";
   command.out_train = (out / "train.tsv").string();
   command.out_heldout = (out / "heldout.tsv").string();
+  return command;
+}
+
+// data/generated/ must be exactly what its README command produces from the
+// committed inputs; a stale corpus (e.g. after new label corrections) fails here.
+TEST(Generate, CommittedCorporaAreReproducible) {
+  cli::GenCommand command = command_writing_to("gen_test_out");
   ASSERT_EQ(cli::run_gen(command), 0);
   EXPECT_EQ(read_file(command.out_train), read_file(kRoot + "/data/generated/train.tsv"));
   EXPECT_EQ(read_file(command.out_heldout), read_file(kRoot + "/data/generated/heldout.tsv"));
+}
+
+std::vector<Pair> read_pairs(const std::string& path) {
+  std::vector<Pair> pairs;
+  const std::string text = read_file(path);
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    const std::string line = text.substr(begin, end - begin);
+    const std::size_t tab = line.find('\t');
+    EXPECT_NE(tab, std::string::npos) << path << ": " << line;
+    if (tab != std::string::npos) pairs.push_back({line.substr(0, tab), line.substr(tab + 1)});
+    begin = end + 1;
+  }
+  return pairs;
+}
+
+TEST(GenCommand, NormalizeWritesWhatTheTextStageProduces) {
+  cli::GenCommand command = command_writing_to("gen_test_normalized");
+  command.count = 300;
+  command.heldout_count = 100;
+  command.normalize = true;
+  ASSERT_EQ(cli::run_gen(command), 0);
+  for (const std::string& path : {command.out_train, command.out_heldout}) {
+    std::set<std::string> utterances;
+    const std::vector<Pair> pairs = read_pairs(path);
+    for (const Pair& pair : pairs) {
+      EXPECT_EQ(text::normalize_anonymized(pair.utterance), pair.utterance);
+      EXPECT_EQ(pair.utterance.find("or else"), std::string::npos) << pair.utterance;
+      EXPECT_TRUE(utterances.insert(pair.utterance).second) << pair.utterance;
+      expect_consistent_numbering(pair);
+    }
+    EXPECT_EQ(pairs.size(), path == command.out_train ? 300u : 100u);
+  }
 }
 
 TEST(GenCommand, RefusesTheSeedTestSet) {
