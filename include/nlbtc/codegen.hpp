@@ -46,6 +46,11 @@ std::string emit_ast(const ast::Program& program, const std::string& source_name
 // One line per form, tokens separated by single spaces, the seed's layout:
 // "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )"; strings re-escaped (\" \\).
 std::string emit_lf(const ast::Program& program);
+// Graphviz digraph: one doubleoctagon root per BehaviorTree (main forms and
+// subtrees, not the generated MainTree of several forms), controls as boxes,
+// decorators as hexagons, leaves as ellipses labelled "NodeID\nport=value",
+// SubTree calls as components with a dashed edge to the called tree's root.
+// Node ids n0, n1, ... in pre-order.
 std::string emit_dot(const ast::Program& program, const Schema& schema);
 
 }  // namespace nlbtc

@@ -22,7 +22,8 @@ namespace nlbtc {
 // - A number is accepted for a string port (written as spelled); a string is
 //   never accepted for a number port; an int port needs an integer spelling.
 // - A string value containing '{' or '}' is an error: BT.CPP would read it as a
-//   blackboard reference. Control characters (other than tab) are errors too.
+//   blackboard reference. Control characters (other than tab) and invalid
+//   UTF-8 are errors too (the XML is declared UTF-8).
 // - "$k ( s<j> )" with k != j is a warning: binding follows s<j>, the $k is noise.
 // - A subtree never run from a main form is a warning.
 // - Reserved tree names: BT.CPP built-ins, "MainTree", schema node IDs, and

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <map>
 #include <set>
+#include <string_view>
 
 namespace nlbtc {
 
@@ -31,6 +32,42 @@ bool is_integer_spelling(const ast::Number& number) {
   if (text.empty()) return number.value == static_cast<double>(static_cast<long long>(number.value));
   if (text.front() == '-' || text.front() == '+') text.remove_prefix(1);
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The XML is declared UTF-8, so every string must be: overlong forms,
+// surrogates and code points above U+10FFFF are rejected too.
+bool is_valid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    std::size_t length = 0;
+    char32_t code = 0;
+    if (byte < 0x80) {
+      ++i;
+      continue;
+    } else if ((byte & 0xE0) == 0xC0) {
+      length = 2;
+      code = byte & 0x1F;
+    } else if ((byte & 0xF0) == 0xE0) {
+      length = 3;
+      code = byte & 0x0F;
+    } else if ((byte & 0xF8) == 0xF0) {
+      length = 4;
+      code = byte & 0x07;
+    } else {
+      return false;
+    }
+    if (i + length > text.size()) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += length;
+  }
+  return true;
 }
 
 // Names the code generator gives to main forms ("Line<N>") are reserved.
@@ -251,6 +288,7 @@ class Validator {
       return static_cast<unsigned char>(c) < 0x20 && c != '\t';
     });
     if (has_control) diagnostics_.error(value.range, "string contains a control character");
+    if (!is_valid_utf8(string->text)) diagnostics_.error(value.range, "string is not valid UTF-8");
   }
 
   // Depth-first search over "subtree A runs subtree B"; every back edge is one

@@ -202,6 +202,15 @@ TEST(Sema, ControlCharactersInStringsAreRejected) {
             "                            ^~~~~\n");
 }
 
+TEST(Sema, StringsMustBeValidUtf8) {
+  const Schema schema = testing::default_schema();
+  EXPECT_EQ(diagnose("( say ( words lambda ( $0 ( \"caf\xc3\xa9 \xe6\xb0\xb4\" ) ) ) )", schema), "");
+  for (const char* bad : {"\xff", "\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+    const std::string lf = std::string("( say ( words lambda ( $0 ( \"") + bad + "\" ) ) ) )";
+    EXPECT_NE(diagnose(lf, schema).find("error: string is not valid UTF-8"), std::string::npos) << lf;
+  }
+}
+
 TEST(Sema, IntPortsNeedIntegerSpellings) {
   SourceFile schema_source("dive.xml",
                            "<root><TreeNodesModel><Action ID=\"Dive\">"
