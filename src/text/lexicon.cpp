@@ -160,11 +160,11 @@ constexpr std::string_view object_qualifiers[] = {
 };
 
 // "go find the s0 in the pool", "go bring the s0 from the pool", "detect s0 in
-// the x direction", "give s0 to me", "bring object s0 over to me".
+// the x direction", "give s0 to me", "bring object s0 over to me"; and where
+// people say where the object is: "find the buoy near the gate" -> "buoy".
 constexpr std::string_view tails[] = {
-    "in the pool",        "from the pool",      "in the water",       "from the water", "in the tank",
-    "in the x direction", "in the y direction", "in the z direction", "over to me",     "to me",
-    "for me",             "over there",
+    "in the",   "from the", "to the",   "at the",  "near the", "on the",  "under the", "behind the",
+    "by the",   "beside the", "next to", "in front of", "over to me", "to me", "for me", "over there",
 };
 
 // "clean s3 up" 20, "guide s4 over" 14, "go grab the s0 object" 10, "clean up s3 units" 4 (all clean obj).

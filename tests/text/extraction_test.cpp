@@ -175,6 +175,8 @@ TEST(Extraction, ObjectPhrasesAndArticles) {
       {"find", "find", {}},
       {"find the", "find the", {}},
       {"grab the net and bring it back", "grab the s0 and bring it back", {S("net")}},
+      {"find the buoy near the gate", "find the s0 near the gate", {S("buoy")}},
+      {"bring the wrench to the surface", "bring the s0 to the surface", {S("wrench")}},
       {"find the red buoy and touch it", "find the s0 and touch it", {S("red buoy")}},
   });
 }
