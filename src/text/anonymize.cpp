@@ -176,8 +176,13 @@ class Scanner {
     if (items_.size() < 3 || items_[0].kind != ItemKind::Word || items_[1].kind != ItemKind::Punct ||
         items_[1].text != ":")
       return 0;
+    // "say: hello" is speech, not a routine named "say"; "search: ..." may name one.
     const std::string& word = items_[0].text;
-    if (!is_ascii_identifier(word) || lexicon::is_command_verb(word) || is_placeholder_word(word)) return 0;
+    std::size_t length = 0;
+    const auto* trigger = trigger_at(0, length);
+    const bool speech = trigger != nullptr && trigger->kind == ValueKind::Words;
+    if (!is_ascii_identifier(word) || speech || connector_at(0, length) != nullptr || is_placeholder_word(word))
+      return 0;
     result_.utterance.label = word;
     result_.utterance.label_source = items_[0].source;
     return 2;

@@ -323,10 +323,14 @@ TEST(Extraction, LabelsNameARoutine) {
   ASSERT_TRUE(result.utterance.label.has_value());
   EXPECT_EQ(*result.utterance.label, "patrol");
   EXPECT_EQ(result.utterance.label_source, (ByteRange{0, 6}));
-  // A command verb before a colon is no label.
+  // A speech verb before a colon is no label; other words may name a routine.
   const AnonymizeResult not_label = anonymize("say: hello");
   EXPECT_FALSE(not_label.utterance.label.has_value());
   EXPECT_EQ(not_label.utterance.joined(), "say s0");
+  const AnonymizeResult search = anonymize("Search: find the buoy then say found");
+  EXPECT_EQ(search.utterance.label.value_or("<none>"), "search");
+  EXPECT_EQ(search.utterance.joined(), "find the s0 then say s1");
+  EXPECT_FALSE(anonymize("patrol:").utterance.label.has_value());  // nothing to define
 }
 
 TEST(Extraction, CountsAsPlaceholders) {
