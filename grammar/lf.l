@@ -6,7 +6,8 @@
 using nlbtc::lf::Parser;
 
 // Every rule advances the position first, so each action sees its own range.
-#define YY_USER_ACTION yyextra->advance(yytext, static_cast<std::size_t>(yyleng));
+// Only the newline rule matches a '\n', and it moves to the next line itself.
+#define YY_USER_ACTION yyextra->advance(static_cast<std::size_t>(yyleng));
 %}
 
 %option reentrant noyywrap nounistd never-interactive batch 8bit nodefault warn
@@ -21,7 +22,8 @@ STR_CHAR  ([^"\\\n]|\\[^\n])
 
 %%
 
-[ \t\r\f\v\n]+    { /* whitespace */ }
+[ \t\r\f\v]+      { /* whitespace */ }
+\n                { yyextra->newline(); }
 ";"[^\n]*         { /* comment to end of line */ }
 
 "("               { return yyextra->token(Parser::make_LPAREN); }

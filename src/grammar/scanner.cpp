@@ -19,20 +19,18 @@ FlexTokenSource::~FlexTokenSource() { nlbtc_lf_lex_destroy(scanner_); }
 
 Parser::symbol_type FlexTokenSource::next() { return nlbtc_lf_lex(scanner_); }
 
-void FlexTokenSource::advance(const char* text, std::size_t length) {
+void FlexTokenSource::advance(std::size_t length) {
   range_.begin = position_;
-  for (std::size_t i = 0; i < length; ++i) {
-    if (text[i] == '\n') {
-      ++position_.line;
-      position_.column = 1;
-    } else {
-      ++position_.column;
-    }
-  }
+  position_.column += static_cast<int>(length);
   range_.end = position_;
   token_offset_ = offset_;
   token_length_ = length;
   offset_ += length;
+}
+
+void FlexTokenSource::newline() {
+  ++position_.line;
+  position_.column = 1;
 }
 
 Parser::symbol_type FlexTokenSource::note_token_end(Parser::symbol_type symbol) {

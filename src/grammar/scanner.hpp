@@ -22,7 +22,9 @@ class FlexTokenSource final : public TokenSource {
   std::string_view lexeme() const override { return text_.substr(token_offset_, token_length_); }
 
   // Called by the scanner rules.
-  void advance(const char* text, std::size_t length);
+  // Moves past a token on the current line (only the newline rule spans lines).
+  void advance(std::size_t length);
+  void newline();
   Parser::symbol_type token(Parser::symbol_type (*make)(SourceRange));
   Parser::symbol_type identifier();
   Parser::symbol_type placeholder();
