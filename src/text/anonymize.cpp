@@ -11,7 +11,8 @@
 //   -> "hi". To say "welcome to the pool", quote it.
 // - "and", "after", "next", "or" end a phrase only before a command verb, so
 //   "say salt and pepper then ..." keeps "salt and pepper" (quote to be sure).
-// - A comma, semicolon or sentence end before a command verb reads as "then".
+// - A comma, semicolon or sentence end before a command verb reads as "then",
+//   before a number as "and" ("move 1 in the x direction, 2 in the y direction").
 // - Quoted text is one value, never split, never lower-cased.
 #include <algorithm>
 #include <charconv>
@@ -323,6 +324,10 @@ class Scanner {
 
   void emit_value(BoundValue value, ByteRange source) {
     auto& utterance = result_.utterance;
+    // "move 1 in the x direction, 2 in the y direction": the seed says "... and s1 in the y direction".
+    if (pending_break_ && std::holds_alternative<ast::Number>(value) && !utterance.tokens.empty() &&
+        !is_connector_token(utterance.tokens.back()))
+      utterance.tokens.emplace_back("and");
     pending_break_ = false;
     clause_start_ = false;
     std::string token = "s";

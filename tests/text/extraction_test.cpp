@@ -262,6 +262,8 @@ TEST(Extraction, Normalization) {
       {"move 2 in the x-direction", "move s0 in the x direction", {N(2, "2")}},
       {"move 2 (slowly) in the x direction", "move s0 slowly in the x direction", {N(2, "2")}},
       {"move 2 & flatten 3", "move s0 and flatten s1", {N(2, "2"), N(3, "3")}},
+      {"move 1.5 feet in the x direction, 2 feet in the y direction",
+       "move s0 feet in the x direction and s1 feet in the y direction", {N(1.5, "1.5"), N(2, "2")}},
       {"", "", {}},
       {"   \t ", "", {}},
       {"!!! ,,, ...", "", {}},
