@@ -56,7 +56,7 @@ inline Parser::symbol_type yylex(Driver& driver) { return driver.next_token(); }
 // the end of a broken top-level form, so recovery resumes at a form boundary.
 %token RESYNC "end of skipped form"
 
-%type <ast::NodePtr> node
+%type <ast::NodePtr> node child
 %type <std::vector<ast::NodePtr>> children
 %type <std::vector<ast::Param>> params
 %type <ast::Value> value
@@ -85,9 +85,9 @@ form:
 
 node:
   "(" "seq" children ")"
-    { $$ = driver.make_node(ast::Sequence{std::move($3)}, @$); }
+    { $$ = driver.make_node(ast::Sequence{in_order(std::move($3))}, @$); }
 | "(" "fallback" children ")"
-    { $$ = driver.make_node(ast::Fallback{std::move($3)}, @$); }
+    { $$ = driver.make_node(ast::Fallback{in_order(std::move($3))}, @$); }
 | "(" "repeat" INTEGER node ")"
     { $$ = driver.make_node(ast::Repeat{driver.count($3, @3), @3, std::move($4)}, @$); }
 | "(" "retry" INTEGER node ")"
@@ -99,11 +99,21 @@ node:
 ;
 
 // An empty seq/fallback parses; sema reports it with its location.
+// Right recursion makes `error` shiftable right after "( seq", so a broken
+// child is skipped (the driver sends RESYNC at its closing parenthesis) and
+// its siblings are still checked. The children arrive last first.
 children:
   %empty
     {}
-| children node
-    { $$ = std::move($1); $$.push_back(std::move($2)); }
+| child children
+    { $$ = std::move($2); if ($1) $$.push_back(std::move($1)); }
+;
+
+child:
+  node
+    { $$ = std::move($1); }
+| error RESYNC
+    { yyerrok; }
 ;
 
 // A parameter is built in place rather than as a `param` value: the largest

@@ -13,6 +13,9 @@ using Kind = Parser::symbol_kind;
 
 Parser::symbol_type Driver::next_token() {
   if (finished_) return Parser::make_END(SourceRange{});
+  // Asking for another token means the parser accepted the last one.
+  if (list_pending_) open_lists_.push_back(depth_);
+  list_pending_ = false;
   if (resync_now_) {
     resync_now_ = false;
     skipping_ = false;
@@ -20,8 +23,11 @@ Parser::symbol_type Driver::next_token() {
   }
   for (;;) {
     Parser::symbol_type token = tokens_->next();
-    saw_token_ |= token.kind() != Kind::S_YYEOF;
-    switch (token.kind()) {
+    const Kind::symbol_kind_type kind = token.kind();
+    const Kind::symbol_kind_type previous = previous_kind_;
+    previous_kind_ = kind;
+    saw_token_ |= kind != Kind::S_YYEOF;
+    switch (kind) {
       case Kind::S_LPAREN:
         ++depth_;
         if (depth_ == 1) errors_before_form_ = error_count_;
@@ -32,12 +38,17 @@ Parser::symbol_type Driver::next_token() {
           return Parser::make_YYerror(token.location);
         }
         break;
+      case Kind::S_SEQ:
+      case Kind::S_FALLBACK:
+        list_pending_ = previous == Kind::S_LPAREN && !skipping_;
+        break;
       case Kind::S_RPAREN:
         unmatched_close_ = depth_ == 0;
         // Extra ')' after a broken form are its leftovers, already accounted for.
         if (unmatched_close_ && had_syntax_error_ && !skipping_) continue;
+        if (!open_lists_.empty() && open_lists_.back() == depth_) open_lists_.pop_back();
         if (depth_ > 0) --depth_;
-        if (skipping_ && depth_ == 0) {
+        if (skipping_ && depth_ == skip_to_depth_) {
           skipping_ = false;
           return Parser::make_RESYNC(token.location);
         }
@@ -63,8 +74,11 @@ void Driver::begin_recovery() {
     finished_ = true;
     return;
   }
+  // The token in error was not accepted, so a list it would have opened was not entered.
+  list_pending_ = false;
   skipping_ = true;
-  resync_now_ = depth_ == 0;
+  skip_to_depth_ = open_lists_.empty() ? 0 : open_lists_.back();
+  resync_now_ = depth_ == skip_to_depth_;
 }
 
 void Driver::error(const SourceRange& range, std::string message) {

@@ -2,6 +2,7 @@
 // parser (through yylex and the grammar actions) and the token sources.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -30,6 +31,12 @@ class TokenSource {
 };
 
 Terminal terminal_of(Parser::symbol_kind_type kind);
+
+// The grammar collects a list's children last first (right recursion).
+inline std::vector<ast::NodePtr> in_order(std::vector<ast::NodePtr> children) {
+  std::reverse(children.begin(), children.end());
+  return children;
+}
 
 // A token's spelling in double quotes for a message, shortened when long.
 std::string quoted(std::string_view spelling);
@@ -69,7 +76,8 @@ class Driver {
   bool reached_sentinel() const { return reached_sentinel_; }
 
  private:
-  // Skip the rest of the current top-level form; the parser gets RESYNC.
+  // Skip to the end of the broken child of the innermost open seq/fallback
+  // (or of the broken top-level form); the parser then gets RESYNC.
   void begin_recovery();
   // A clause explaining the usual cause of a syntax error, or "".
   std::string hint(Parser::symbol_kind_type found, std::span<const Parser::symbol_kind_type> expected) const;
@@ -78,6 +86,12 @@ class Driver {
   ast::Program* program_;
   TokenSource* tokens_ = nullptr;
   int depth_ = 0;
+  // Depths of the seq/fallback lists the parser has entered; the innermost
+  // is where bison's error recovery will resume, so the driver skips to it.
+  std::vector<int> open_lists_;
+  bool list_pending_ = false;  // "( seq" just sent; entered once the parser asks for more
+  Parser::symbol_kind_type previous_kind_ = Parser::symbol_kind::S_YYEOF;
+  int skip_to_depth_ = 0;
   std::size_t error_count_ = 0;
   std::size_t errors_before_form_ = 0;
   bool skipping_ = false;

@@ -171,6 +171,20 @@ TEST(Parser, EveryBrokenFormIsReportedAndLeftOut) {
             "form 5:1-5:9\n  action goal @5:3-5:7 5:1-5:9\n");
 }
 
+TEST(Parser, BrokenChildrenOfOneFormAreEachReported) {
+  const SourceFile source("t.lf", "( seq ( move ( lambda ) ) ( gate ) ( retry ( gate ) ) )\n( goal )");
+  DiagnosticList diagnostics;
+  const ast::Program program = parse_lf(source, diagnostics);
+  ASSERT_EQ(diagnostics.all().size(), 2u);
+  EXPECT_EQ(diagnostics.all()[0].range, (SourceRange{{1, 16}, {1, 22}}));
+  EXPECT_EQ(diagnostics.all()[0].message, "expected identifier, found \"lambda\"");
+  EXPECT_EQ(diagnostics.all()[1].range, (SourceRange{{1, 44}, {1, 45}}));
+  EXPECT_EQ(diagnostics.all()[1].message, "expected integer, found \"(\"");
+  // The broken form is left out, the next one is kept.
+  ASSERT_EQ(program.forms.size(), 1u);
+  EXPECT_EQ(program.forms[0].range.begin, (SourcePosition{2, 1}));
+}
+
 TEST(Parser, DeepNestingIsAnErrorNotACrash) {
   std::string text;
   for (int i = 0; i < 5000; ++i) text += "( seq ";
