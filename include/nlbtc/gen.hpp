@@ -44,6 +44,8 @@ struct TemplateSet {
   std::vector<std::vector<std::string>> separators;  // split seed utterances into clauses
   std::vector<std::vector<std::string>> joins;       // join steps of generated utterances
   std::vector<std::string> verbs;                    // bare verbs a usable clause starts with
+  std::vector<std::string> train_combinations;       // never held out, e.g. "retry(find)"
+  std::vector<std::string> heldout_combinations;     // always held out
 };
 
 // Every malformed line is reported (FILE:LINE:COL); nullopt when any error.
@@ -80,6 +82,9 @@ struct GenOptions {
   std::size_t heldout_count = 300;
   std::uint64_t seed = 1;
   int heldout_combination_percent = 25;  // share of action combinations reserved for held-out
+  // Listed combinations override the hash; generate() adds the templates' lists.
+  std::vector<std::string> train_combinations;
+  std::vector<std::string> heldout_combinations;
   // Applied to every composed utterance before the duplicate and seed checks,
   // e.g. the text stage's normalize_anonymized, so the corpus holds what the
   // model reads at run time. Empty: utterances are written as composed.

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -70,6 +71,7 @@ constexpr std::array<std::pair<ConstructKind, int>, 4> kKindWeights{{
     {ConstructKind::Fallback, 3}, {ConstructKind::Repeat, 3}, {ConstructKind::Retry, 3}, {ConstructKind::Run, 1}}};
 constexpr int kRoutineUnitPercent = 15;  // a step slot filled by a routine call instead of a clause
 constexpr int kSecondConstructPercent = 25;
+constexpr int kByActionPercent = 50;  // clause drawn by action first, then within it
 constexpr int kReuseRoutinePercent = 25;
 constexpr int kMaxRoutines = 4;  // the model's vocabulary has r0..r3
 constexpr int kMaxSteps = 6;  // leaf steps per utterance; the seed has at most 7
@@ -96,6 +98,9 @@ class Composer {
     for (const PhraseTemplate& phrase : templates.phrases) {
       if (phrase.split == split) by_kind_[static_cast<int>(phrase.kind)].push_back(&phrase);
     }
+    std::map<std::string, std::vector<const SeedClause*>> by_action;
+    for (const SeedClause& clause : clauses) by_action[clause.action].push_back(&clause);
+    for (auto& [action, list] : by_action) clauses_by_action_.push_back(std::move(list));
   }
 
   bool usable() const {
@@ -181,7 +186,12 @@ class Composer {
 
   std::vector<std::string> fill_clause(Draft& draft) {
     ++draft.steps;
-    const SeedClause& clause = clauses_[random_.below(clauses_.size())];
+    // Half the time by action first: move has six axes' worth of clauses and
+    // would otherwise crowd out the rarer actions' combinations.
+    const SeedClause& clause =
+        random_.percent(kByActionPercent)
+            ? *random_.pick(clauses_by_action_[random_.below(clauses_by_action_.size())])
+            : clauses_[random_.below(clauses_.size())];
     const int base = draft.next_placeholder;
     const auto renumber = [base](const std::string& token, char prefix) -> std::string {
       const int k = detail::placeholder_index(token, prefix);
@@ -272,6 +282,7 @@ class Composer {
   GenOptions options_;
   Random random_;
   std::array<std::vector<const PhraseTemplate*>, 4> by_kind_;
+  std::vector<std::vector<const SeedClause*>> clauses_by_action_;  // in action-name order
 };
 
 // Whether a combination key names an action, not only structure and routine calls.
@@ -318,11 +329,21 @@ std::vector<std::string> combination_keys(std::string_view logical_form) {
 
 bool is_heldout_combination(std::string_view key, const GenOptions& options) {
   if (!names_an_action(key)) return false;
+  const auto listed = [&](const std::vector<std::string>& keys) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
+  if (listed(options.heldout_combinations)) return true;
+  if (listed(options.train_combinations)) return false;
   return splitmix64(fnv1a64(key) ^ options.seed) % 100 < static_cast<std::uint64_t>(options.heldout_combination_percent);
 }
 
 Generated generate(const TemplateSet& templates, std::span<const SeedClause> clauses,
-                   std::span<const std::string> seed_utterances, const GenOptions& options) {
+                   std::span<const std::string> seed_utterances, const GenOptions& given_options) {
+  GenOptions options = given_options;
+  options.train_combinations.insert(options.train_combinations.end(), templates.train_combinations.begin(),
+                                    templates.train_combinations.end());
+  options.heldout_combinations.insert(options.heldout_combinations.end(), templates.heldout_combinations.begin(),
+                                      templates.heldout_combinations.end());
   Generated result;
   std::unordered_set<std::string> taken(seed_utterances.begin(), seed_utterances.end());
   std::unordered_set<std::string> seed_vocabulary;

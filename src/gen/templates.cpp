@@ -44,6 +44,30 @@ std::string cat(std::initializer_list<std::string_view> parts) {
 
 std::string quoted(std::string_view text) { return cat({"'", text, "'"}); }
 
+// unit := name | kind "(" unit ("," unit)* ")", kind one of seq fallback repeat retry;
+// the whole key must be a construct (not seq, not a bare name).
+bool read_unit(std::string_view text, std::size_t& pos, bool must_be_construct) {
+  const std::size_t start = pos;
+  while (pos < text.size() && text[pos] >= 'a' && text[pos] <= 'z') ++pos;
+  const std::string_view name = text.substr(start, pos - start);
+  if (name.empty()) return false;
+  if (pos >= text.size() || text[pos] != '(') return !must_be_construct;
+  if (name != "seq" && name != "fallback" && name != "repeat" && name != "retry") return false;
+  if (must_be_construct && name == "seq") return false;
+  do {
+    ++pos;  // '(' or ','
+    if (!read_unit(text, pos, false)) return false;
+  } while (pos < text.size() && text[pos] == ',');
+  if (pos >= text.size() || text[pos] != ')') return false;
+  ++pos;
+  return true;
+}
+
+bool is_combination_key(std::string_view text) {
+  std::size_t pos = 0;
+  return read_unit(text, pos, true) && pos == text.size();
+}
+
 class TemplateReader {
  public:
   TemplateReader(const SourceFile& source, DiagnosticList& diagnostics)
@@ -94,7 +118,8 @@ class TemplateReader {
       return;
     }
     const std::string_view keyword = head.front().text;
-    if (keyword == "separators" || keyword == "joins" || keyword == "verbs") {
+    if (keyword == "separators" || keyword == "joins" || keyword == "verbs" || keyword == "train-combinations" ||
+        keyword == "heldout-combinations") {
       if (head.size() > 1) {
         diagnostics_.error(range(line_number, head[1]), cat({"expected ':' after ", quoted(keyword), ", found ", quoted(head[1].text)}));
         return;
@@ -114,7 +139,8 @@ class TemplateReader {
     } else {
       diagnostics_.error(range(line_number, head.front()),
                          cat({"unknown keyword ", quoted(keyword),
-                              "; expected fallback, repeat, retry, run, separators, joins or verbs"}));
+                              "; expected fallback, repeat, retry, run, separators, joins, verbs, train-combinations or "
+                              "heldout-combinations"}));
       return;
     }
     if (head.size() < 2) {
@@ -148,6 +174,25 @@ class TemplateReader {
       if (words.empty()) {
         diagnostics_.error(range(line_number, std::min(bar, line.size() > 0 ? line.size() - 1 : 0), 1),
                            cat({"empty item in the ", quoted(keyword), " list"}));
+      } else if (keyword == "train-combinations" || keyword == "heldout-combinations") {
+        if (words.size() > 1 || !is_combination_key(words.front().text)) {
+          diagnostics_.error(range(line_number, words.size() > 1 ? words[1] : words.front()),
+                             cat({"expected one combination like fallback(find,gate) or repeat(seq(say,flatten)), "
+                                  "found ",
+                                  quoted(words.size() > 1 ? words[1].text : words.front().text)}));
+        } else {
+          const bool train = keyword == "train-combinations";
+          const std::string key(words.front().text);
+          const auto [it, inserted] = combination_lines_.emplace(key, std::make_pair(line_number, train));
+          if (!inserted) {
+            diagnostics_.error(range(line_number, words.front()),
+                               cat({"combination ", quoted(key), " is already listed at line ",
+                                    std::to_string(it->second.first),
+                                    it->second.second == train ? "" : " in the other split"}));
+          } else {
+            (train ? set_.train_combinations : set_.heldout_combinations).push_back(key);
+          }
+        }
       } else {
         bool good = true;
         for (const Token& word : words) {
@@ -319,6 +364,7 @@ class TemplateReader {
   DiagnosticList& diagnostics_;
   TemplateSet set_;
   std::map<std::string, std::pair<int, Split>> first_line_;
+  std::map<std::string, std::pair<int, bool>> combination_lines_;  // key -> line, listed as train
 };
 
 }  // namespace

@@ -52,7 +52,8 @@ constexpr const char* kSmallTemplates =
     "repeat train: repeat {N} times {STEPS}\n"
     "repeat train: {A} {N} times\n"
     "retry heldout: try up to {N} times to {A}\n"
-    "run train: do {R}\n";
+    "run train: do {R}\n"
+    "train-combinations: retry(find) | repeat(seq(say,fallback(gate,run)))\n";
 
 TEST(Templates, ParsesPiecesAndLists) {
   const TemplateSet set = parse_ok(kSmallTemplates);
@@ -72,6 +73,7 @@ TEST(Templates, ParsesPiecesAndLists) {
   EXPECT_TRUE(set.phrases[3].ends_utterance);
   EXPECT_EQ(set.phrases[3].split, Split::Heldout);
   EXPECT_EQ(set.phrases[3].text, "try up to {N} times to {A}");
+  EXPECT_EQ(set.train_combinations, (std::vector<std::string>{"retry(find)", "repeat(seq(say,fallback(gate,run)))"}));
 }
 
 TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
@@ -90,7 +92,9 @@ TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
                   "fallback train: {A} otherwise {X}\n"
                   "fallback train: {A} otherwise {B\n"
                   "repeat heldout: {A} {N} times\n"
-                  "repeat train: {A}  {N} times\n");
+                  "repeat train: {A}  {N} times\n"
+                  "train-combinations: retry(find) | seq(say)\n"
+                  "heldout-combinations: retry(find)\n");
   DiagnosticList diagnostics;
   EXPECT_FALSE(parse_templates(file, diagnostics).has_value());
   EXPECT_EQ(render_all(diagnostics, file),
@@ -109,8 +113,8 @@ TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
             "bad.txt:5:10: error: expected 'train' or 'heldout' after 'fallback', found 'trian'\n"
             "fallback trian: {A} otherwise {B}\n"
             "         ^~~~~\n"
-            "bad.txt:6:1: error: unknown keyword 'loop'; expected fallback, repeat, retry, run, separators, joins or "
-            "verbs\n"
+            "bad.txt:6:1: error: unknown keyword 'loop'; expected fallback, repeat, retry, run, separators, joins, verbs, "
+            "train-combinations or heldout-combinations\n"
             "loop train: {A} again\n"
             "^~~~\n"
             "bad.txt:7:15: error: a repeat phrase needs a count {N}\n"
@@ -138,6 +142,13 @@ TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
             "never be trained on\n"
             "repeat train: {A}  {N} times\n"
             "              ^~~~~~~~~~~~~~\n"
+            "bad.txt:16:35: error: expected one combination like fallback(find,gate) or repeat(seq(say,flatten)), "
+            "found 'seq(say)'\n"
+            "train-combinations: retry(find) | seq(say)\n"
+            "                                  ^~~~~~~~\n"
+            "bad.txt:17:23: error: combination 'retry(find)' is already listed at line 16 in the other split\n"
+            "heldout-combinations: retry(find)\n"
+            "                      ^~~~~~~~~~~\n"
             "bad.txt:1:1: error: the file has no 'train' phrase\n"
             "separators: then | | and\n"
             "^\n");
@@ -217,8 +228,15 @@ TEST(CombinationKeys, NamesActionsInsideEachConstruct) {
             (std::vector<std::string>{"fallback(find,gate)", "repeat(seq(run,goal))", "retry(run)"}));
   GenOptions everything;
   everything.heldout_combination_percent = 100;
+  GenOptions nothing_but_listed;
+  nothing_but_listed.heldout_combination_percent = 0;
   EXPECT_TRUE(is_heldout_combination("repeat(seq(run,goal))", everything));
   EXPECT_FALSE(is_heldout_combination("retry(run)", everything));  // routine calls only: shared
+  everything.train_combinations = {"repeat(seq(run,goal))"};
+  EXPECT_FALSE(is_heldout_combination("repeat(seq(run,goal))", everything));
+  nothing_but_listed.heldout_combinations = {"retry(say)"};
+  EXPECT_TRUE(is_heldout_combination("retry(say)", nothing_but_listed));
+  EXPECT_FALSE(is_heldout_combination("retry(find)", nothing_but_listed));
   GenOptions nothing;
   nothing.heldout_combination_percent = 0;
   EXPECT_FALSE(is_heldout_combination("fallback(find,gate)", nothing));
