@@ -26,4 +26,6 @@ set_source_files_properties(${BISON_lf_parser_OUTPUTS} ${FLEX_lf_scanner_OUTPUTS
 # libFuzzer needs coverage instrumentation in the code under test (tests/fuzz).
 if(NLBTC_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   target_compile_options(nlbtc_grammar PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  # Whatever links the instrumented library needs the sanitizer runtimes.
+  target_link_options(nlbtc_grammar INTERFACE -fsanitize=address,undefined)
 endif()
