@@ -32,6 +32,12 @@ endif()
 # through targets that use nlbtc_generated_warnings instead).
 add_library(nlbtc_warnings INTERFACE)
 target_compile_options(nlbtc_warnings INTERFACE -Wall -Wextra -Werror)
+# GCC 12 at -O2/-O3 reports -Wrestrict on plain std::string concatenation
+# inside libstdc++ (GCC bug 105329, fixed in 13); it is not about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(nlbtc_warnings INTERFACE -Wno-restrict)
+endif()
 
 # Where the CLI looks for model/ and data/ when run from the build tree.
 set(NLBTC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

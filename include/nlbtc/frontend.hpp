@@ -1,0 +1,56 @@
+// The natural-language front end: text stage -> model (constrained beam
+// search) -> LF parser -> placeholder binding -> validation. One command per
+// line; a file of commands is a mission.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nlbtc/ast.hpp"
+#include "nlbtc/nn.hpp"
+#include "nlbtc/schema.hpp"
+#include "nlbtc/source.hpp"
+
+namespace nlbtc::frontend {
+
+// What an utterance makes available to the decoder: which values it holds
+// (and whether each is a number), the repeat/retry counts it mentions, and how
+// many known routines (r0, r1, ...) it names.
+struct DecodeContext {
+  std::vector<bool> value_is_number;  // value_is_number[k] for placeholder s<k>
+  std::vector<long long> counts;
+  int routines = 0;
+};
+
+// Builds the beam-search constraint for one utterance: the next token must keep
+// the output a viable prefix of the LF grammar (asked of the Bison automaton,
+// see analyze_lf_prefix) and of the schema — only action names at action
+// positions, only the current action's unused parameters, a lambda variable
+// $k only for an unused value of the port's type and then exactly s<k>, only
+// counts the utterance mentions, and </s> only once every value is used.
+nn::ConstraintFn make_constraint(const nn::Vocabulary& target_vocabulary, const Schema& schema,
+                                 const DecodeContext& context);
+
+struct Options {
+  int beam = 5;
+  int max_length = 120;
+  bool constrained = true;
+};
+
+// Compiles every command of `file` (one per line; blank lines and '#' comments
+// skipped; "name: command" defines a routine that other lines call by name).
+// Every failing line is reported as FILE:LINE:COL with the utterance; lines that
+// compiled are returned as forms whose range begins on their own line, so the
+// XML back end names their trees Line<N>.
+ast::Program compile_commands(const SourceFile& file, const nn::Model& model, const Schema& schema,
+                              const Options& options, DiagnosticList& diagnostics);
+
+// The decoded, still anonymised LF of one utterance (for eval and debugging);
+// empty when decoding found nothing.
+std::string decode_anonymized(std::string_view anonymized_utterance, const DecodeContext& context,
+                              const nn::Model& model, const Schema& schema, const Options& options);
+
+}  // namespace nlbtc::frontend

@@ -1,0 +1,59 @@
+// nlbtc: natural-language robot commands -> BehaviorTree.CPP XML.
+// Only flag parsing and dispatch live here; each stage is its own library.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#ifdef NLBTC_HAS_TRAINER
+#include "train_eval.hpp"
+#endif
+#ifdef NLBTC_HAS_GEN
+#include "gen_command.hpp"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace nlbtc::cli;
+  CLI::App app{"nlbtc: compile robot commands (natural language or logical forms) to BehaviorTree.CPP XML"};
+  app.set_version_flag("--version", "nlbtc 0.1.0");
+  app.require_subcommand(0, 1);
+
+  CompileCommand compile;
+  add_compile_options(app, compile);
+  CheckCommand check;
+  add_check_command(app, check);
+#ifdef NLBTC_HAS_TRAINER
+  nlbtc::TrainCommand train;
+  nlbtc::add_train_command(app, train);
+  nlbtc::EvalCommand eval;
+  nlbtc::add_eval_command(app, eval);
+#endif
+#ifdef NLBTC_HAS_GEN
+  GenCommand gen;
+  add_gen_command(app, gen);
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  const std::string argv0 = argv[0];
+  try {
+    if (app.got_subcommand("check")) return run_check(check, argv0);
+#ifdef NLBTC_HAS_TRAINER
+    if (app.got_subcommand("train")) return nlbtc::run_train(train);
+    if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);
+#endif
+#ifdef NLBTC_HAS_GEN
+    if (app.got_subcommand("gen")) return run_gen(gen);
+#endif
+    return run_compile(compile, argv0);
+  } catch (const std::exception& e) {
+    // Stages report input problems as diagnostics; reaching here means an
+    // environment failure (out of memory, unwritable output), not bad input.
+    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}

@@ -1,0 +1,1 @@
+nlbtc_add_test(frontend_constraint_test SOURCES constraint_test.cpp LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_io)

@@ -1,0 +1,121 @@
+// The decoder constraint: exact allowed-token sets after given prefixes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "nlbtc/frontend.hpp"
+#include "nlbtc/io.hpp"
+
+namespace nlbtc::frontend {
+namespace {
+
+class ConstraintTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SourceFile source("robot.xml", read_file(std::string(NLBTC_SOURCE_DIR) + "/data/schema/robot.xml"));
+    DiagnosticList diagnostics;
+    auto loaded = load_schema(source, diagnostics);
+    ASSERT_TRUE(loaded.has_value());
+    schema_ = std::move(*loaded);
+  }
+
+  // Every token the LF vocabulary of a model would have, plus distractors.
+  nn::Vocabulary vocabulary() const {
+    return nn::Vocabulary::from_tokens({"<pad>", "<unk>", "<s>", "</s>", "(", ")", "seq", "fallback", "repeat",
+                                        "retry", "run", "subtree", "lambda", "move", "say", "gate", "x", "roll",
+                                        "words", "num", "$0", "$1", "s0", "s1", "3", "4", "r0", "rotate", "\"hi\""});
+  }
+
+  // Allowed tokens after `prefix`, in vocabulary order.
+  std::vector<std::string> allowed_after(const std::string& prefix, const DecodeContext& context) const {
+    const nn::Vocabulary vocab = vocabulary();
+    const nn::ConstraintFn constraint = make_constraint(vocab, schema_, context);
+    std::vector<int> ids;
+    for (const std::string& token : nn::tokenize(prefix)) ids.push_back(vocab.id(token));
+    std::vector<std::uint8_t> mask(static_cast<std::size_t>(vocab.size()), 0);
+    constraint(ids, mask);
+    std::vector<std::string> out;
+    for (int id = 0; id < vocab.size(); ++id) {
+      if (mask[static_cast<std::size_t>(id)]) out.push_back(vocab.token(id));
+    }
+    return out;
+  }
+
+  Schema schema_;
+};
+
+using Tokens = std::vector<std::string>;
+
+TEST_F(ConstraintTest, StartsWithAParenthesis) {
+  EXPECT_EQ(allowed_after("", {}), Tokens({"("}));
+}
+
+TEST_F(ConstraintTest, ActionSlotOffersSchemaActionsAndControlNodes) {
+  // No counts and no routines in the utterance: no repeat, retry or run.
+  EXPECT_EQ(allowed_after("( seq (", {}), Tokens({"seq", "fallback", "move", "say", "gate"}));
+  DecodeContext with_count;
+  with_count.counts = {3};
+  with_count.routines = 1;
+  EXPECT_EQ(allowed_after("( seq (", with_count),
+            Tokens({"seq", "fallback", "repeat", "retry", "run", "move", "say", "gate"}));
+}
+
+TEST_F(ConstraintTest, ParameterSlotOffersOnlyUnusedPortsOfTheAction) {
+  DecodeContext two_numbers;
+  two_numbers.value_is_number = {true, true};
+  EXPECT_EQ(allowed_after("( seq ( move (", two_numbers), Tokens({"x", "roll"}));
+  EXPECT_EQ(allowed_after("( seq ( move ( x lambda ( $0 ( s0 ) ) ) (", two_numbers), Tokens({"roll"}));
+}
+
+TEST_F(ConstraintTest, LambdaVariableMustNameAnUnusedValueOfThePortsType) {
+  DecodeContext mixed;
+  mixed.value_is_number = {false, true};  // s0 "hello", s1 2.5
+  EXPECT_EQ(allowed_after("( seq ( move ( x lambda (", mixed), Tokens({"$1"}));
+  EXPECT_EQ(allowed_after("( seq ( say ( words lambda (", mixed), Tokens({"$0", "$1"}));
+  EXPECT_EQ(allowed_after("( seq ( say ( words lambda ( $0 (", mixed), Tokens({"s0"}));
+  EXPECT_EQ(allowed_after("( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( move ( x lambda (", mixed),
+            Tokens({"$1"}));
+}
+
+TEST_F(ConstraintTest, ActionClosesOnlyWhenComplete) {
+  DecodeContext one_number;
+  one_number.value_is_number = {true};
+  // move needs at least one axis; say needs words; gate needs nothing.
+  EXPECT_EQ(allowed_after("( seq ( move", one_number), Tokens({"("}));
+  EXPECT_EQ(allowed_after("( seq ( gate", one_number), Tokens({")"}));
+}
+
+TEST_F(ConstraintTest, EndOnlyAfterOneFormThatUsesEveryValue) {
+  DecodeContext two_numbers;
+  two_numbers.value_is_number = {true, true};
+  EXPECT_EQ(allowed_after("( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )", two_numbers), Tokens({}));
+  EXPECT_EQ(allowed_after("( seq ( move ( x lambda ( $0 ( s0 ) ) ) ( roll lambda ( $1 ( s1 ) ) ) ) )", two_numbers),
+            Tokens({"</s>"}));
+  EXPECT_EQ(allowed_after("( seq ( gate ) )", {}), Tokens({"</s>"}));
+}
+
+TEST_F(ConstraintTest, CountsComeFromTheUtterance) {
+  DecodeContext context;
+  context.counts = {3};
+  EXPECT_EQ(allowed_after("( seq ( repeat", context), Tokens({"3"}));
+  EXPECT_EQ(allowed_after("( seq ( repeat 3 ( gate ) ) (", context), Tokens({"seq", "fallback", "move", "say", "gate"}));
+}
+
+TEST_F(ConstraintTest, EmptySequenceCannotClose) {
+  EXPECT_EQ(allowed_after("( seq", {}), Tokens({"("}));
+  EXPECT_EQ(allowed_after("( seq ( fallback", {}), Tokens({"("}));
+}
+
+TEST_F(ConstraintTest, RunNamesOnlyRoutinesOfTheUtterance) {
+  DecodeContext context;
+  context.routines = 1;
+  EXPECT_EQ(allowed_after("( seq ( run", context), Tokens({"r0"}));
+}
+
+TEST_F(ConstraintTest, UngrammaticalPrefixAllowsNothing) {
+  EXPECT_EQ(allowed_after("( seq ) )", {}), Tokens({}));
+  EXPECT_EQ(allowed_after("( seq ( move ( x ( ", {}), Tokens({}));
+}
+
+}  // namespace
+}  // namespace nlbtc::frontend
