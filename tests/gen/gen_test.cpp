@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <random>
 #include <regex>
 #include <set>
 #include <string>
@@ -152,6 +153,36 @@ TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
             "bad.txt:1:1: error: the file has no 'train' phrase\n"
             "separators: then | | and\n"
             "^\n");
+}
+
+// Random lines over the format's own characters: every outcome is either a
+// template set or at least one error, never a crash (run under ASan too).
+TEST(Templates, RandomTextNeverCrashesAndFailureMeansErrors) {
+  std::mt19937_64 random(42);
+  const std::string alphabet = "ab {}|:#\tANRSTEP\r\n()";
+  const std::vector<std::string> words = {"fallback", "repeat", "retry", "run", "train", "heldout", "separators",
+                                          "joins", "verbs", "train-combinations", "{A}", "{B}", "{N}", "{STEPS}",
+                                          "{R}", "{C}", ":", "|", "\n", "then", "retry(find)", "seq(x)"};
+  int accepted = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::string text;
+    const int pieces = static_cast<int>(random() % 40);
+    for (int i = 0; i < pieces; ++i) {
+      if (random() % 3 == 0) {
+        text += alphabet[random() % alphabet.size()];
+      } else {
+        text += words[random() % words.size()];
+        text += ' ';
+      }
+    }
+    SourceFile file("r.txt", text);
+    DiagnosticList diagnostics;
+    const std::optional<TemplateSet> set = parse_templates(file, diagnostics);
+    EXPECT_EQ(set.has_value(), !diagnostics.has_errors()) << text;
+    accepted += set.has_value() ? 1 : 0;
+    (void)render_all(diagnostics, file);
+  }
+  EXPECT_LT(accepted, 3000);
 }
 
 TEST(Templates, ShippedFileParses) {
