@@ -1,5 +1,5 @@
 # The CLI is thin: it parses flags and wires the stage libraries together.
-add_executable(nlbtc main.cpp compile.cpp check.cpp resources.cpp utterances.cpp)
+add_executable(nlbtc main.cpp compile.cpp check.cpp score.cpp resources.cpp utterances.cpp)
 target_link_libraries(nlbtc PRIVATE
   nlbtc_frontend nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset nlbtc_io nlbtc_diagnostics
   CLI11::CLI11 nlbtc_warnings)

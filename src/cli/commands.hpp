@@ -34,11 +34,22 @@ struct CheckCommand {
   std::string corrections;
 };
 
+struct ScoreCommand {
+  std::string input;
+  std::string model;
+  std::string schema;
+  int beam = 5;
+  bool unconstrained = false;
+  bool errors = false;
+};
+
 void add_compile_options(CLI::App& app, CompileCommand& command);
 void add_check_command(CLI::App& app, CheckCommand& command);
+void add_score_command(CLI::App& app, ScoreCommand& command);
 
 int run_compile(const CompileCommand& command, const std::string& argv0);
 int run_check(const CheckCommand& command, const std::string& argv0);
+int run_score(const ScoreCommand& command, const std::string& argv0);
 
 // Finds a shipped file ("schema/robot.xml", "model/robot.nlbtc") beside the
 // executable or in the source tree, so nlbtc works from any directory.

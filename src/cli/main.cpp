@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   add_compile_options(app, compile);
   CheckCommand check;
   add_check_command(app, check);
+  ScoreCommand score;
+  add_score_command(app, score);
 #ifdef NLBTC_HAS_TRAINER
   nlbtc::TrainCommand train;
   nlbtc::add_train_command(app, train);
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   const std::string argv0 = argv[0];
   try {
     if (app.got_subcommand("check")) return run_check(check, argv0);
+    if (app.got_subcommand("score")) return run_score(score, argv0);
 #ifdef NLBTC_HAS_TRAINER
     if (app.got_subcommand("train")) return nlbtc::run_train(train);
     if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);

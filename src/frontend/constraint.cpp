@@ -30,6 +30,7 @@ struct Frame {
   int lambda_index = -1;               // LambdaBody frames
   int children = 0;                    // Control and Decorator frames
   bool count_seen = false;             // Decorator frames
+  bool is_sequence = false;            // Control frames: seq rather than fallback
   bool unknown = false;                // an action or parameter outside the schema
 };
 
@@ -64,7 +65,10 @@ struct PrefixContext {
     if (stack.empty()) return;
     Frame& top = stack.back();
     if (top.kind == FrameKind::Open) {
-      if (token == "seq" || token == "fallback") top.kind = FrameKind::Control;
+      if (token == "seq" || token == "fallback") {
+        top.kind = FrameKind::Control;
+        top.is_sequence = token == "seq";
+      }
       else if (token == "repeat" || token == "retry") top.kind = FrameKind::Decorator;
       else if (token == "run") top.kind = FrameKind::Run;
       else if (token == "subtree") top.kind = FrameKind::SubTree;
@@ -157,6 +161,10 @@ class Constraint {
         if (top->kind == FrameKind::Control) return top->children > 0;
         return true;
       case Terminal::Seq:
+        // A sequence directly inside a sequence changes nothing but lets a
+        // weak hypothesis nest forever; the root and decorated or fallback
+        // children are where a sequence means something.
+        return in_action_slot && !(parent && parent->kind == FrameKind::Control && parent->is_sequence);
       case Terminal::Fallback:
         return in_action_slot;
       case Terminal::Repeat:

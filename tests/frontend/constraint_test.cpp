@@ -52,12 +52,12 @@ TEST_F(ConstraintTest, StartsWithAParenthesis) {
 
 TEST_F(ConstraintTest, ActionSlotOffersSchemaActionsAndControlNodes) {
   // No counts and no routines in the utterance: no repeat, retry or run.
-  EXPECT_EQ(allowed_after("( seq (", {}), Tokens({"seq", "fallback", "move", "say", "gate"}));
+  EXPECT_EQ(allowed_after("(", {}), Tokens({"seq", "fallback", "move", "say", "gate"}));
+  EXPECT_EQ(allowed_after("( seq (", {}), Tokens({"fallback", "move", "say", "gate"}));
   DecodeContext with_count;
   with_count.counts = {3};
   with_count.routines = 1;
-  EXPECT_EQ(allowed_after("( seq (", with_count),
-            Tokens({"seq", "fallback", "repeat", "retry", "run", "move", "say", "gate"}));
+  EXPECT_EQ(allowed_after("( seq (", with_count), Tokens({"fallback", "repeat", "retry", "run", "move", "say", "gate"}));
 }
 
 TEST_F(ConstraintTest, ParameterSlotOffersOnlyUnusedPortsOfTheAction) {
@@ -98,7 +98,14 @@ TEST_F(ConstraintTest, CountsComeFromTheUtterance) {
   DecodeContext context;
   context.counts = {3};
   EXPECT_EQ(allowed_after("( seq ( repeat", context), Tokens({"3"}));
-  EXPECT_EQ(allowed_after("( seq ( repeat 3 ( gate ) ) (", context), Tokens({"seq", "fallback", "move", "say", "gate"}));
+  EXPECT_EQ(allowed_after("( seq ( repeat 3 ( gate ) ) (", context), Tokens({"fallback", "move", "say", "gate"}));
+}
+
+TEST_F(ConstraintTest, NoSequenceDirectlyInsideASequence) {
+  DecodeContext with_count;
+  with_count.counts = {3};
+  EXPECT_EQ(allowed_after("( seq ( fallback (", {}), Tokens({"seq", "fallback", "move", "say", "gate"}));
+  EXPECT_EQ(allowed_after("( seq ( repeat 3 (", with_count), Tokens({"seq", "fallback", "move", "say", "gate"}));
 }
 
 TEST_F(ConstraintTest, EmptySequenceCannotClose) {
