@@ -103,62 +103,85 @@ inline T sigmoid(T x) {
   return T(1) / (T(1) + std::exp(-x));
 }
 
-// Runs a GRU over `steps` time steps of `batch` columns (PyTorch's formulation:
-// n = tanh(Wxn x + bxn + r * (Whn h + bhn))). Where mask(t, b) is 0 the state is
-// carried through unchanged, so padding neither changes nor receives anything.
-// `reverse` runs from the last step to the first (the backward direction of a
-// bidirectional encoder). The final state is out's block of the last step run.
+// Input projections of all steps at once: one GEMM, xproj = wx x + bx.
 template <class T>
-void gru_forward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& h0,
-                 Eigen::Index steps, Eigen::Index batch, bool reverse, GruCache<T>& c) {
+void gru_project(const GruWeights<T>& w, const Mat<T>& x, Eigen::Index n, GruCache<T>& c) {
+  reserve(c.xproj, w.wx.rows(), n);
+  c.xproj.leftCols(n).noalias() = w.wx * x.leftCols(n);
+  c.xproj.leftCols(n).colwise() += w.bx.col(0);
+}
+
+// Embedding lookup fused with the input projection, for inputs without
+// dropout: project the whole vocabulary once (3H x V, V is small), then every
+// step's projection is a column copy instead of a 3H x D GEMV.
+template <class T>
+void gru_project_vocabulary(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                            Mat<T>& table, GruCache<T>& c) {
+  table.noalias() = w.wx * embedding;
+  table.colwise() += w.bx.col(0);
+  const Eigen::Index n = static_cast<Eigen::Index>(ids.size());
+  reserve(c.xproj, w.wx.rows(), n);
+  for (Eigen::Index j = 0; j < n; ++j) c.xproj.col(j) = table.col(ids[static_cast<std::size_t>(j)]);
+}
+
+// Runs a GRU over `steps` time steps of `batch` columns (PyTorch's formulation:
+// n = tanh(Wxn x + bxn + r * (Whn h + bhn))), from projections in c.xproj.
+// Where mask(t, b) is 0 the state is carried through unchanged, so padding
+// neither changes nor receives anything. `reverse` runs from the last step to
+// the first (the backward direction of a bidirectional encoder). The final
+// state is out's block of the last step run.
+template <class T>
+void gru_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eigen::Index steps, Eigen::Index batch,
+               bool reverse, GruCache<T>& c) {
   const Eigen::Index H = w.hidden();
   const Eigen::Index n = steps * batch;
   c.steps = steps;
   c.batch = batch;
   c.reverse = reverse;
-  reserve(c.xproj, 3 * H, n);
   reserve(c.hproj, 3 * H, n);
   reserve(c.gates, 3 * H, n);
   reserve(c.h_prev, H, n);
   reserve(c.out, H, n);
-  c.xproj.leftCols(n).noalias() = w.wx * x.leftCols(n);
-  c.xproj.leftCols(n).colwise() += w.bx.col(0);
   for (Eigen::Index s = 0; s < steps; ++s) {
     const Eigen::Index t = reverse ? steps - 1 - s : s;
     const Eigen::Index col = t * batch;
     const Eigen::Index prev = reverse ? (t + 1) * batch : (t - 1) * batch;
+    auto h_prev = c.h_prev.middleCols(col, batch);
     if (s == 0) {
-      c.h_prev.middleCols(col, batch) = h0.leftCols(batch);
+      h_prev = h0.leftCols(batch);
     } else {
-      c.h_prev.middleCols(col, batch) = c.out.middleCols(prev, batch);
+      h_prev = c.out.middleCols(prev, batch);
     }
     auto hp = c.hproj.middleCols(col, batch);
-    hp.noalias() = w.wh * c.h_prev.middleCols(col, batch);
+    hp.noalias() = w.wh * h_prev;
     hp.colwise() += w.bh.col(0);
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      const Eigen::Index j = col + b;
-      const T m = mask(t, b);
-      for (Eigen::Index i = 0; i < H; ++i) {
-        const T r = sigmoid(c.xproj(i, j) + c.hproj(i, j));
-        const T z = sigmoid(c.xproj(H + i, j) + c.hproj(H + i, j));
-        const T nn = std::tanh(c.xproj(2 * H + i, j) + r * c.hproj(2 * H + i, j));
-        c.gates(i, j) = r;
-        c.gates(H + i, j) = z;
-        c.gates(2 * H + i, j) = nn;
-        const T hprev = c.h_prev(i, j);
-        const T hnew = (T(1) - z) * nn + z * hprev;
-        c.out(i, j) = m != T(0) ? hnew : hprev;
-      }
-    }
+    auto xp = c.xproj.middleCols(col, batch);
+    auto g = c.gates.middleCols(col, batch);
+    // Vectorized over the whole H x batch block.
+    g.topRows(2 * H) = (xp.topRows(2 * H) + hp.topRows(2 * H)).array().logistic().matrix();
+    g.bottomRows(H) = (xp.bottomRows(H).array() + g.topRows(H).array() * hp.bottomRows(H).array()).tanh().matrix();
+    auto out = c.out.middleCols(col, batch);
+    out = ((T(1) - g.middleRows(H, H).array()) * g.bottomRows(H).array() + g.middleRows(H, H).array() * h_prev.array())
+              .matrix();
+    for (Eigen::Index b = 0; b < batch; ++b)
+      if (mask(t, b) == T(0)) out.col(b) = h_prev.col(b);
   }
 }
 
-// d_out: gradient of the loss w.r.t. every output column (H x TB), including
-// whatever flows into the final state. Accumulates into `g`; writes d_x
-// (D x TB) and c.d_h0 (H x B, gradient of the initial state).
 template <class T>
-void gru_backward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& d_out,
-                  GruCache<T>& c, GruGrads<T>& g, Mat<T>& d_x) {
+void gru_forward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& h0,
+                 Eigen::Index steps, Eigen::Index batch, bool reverse, GruCache<T>& c) {
+  gru_project(w, x, steps * batch, c);
+  gru_recur(w, mask, h0, steps, batch, reverse, c);
+}
+
+// Backward through the recurrence. d_out: gradient of the loss w.r.t. every
+// output column (H x TB), including whatever flows into the final state.
+// Accumulates wh/bh gradients into `g`; leaves d xproj in c.d_xproj and the
+// initial state's gradient in c.d_h0 (H x B).
+template <class T>
+void gru_backward_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, GruCache<T>& c,
+                        GruGrads<T>& g) {
   const Eigen::Index H = w.hidden();
   const Eigen::Index steps = c.steps, batch = c.batch, n = steps * batch;
   reserve(c.d_xproj, 3 * H, n);
@@ -169,44 +192,65 @@ void gru_backward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, c
   for (Eigen::Index s = steps - 1; s >= 0; --s) {
     const Eigen::Index t = c.reverse ? steps - 1 - s : s;
     const Eigen::Index col = t * batch;
+    auto carry = c.d_carry.leftCols(batch);
+    carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
+    const auto gates = c.gates.middleCols(col, batch);
+    const auto r = gates.topRows(H).array();
+    const auto z = gates.middleRows(H, H).array();
+    const auto nn = gates.bottomRows(H).array();
+    const auto h_prev = c.h_prev.middleCols(col, batch).array();
+    auto dx = c.d_xproj.middleCols(col, batch);
+    auto dhp = c.d_hproj.middleCols(col, batch);
+    // dn, then d pre-activation of n.
+    dx.bottomRows(H) = (carry.array() * (T(1) - z) * (T(1) - nn.square())).matrix();
+    dx.middleRows(H, H) = (carry.array() * (h_prev - nn) * z * (T(1) - z)).matrix();
+    dx.topRows(H) = (dx.bottomRows(H).array() * c.hproj.middleCols(col, batch).bottomRows(H).array() * r *
+                     (T(1) - r)).matrix();
+    dhp.topRows(2 * H) = dx.topRows(2 * H);
+    dhp.bottomRows(H) = (dx.bottomRows(H).array() * r).matrix();
     for (Eigen::Index b = 0; b < batch; ++b) {
-      const Eigen::Index j = col + b;
-      const bool active = mask(t, b) != T(0);
-      for (Eigen::Index i = 0; i < H; ++i) {
-        const T dh = d_out(i, j) + c.d_carry(i, b);
-        if (!active) {
-          c.d_xproj(i, j) = c.d_xproj(H + i, j) = c.d_xproj(2 * H + i, j) = T(0);
-          c.d_hproj(i, j) = c.d_hproj(H + i, j) = c.d_hproj(2 * H + i, j) = T(0);
-          c.d_carry(i, b) = dh;
-          continue;
-        }
-        const T r = c.gates(i, j), z = c.gates(H + i, j), nn = c.gates(2 * H + i, j);
-        const T hprev = c.h_prev(i, j);
-        const T dn = dh * (T(1) - z);
-        const T dz = dh * (hprev - nn);
-        const T dan = dn * (T(1) - nn * nn);
-        const T dr = dan * c.hproj(2 * H + i, j);
-        const T dar = dr * r * (T(1) - r);
-        const T daz = dz * z * (T(1) - z);
-        c.d_xproj(i, j) = dar;
-        c.d_xproj(H + i, j) = daz;
-        c.d_xproj(2 * H + i, j) = dan;
-        c.d_hproj(i, j) = dar;
-        c.d_hproj(H + i, j) = daz;
-        c.d_hproj(2 * H + i, j) = dan * r;
-        c.d_carry(i, b) = dh * z;
+      if (mask(t, b) == T(0)) {
+        dx.col(b).setZero();
+        dhp.col(b).setZero();
+      } else {
+        carry.col(b).array() *= z.col(b);  // the z * h_prev path
       }
     }
-    c.d_carry.leftCols(batch).noalias() += w.wh.transpose() * c.d_hproj.middleCols(col, batch);
+    carry.noalias() += w.wh.transpose() * dhp;
   }
   c.d_h0.leftCols(batch) = c.d_carry.leftCols(batch);
-  // Weight gradients for all steps at once: two big GEMMs instead of T small ones.
+  // Weight gradients for all steps at once: one big GEMM instead of T small ones.
   g.wh.noalias() += c.d_hproj.leftCols(n) * c.h_prev.leftCols(n).transpose();
   g.bh += c.d_hproj.leftCols(n).rowwise().sum();
+}
+
+// Backward through gru_project: accumulates wx/bx gradients, writes d_x (D x TB).
+template <class T>
+void gru_backward_project(const GruWeights<T>& w, const Mat<T>& x, GruCache<T>& c, GruGrads<T>& g, Mat<T>& d_x) {
+  const Eigen::Index n = c.steps * c.batch;
   g.wx.noalias() += c.d_xproj.leftCols(n) * x.leftCols(n).transpose();
   g.bx += c.d_xproj.leftCols(n).rowwise().sum();
   reserve(d_x, x.rows(), n);
   d_x.leftCols(n).noalias() = w.wx.transpose() * c.d_xproj.leftCols(n);
+}
+
+// Backward through gru_project_vocabulary: gradients are summed per token id
+// first (3H x V), so the GEMMs are vocabulary-sized, not sequence-sized.
+template <class T>
+void gru_backward_vocabulary(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                             GruCache<T>& c, Mat<T>& d_table, GruGrads<T>& g, MatMap<T>& d_embedding) {
+  d_table.setZero(w.wx.rows(), embedding.cols());
+  for (std::size_t j = 0; j < ids.size(); ++j) d_table.col(ids[j]) += c.d_xproj.col(static_cast<Eigen::Index>(j));
+  g.wx.noalias() += d_table * embedding.transpose();
+  g.bx += d_table.rowwise().sum();
+  d_embedding.noalias() += w.wx.transpose() * d_table;
+}
+
+template <class T>
+void gru_backward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& d_out,
+                  GruCache<T>& c, GruGrads<T>& g, Mat<T>& d_x) {
+  gru_backward_recur(w, mask, d_out, c, g);
+  gru_backward_project(w, x, c, g, d_x);
 }
 
 // ---------------------------------------------------------------- attention

@@ -30,7 +30,9 @@ namespace {
 const std::vector<std::string> kSpecials = {"<pad>", "<unk>", "<s>", "</s>"};
 }
 
-Vocabulary::Vocabulary() : Vocabulary(from_tokens(kSpecials)) {}
+Vocabulary::Vocabulary() : tokens_(kSpecials) {
+  for (std::size_t i = 0; i < tokens_.size(); ++i) ids_.emplace(tokens_[i], static_cast<int>(i));
+}
 
 Vocabulary Vocabulary::from_tokens(std::vector<std::string> tokens) {
   if (tokens.size() < kSpecials.size() || !std::equal(kSpecials.begin(), kSpecials.end(), tokens.begin()))
@@ -38,6 +40,7 @@ Vocabulary Vocabulary::from_tokens(std::vector<std::string> tokens) {
   Vocabulary v;
   v.tokens_.clear();
   v.ids_.clear();
+  v.tokens_.reserve(tokens.size());
   for (std::string& t : tokens) {
     if (!v.ids_.emplace(t, static_cast<int>(v.tokens_.size())).second)
       throw std::invalid_argument("duplicate vocabulary token '" + t + "'");
@@ -266,14 +269,12 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       const Candidate& cand = candidates[c];
       const std::vector<int>& prefix = alive[static_cast<std::size_t>(cand.parent)];
       if (cand.token == Vocabulary::kEnd) {
-        if (static_cast<int>(finished.size()) < K) {
-          Hypothesis h;
-          h.tokens = prefix;
-          h.log_prob = cand.log_prob;
-          h.score = cand.log_prob / static_cast<double>(prefix.size() + 1);
-          h.complete = true;
-          finished.push_back(std::move(h));
-        }
+        Hypothesis h;
+        h.tokens = prefix;
+        h.log_prob = cand.log_prob;
+        h.score = cand.log_prob / static_cast<double>(prefix.size() + 1);
+        h.complete = true;
+        finished.push_back(std::move(h));
         continue;
       }
       const int slot = static_cast<int>(new_alive.size());
@@ -284,9 +285,23 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       state.col(slot) = next.col(cand.parent);
       last_token[static_cast<std::size_t>(slot)] = cand.token;
     }
-    if (static_cast<int>(finished.size()) >= K || last_step) break;
+    if (last_step) break;
     alive = std::move(new_alive);
     alive_log_prob = std::move(new_log_prob);
+    // Stop once K hypotheses are complete and no live one scores (so far,
+    // length-normalized) better than the K-th of them: a short wrong
+    // completion must not end the search while a better long one is alive.
+    if (K == 1 && !finished.empty()) break;  // greedy: the first completion is the answer
+    if (static_cast<int>(finished.size()) >= K) {
+      std::vector<double> scores_done;
+      for (const Hypothesis& h : finished) scores_done.push_back(h.score);
+      std::nth_element(scores_done.begin(), scores_done.begin() + (K - 1), scores_done.end(), std::greater<>());
+      const double kth = scores_done[static_cast<std::size_t>(K - 1)];
+      bool promising = false;
+      for (std::size_t k = 0; k < alive.size(); ++k)
+        promising = promising || alive_log_prob[k] / static_cast<double>(alive[k].size() + 1) > kth;
+      if (!promising) break;
+    }
   }
   if (finished.empty()) {
     // Nothing completed within max_length: return the cut-off hypotheses.

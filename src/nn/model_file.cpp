@@ -163,8 +163,8 @@ std::string serialize_model(const Model::Impl& impl) {
 
 Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw ModelError(name + ": empty file, not an nlbtc model");
-  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    throw ModelError(name + ": not an nlbtc model (bad magic)");
+  const std::size_t magic_present = std::min(bytes.size(), sizeof kMagic);
+  if (std::memcmp(bytes.data(), kMagic, magic_present) != 0) throw ModelError(name + ": not an nlbtc model (bad magic)");
   if (bytes.size() < kPreambleSize) throw ModelError(name + ": truncated (" + std::to_string(bytes.size()) + " bytes)");
   std::uint32_t version = 0;
   for (int i = 0; i < 4; ++i) version |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[6 + i])) << (8 * i);

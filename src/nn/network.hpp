@@ -118,7 +118,37 @@ struct Workspace {
   Mat<T> context, combined, d_combined, d_context, d_dec_from_combine;
   OutputCache<T> output;
   Mat<T> zero_state, combined_dropped;
+  Mat<T> enc_fwd_table, enc_bwd_table, dec_table, d_table;
 };
+
+// The encoder or decoder input: with dropout on the embeddings, embed, drop
+// and project per step; without, project the vocabulary once (see
+// gru_project_vocabulary).
+template <class T>
+void project_inputs(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                    const Mat<T>& drop, Mat<T>& x, Mat<T>& table, GruCache<T>& c) {
+  const Eigen::Index n = static_cast<Eigen::Index>(ids.size());
+  if (drop.size() == 0) {
+    gru_project_vocabulary(w, embedding, ids, table, c);
+    return;
+  }
+  embedding_forward(embedding, ids, x);
+  dropout_apply(x, n, drop);
+  gru_project(w, x, n, c);
+}
+
+template <class T>
+void project_inputs_backward(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                             const Mat<T>& drop, const Mat<T>& x, Mat<T>& d_x, Mat<T>& d_table, GruCache<T>& c,
+                             GruGrads<T>& g, MatMap<T>& d_embedding) {
+  if (drop.size() == 0) {
+    gru_backward_vocabulary(w, embedding, ids, c, d_table, g, d_embedding);
+    return;
+  }
+  gru_backward_project(w, x, c, g, d_x);
+  dropout_apply(d_x, static_cast<Eigen::Index>(ids.size()), drop);
+  embedding_backward(ids, d_x, d_embedding);
+}
 
 // Loss (sum of token cross-entropies, each weighted by tgt_weight) of one batch;
 // accumulates d loss / d params into `g`.
@@ -130,18 +160,21 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   const Eigen::Index he = s.encoder_hidden(), H = s.hidden;
 
   // Encoder.
-  embedding_forward(w.src_embedding, batch.src, ws.src_x);
-  if (drop.src.size() > 0) dropout_apply(ws.src_x, nx, drop.src);
   reserve(ws.dec_h0, H, B);
   reserve(ws.zero_state, he, B);
   ws.zero_state.setZero();
-  const Mat<T>& zero_he = ws.zero_state;
   const GruWeights<T> enc_fwd = gru_weights(w.enc_fwd);
-  gru_forward(enc_fwd, ws.src_x, batch.src_mask, zero_he, Tx, B, false, ws.enc_fwd);
+  project_inputs(enc_fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.enc_fwd_table, ws.enc_fwd);
+  gru_recur(enc_fwd, batch.src_mask, ws.zero_state, Tx, B, false, ws.enc_fwd);
   reserve(ws.enc_out, H, nx);
   if (s.bidirectional) {
     const GruWeights<T> enc_bwd = gru_weights(w.enc_bwd);
-    gru_forward(enc_bwd, ws.src_x, batch.src_mask, zero_he, Tx, B, true, ws.enc_bwd);
+    if (drop.src.size() == 0) {
+      gru_project_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd_table, ws.enc_bwd);
+    } else {
+      gru_project(enc_bwd, ws.src_x, nx, ws.enc_bwd);  // same dropped embeddings as the forward direction
+    }
+    gru_recur(enc_bwd, batch.src_mask, ws.zero_state, Tx, B, true, ws.enc_bwd);
     ws.enc_out.topRows(he).leftCols(nx) = ws.enc_fwd.out.leftCols(nx);
     ws.enc_out.bottomRows(he).leftCols(nx) = ws.enc_bwd.out.leftCols(nx);
     ws.dec_h0.topRows(he).leftCols(B) = ws.enc_fwd.out.middleCols((Tx - 1) * B, B);
@@ -152,10 +185,9 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   }
 
   // Decoder, attention, combination, output.
-  embedding_forward(w.tgt_embedding, batch.tgt_in, ws.tgt_x);
-  if (drop.tgt.size() > 0) dropout_apply(ws.tgt_x, ny, drop.tgt);
   const GruWeights<T> dec = gru_weights(w.dec);
-  gru_forward(dec, ws.tgt_x, batch.tgt_mask, ws.dec_h0, Ty, B, false, ws.dec);
+  project_inputs(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
+  gru_recur(dec, batch.tgt_mask, ws.dec_h0, Ty, B, false, ws.dec);
   attention_forward(ws.enc_out, batch.src_mask, Tx, ws.dec.out, Ty, B, ws.attention, ws.context);
   combine_forward(w.combine_ws, w.combine_wc, w.combine_b, ws.dec.out, ws.context, ny, ws.combined);
   if (drop.combined.size() > 0) {
@@ -175,9 +207,9 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   ws.d_enc_out.leftCols(nx).setZero();
   attention_backward(ws.enc_out, Tx, ws.dec.out, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
   GruGrads<T> g_dec = gru_grads(g.dec);
-  gru_backward(dec, ws.tgt_x, batch.tgt_mask, ws.d_dec_out, ws.dec, g_dec, ws.d_tgt_x);
-  if (drop.tgt.size() > 0) dropout_apply(ws.d_tgt_x, ny, drop.tgt);
-  embedding_backward(batch.tgt_in, ws.d_tgt_x, g.tgt_embedding);
+  gru_backward_recur(dec, batch.tgt_mask, ws.d_dec_out, ws.dec, g_dec);
+  project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
+                          g_dec, g.tgt_embedding);
 
   // The decoder's initial state is the encoder's final state.
   const Mat<T>& d_h0 = ws.dec.d_h0;
@@ -187,18 +219,27 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
     ws.d_enc_out.bottomRows(he).leftCols(B) += d_h0.bottomRows(he).leftCols(B);
     reserve(ws.d_enc_half, he, nx);
     ws.d_enc_half.leftCols(nx) = ws.d_enc_out.topRows(he).leftCols(nx);
-    gru_backward(enc_fwd, ws.src_x, batch.src_mask, ws.d_enc_half, ws.enc_fwd, g_fwd, ws.d_src_x);
+    gru_backward_recur(enc_fwd, batch.src_mask, ws.d_enc_half, ws.enc_fwd, g_fwd);
     ws.d_enc_half.leftCols(nx) = ws.d_enc_out.bottomRows(he).leftCols(nx);
     const GruWeights<T> enc_bwd = gru_weights(w.enc_bwd);
     GruGrads<T> g_bwd = gru_grads(g.enc_bwd);
-    gru_backward(enc_bwd, ws.src_x, batch.src_mask, ws.d_enc_half, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
-    ws.d_src_x.leftCols(nx) += ws.d_src_x_bwd.leftCols(nx);
+    gru_backward_recur(enc_bwd, batch.src_mask, ws.d_enc_half, ws.enc_bwd, g_bwd);
+    if (drop.src.size() == 0) {
+      gru_backward_vocabulary(enc_fwd, w.src_embedding, batch.src, ws.enc_fwd, ws.d_table, g_fwd, g.src_embedding);
+      gru_backward_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd, ws.d_table, g_bwd, g.src_embedding);
+    } else {
+      gru_backward_project(enc_fwd, ws.src_x, ws.enc_fwd, g_fwd, ws.d_src_x);
+      gru_backward_project(enc_bwd, ws.src_x, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
+      ws.d_src_x.leftCols(nx) += ws.d_src_x_bwd.leftCols(nx);
+      dropout_apply(ws.d_src_x, nx, drop.src);
+      embedding_backward(batch.src, ws.d_src_x, g.src_embedding);
+    }
   } else {
     ws.d_enc_out.middleCols((Tx - 1) * B, B) += d_h0.leftCols(B);
-    gru_backward(enc_fwd, ws.src_x, batch.src_mask, ws.d_enc_out, ws.enc_fwd, g_fwd, ws.d_src_x);
+    gru_backward_recur(enc_fwd, batch.src_mask, ws.d_enc_out, ws.enc_fwd, g_fwd);
+    project_inputs_backward(enc_fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.d_src_x, ws.d_table,
+                            ws.enc_fwd, g_fwd, g.src_embedding);
   }
-  if (drop.src.size() > 0) dropout_apply(ws.d_src_x, nx, drop.src);
-  embedding_backward(batch.src, ws.d_src_x, g.src_embedding);
   return loss;
 }
 

@@ -43,14 +43,30 @@ void fill_mask(Mat<float>& mask, Eigen::Index rows, Eigen::Index steps, Eigen::I
                Eigen::Index length, float keep, std::uint64_t key) {
   detail::SplitMix64 rng{key};
   const float scale = 1.0f / keep;
+  // 16 random bits per unit: four decisions per draw.
+  const std::uint32_t threshold = static_cast<std::uint32_t>(static_cast<double>(keep) * 65536.0);
+  std::uint64_t bits = 0;
+  int left = 0;
   for (Eigen::Index t = 0; t < steps; ++t) {
     float* col = mask.col(t * batch + b).data();
-    for (Eigen::Index i = 0; i < rows; ++i) col[i] = t < length ? (rng.uniform01() < keep ? scale : 0.0f) : 1.0f;
+    if (t >= length) {
+      std::fill(col, col + rows, 1.0f);
+      continue;
+    }
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      if (left == 0) {
+        bits = rng.next();
+        left = 4;
+      }
+      col[i] = static_cast<std::uint32_t>(bits & 0xFFFF) < threshold ? scale : 0.0f;
+      bits >>= 16;
+      --left;
+    }
   }
 }
 
 void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size_t> items, float token_weight,
-                 double dropout, int embedding, int hidden, std::uint64_t epoch_key, Worker& w) {
+                 double dropout, double embedding_dropout, int embedding, int hidden, std::uint64_t epoch_key, Worker& w) {
   detail::Batch<float>& b = w.batch;
   const Eigen::Index B = static_cast<Eigen::Index>(items.size());
   Eigen::Index tx = 1, ty = 1;
@@ -85,24 +101,31 @@ void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size
       b.tgt_weight[col] = token_weight;
     }
   }
-  if (dropout <= 0) {
-    w.dropout = {};
-    return;
+  // Masks only grow (the layers read leftCols), so steady state allocates nothing.
+  if (embedding_dropout > 0) {
+    detail::reserve(w.dropout.src, embedding, tx * B);
+    detail::reserve(w.dropout.tgt, embedding, ty * B);
   }
-  const float keep = static_cast<float>(1.0 - dropout);
-  w.dropout.src.resize(embedding, tx * B);
-  w.dropout.tgt.resize(embedding, ty * B);
-  w.dropout.combined.resize(hidden, ty * B);
+  if (dropout > 0) detail::reserve(w.dropout.combined, hidden, ty * B);
   for (Eigen::Index k = 0; k < B; ++k) {
     const std::size_t example = items[static_cast<std::size_t>(k)];
     const std::uint64_t key = detail::mix_key(epoch_key, example);
     const EncodedPair& p = data[example];
     const Eigen::Index src_len = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(p.src.size()));
     const Eigen::Index tgt_len = static_cast<Eigen::Index>(p.tgt.size()) + 1;
-    fill_mask(w.dropout.src, embedding, tx, B, k, src_len, keep, detail::mix_key(key, 1));
-    fill_mask(w.dropout.tgt, embedding, ty, B, k, tgt_len, keep, detail::mix_key(key, 2));
-    fill_mask(w.dropout.combined, hidden, ty, B, k, tgt_len, keep, detail::mix_key(key, 3));
+    if (embedding_dropout > 0) {
+      const float keep = static_cast<float>(1.0 - embedding_dropout);
+      fill_mask(w.dropout.src, embedding, tx, B, k, src_len, keep, detail::mix_key(key, 1));
+      fill_mask(w.dropout.tgt, embedding, ty, B, k, tgt_len, keep, detail::mix_key(key, 2));
+    }
+    if (dropout > 0)
+      fill_mask(w.dropout.combined, hidden, ty, B, k, tgt_len, static_cast<float>(1.0 - dropout),
+                detail::mix_key(key, 3));
   }
+}
+
+void shuffle(std::vector<std::size_t>& v, std::mt19937_64& rng) {
+  for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[detail::uniform_below(rng, i)]);
 }
 
 void validate(const TrainOptions& o) {
@@ -115,6 +138,7 @@ void validate(const TrainOptions& o) {
   require(o.model.embedding >= 1 && o.model.embedding <= 8192, "--embedding must be in 1..8192");
   require(!o.model.bidirectional || o.model.hidden % 2 == 0, "--bidirectional needs an even --hidden");
   require(o.dropout >= 0 && o.dropout < 1, "--dropout must be in [0, 1)");
+  require(o.embedding_dropout >= 0 && o.embedding_dropout < 1, "--embedding-dropout must be in [0, 1)");
   require(o.learning_rate > 0, "--lr must be > 0");
   require(o.rmsprop_alpha >= 0 && o.rmsprop_alpha < 1, "--rmsprop-alpha must be in [0, 1)");
   require(o.threads >= 1 && o.threads <= 256, "--threads must be in 1..256");
@@ -164,7 +188,25 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
 
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto epoch_start = clock::now();
-    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[detail::uniform_below(rng, i)]);
+    shuffle(order, rng);
+    if (options.bucket_by_length) {
+      // Sort the shuffled examples by target length (ties stay shuffled), cut
+      // into batches, and shuffle the batches: similar lengths, little padding.
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return data[a].tgt.size() < data[b].tgt.size(); });
+      std::vector<std::size_t> batch_order(static_cast<std::size_t>(batches));
+      std::iota(batch_order.begin(), batch_order.end(), std::size_t{0});
+      shuffle(batch_order, rng);
+      std::vector<std::size_t> bucketed;
+      bucketed.reserve(order.size());
+      for (std::size_t b : batch_order) {
+        const std::size_t lo = b * options.batch_size;
+        const std::size_t hi = std::min(order.size(), lo + static_cast<std::size_t>(options.batch_size));
+        bucketed.insert(bucketed.end(), order.begin() + static_cast<std::ptrdiff_t>(lo),
+                        order.begin() + static_cast<std::ptrdiff_t>(hi));
+      }
+      order = std::move(bucketed);
+    }
     const std::uint64_t epoch_key = detail::mix_key(options.seed, static_cast<std::uint64_t>(epoch));
     double epoch_loss = 0, epoch_tokens = 0;
     for (int bi = 0; bi < batches; ++bi) {
@@ -177,7 +219,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
         Worker& w = workers[k];
         const std::size_t a = lo + count * k / used, b = lo + count * (k + 1) / used;
         std::span<const std::size_t> items(order.data() + a, b - a);
-        build_batch(data, items, token_weight, options.dropout, shapes.embedding, shapes.hidden, epoch_key, w);
+        build_batch(data, items, token_weight, options.dropout, options.embedding_dropout, shapes.embedding, shapes.hidden, epoch_key, w);
         std::fill(w.grad.begin(), w.grad.end(), 0.0f);
         const auto weights = detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes);
         auto grads = detail::bind_views<float, detail::MatMap<float>>(w.grad.data(), shapes);
@@ -265,6 +307,9 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   meta += "threads=" + std::to_string(options.threads) + "\n";
   meta += "batch=" + std::to_string(options.batch_size) + "\n";
   meta += "dropout=" + std::to_string(options.dropout) + "\n";
+  meta += "embedding_dropout=" + std::to_string(options.embedding_dropout) + "\n";
+  meta += "bidirectional=" + std::to_string(options.model.bidirectional) + "\n";
+  meta += "hidden=" + std::to_string(options.model.hidden) + "\n";
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
   if (use_best) {
     meta += "best_epoch=" + std::to_string(best_epoch) + "\n";

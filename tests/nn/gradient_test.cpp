@@ -157,6 +157,36 @@ void check_gru(bool reverse) {
 TEST(GradientCheck, GruForwardDirectionWithPadding) { check_gru(false); }
 TEST(GradientCheck, GruReverseDirectionWithPadding) { check_gru(true); }
 
+TEST(GradientCheck, GruVocabularyProjection) {
+  Rng rng;
+  GruSetup s(rng);
+  M embedding = rng.matrix(s.D, 5, 1.0);
+  const std::vector<int> ids = {0, 4, 2, 2, 1, 3, 4, 0, 0, 1, 1, 2};  // T * B
+  auto emap = [&] { return ConstMatMap<double>(embedding.data(), s.D, 5); };
+  auto loss = [&] {
+    GruCache<double> cache;
+    M table;
+    gru_project_vocabulary(s.weights(), emap(), ids, table, cache);
+    gru_recur(s.weights(), s.mask, s.h0, s.T, s.B, false, cache);
+    return weighted_sum(cache.out, s.T * s.B, s.upstream);
+  };
+  GruCache<double> cache;
+  M table, d_table;
+  gru_project_vocabulary(s.weights(), emap(), ids, table, cache);
+  gru_recur(s.weights(), s.mask, s.h0, s.T, s.B, false, cache);
+  M gwx = M::Zero(s.wx.rows(), s.wx.cols()), gwh = M::Zero(s.wh.rows(), s.wh.cols());
+  M gbx = M::Zero(s.bx.rows(), 1), gbh = M::Zero(s.bh.rows(), 1), ge = M::Zero(s.D, 5);
+  GruGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
+                     MatMap<double>(gwh.data(), gwh.rows(), gwh.cols()), MatMap<double>(gbx.data(), gbx.rows(), 1),
+                     MatMap<double>(gbh.data(), gbh.rows(), 1)};
+  MatMap<double> ge_map(ge.data(), s.D, 5);
+  gru_backward_recur(s.weights(), s.mask, s.upstream, cache, g);
+  gru_backward_vocabulary(s.weights(), emap(), ids, cache, d_table, g, ge_map);
+  expect_gradient("vocabulary projection wx", s.wx.data(), s.wx.size(), as_vector(gwx, gwx.cols()), loss);
+  expect_gradient("vocabulary projection bx", s.bx.data(), s.bx.size(), as_vector(gbx, 1), loss);
+  expect_gradient("vocabulary projection embedding", embedding.data(), embedding.size(), as_vector(ge, 5), loss);
+}
+
 TEST(GradientCheck, PaddingNeitherChangesNorReceives) {
   Rng rng;
   GruSetup s(rng);
@@ -240,7 +270,7 @@ TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
 }
 
 // The whole model on a tiny padded batch, dropout masks fixed.
-void check_whole_model(bool bidirectional) {
+void check_whole_model(bool bidirectional, bool embedding_dropout) {
   Rng rng;
   const Shapes shapes{7, 8, 3, 4, bidirectional};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
@@ -263,8 +293,10 @@ void check_whole_model(bool bidirectional) {
       for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = rng.uniform(0, 1) < 0.25 ? 0.0 : 1.0 / 0.75;
     return m;
   };
-  drop.src = fixed_mask(3, 6);
-  drop.tgt = fixed_mask(3, 8);
+  if (embedding_dropout) {
+    drop.src = fixed_mask(3, 6);
+    drop.tgt = fixed_mask(3, 8);
+  }
   drop.combined = fixed_mask(4, 8);
 
   auto run = [&](std::vector<double>& grad) {
@@ -283,8 +315,12 @@ void check_whole_model(bool bidirectional) {
                   grad, loss);
 }
 
-TEST(GradientCheck, WholeModelUnidirectional) { check_whole_model(false); }
-TEST(GradientCheck, WholeModelBidirectional) { check_whole_model(true); }
+// Without embedding dropout the inputs go through the vocabulary projection
+// path, with it through per-step embedding + projection: both are checked.
+TEST(GradientCheck, WholeModelUnidirectional) { check_whole_model(false, false); }
+TEST(GradientCheck, WholeModelBidirectional) { check_whole_model(true, false); }
+TEST(GradientCheck, WholeModelUnidirectionalEmbeddingDropout) { check_whole_model(false, true); }
+TEST(GradientCheck, WholeModelBidirectionalEmbeddingDropout) { check_whole_model(true, true); }
 
 }  // namespace
 }  // namespace nlbtc::nn::detail

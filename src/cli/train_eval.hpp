@@ -1,0 +1,58 @@
+// `nlbtc train` and `nlbtc eval`: the CLI face of the neural front end.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace nlbtc {
+
+struct TrainCommand {
+  std::string train;             // utterance<TAB>LF corpus
+  std::string corrections;       // applied to --train
+  std::string dev;               // optional dev corpus
+  std::string dev_corrections;   // applied to --dev
+  double dev_split = 0;          // with no --dev: hold out this fraction of --train
+  std::uint64_t split_seed = 1;
+  std::string out;
+  int epochs = 90;
+  int hidden = 200;
+  int embedding = 200;
+  bool bidirectional = true;
+  int batch = 20;
+  double lr = 0.01;
+  double lr_decay = 0.98;
+  double rmsprop_alpha = 0.95;
+  double clip = 5;
+  double dropout = 0.5;
+  double embedding_dropout = 0;
+  bool no_bucketing = false;
+  double init_scale = 0.08;
+  int min_frequency = 1;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  int eval_every = 1;
+  int max_length = 100;
+  bool quiet = false;
+};
+
+struct EvalCommand {
+  std::string model;        // empty: the shipped model/robot.nlbtc
+  std::string input;        // utterance<TAB>LF corpus
+  std::string corrections;  // applied to the input
+  std::string schema;       // empty: data/schema/robot.xml
+  int beam = 5;
+  int max_length = 100;
+  bool errors = false;
+  std::string predictions;  // one predicted LF per input line
+};
+
+void add_train_command(CLI::App& app, TrainCommand& command);
+void add_eval_command(CLI::App& app, EvalCommand& command);
+int run_train(const TrainCommand& command);
+int run_eval(const EvalCommand& command);
+
+}  // namespace nlbtc

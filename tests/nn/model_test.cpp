@@ -1,0 +1,352 @@
+// Training, decoding and the model file, on tiny corpora (no full training).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "model_impl.hpp"
+#include "nlbtc/nn.hpp"
+
+namespace nlbtc::nn {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+const std::vector<TrainingPair> kTiny = {
+    {"move s0 in the x direction", "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )"},
+    {"move s0 in the y direction", "( seq ( move ( y lambda ( $0 ( s0 ) ) ) ) )"},
+    {"say s0", "( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )"},
+    {"say s0 then roll s1 degrees",
+     "( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( move ( roll lambda ( $1 ( s1 ) ) ) ) )"},
+    {"find the s0", "( seq ( find ( val lambda ( $0 ( s0 ) ) ) ) )"},
+    {"do the gate task", "( seq ( gate ) )"},
+    {"go to the goal then say s0", "( seq ( goal ) ( say ( words lambda ( $0 ( s0 ) ) ) ) )"},
+    {"flatten s0", "( seq ( flatten ( num lambda ( $0 ( s0 ) ) ) ) )"},
+    {"clean the s0", "( seq ( clean ( obj lambda ( $0 ( s0 ) ) ) ) )"},
+    {"pitch s0 units then do the gate task", "( seq ( move ( pitch lambda ( $0 ( s0 ) ) ) ) ( gate ) )"},
+};
+
+TrainOptions tiny_options() {
+  TrainOptions o;
+  o.model.embedding = 24;
+  o.model.hidden = 32;
+  o.epochs = 150;
+  o.batch_size = 2;
+  o.dropout = 0;
+  o.learning_rate = 0.01;
+  o.seed = 7;
+  o.threads = 2;
+  return o;
+}
+
+// One model shared by the tests that only need "some trained model".
+const Model& tiny_model() {
+  static const Model model = train(kTiny, {}, tiny_options());
+  return model;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("nlbtc_nn_test_" + name)).string();
+}
+
+std::string message_of_loading(std::string_view bytes) {
+  try {
+    Model::from_bytes(bytes, "model/robot.nlbtc");
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(Tokenize, SplitsOnWhitespaceRuns) {
+  EXPECT_EQ(tokenize("  ( seq\t( gate )  )\n"), (std::vector<std::string>{"(", "seq", "(", "gate", ")", ")"}));
+  EXPECT_TRUE(tokenize(" \t ").empty());
+}
+
+TEST(Vocabulary, SpecialsFirstThenByFrequency) {
+  const std::vector<std::vector<std::string>> sentences = {{"b", "a", "a"}, {"c", "a", "b"}, {"d"}};
+  const Vocabulary v = Vocabulary::build(sentences, 1);
+  EXPECT_EQ(v.tokens(), (std::vector<std::string>{"<pad>", "<unk>", "<s>", "</s>", "a", "b", "c", "d"}));
+  EXPECT_EQ(v.id("a"), 4);
+  EXPECT_EQ(v.id("zebra"), Vocabulary::kUnknown);
+  EXPECT_FALSE(v.contains("zebra"));
+  const Vocabulary frequent = Vocabulary::build(sentences, 2);
+  EXPECT_EQ(frequent.size(), 6);
+  EXPECT_THROW(Vocabulary::from_tokens({"a", "b"}), std::invalid_argument);
+}
+
+TEST(Training, TinyCorpusIsLearnedPerfectly) {
+  const Model& model = tiny_model();
+  EXPECT_TRUE(model.hyperparameters().bidirectional);
+  EXPECT_DOUBLE_EQ(exact_match(model, kTiny), 1.0);
+  // Beam search agrees on a corpus it knows by heart.
+  DecodeOptions beam;
+  beam.beam_size = 5;
+  for (const TrainingPair& p : kTiny) EXPECT_EQ(model.translate(p.source, beam), p.target) << p.source;
+}
+
+TEST(Training, SameSeedSameThreadsGivesIdenticalWeights) {
+  TrainOptions o = tiny_options();
+  o.epochs = 3;
+  o.dropout = 0.5;
+  const Model a = train(kTiny, {}, o);
+  const Model b = train(kTiny, {}, o);
+  ASSERT_EQ(a.parameters().size(), b.parameters().size());
+  EXPECT_TRUE(std::equal(a.parameters().begin(), a.parameters().end(), b.parameters().begin()));
+  o.seed = 8;
+  const Model c = train(kTiny, {}, o);
+  EXPECT_FALSE(std::equal(a.parameters().begin(), a.parameters().end(), c.parameters().begin()));
+}
+
+TEST(Training, UnidirectionalEncoderTrains) {
+  TrainOptions o = tiny_options();
+  o.model.bidirectional = false;
+  o.epochs = kSanitized ? 5 : 150;
+  const Model model = train(kTiny, {}, o);
+  EXPECT_FALSE(model.hyperparameters().bidirectional);
+  if (!kSanitized) {
+    EXPECT_DOUBLE_EQ(exact_match(model, kTiny), 1.0);
+  }
+}
+
+TEST(Training, DevSetKeepsTheBestEpoch) {
+  TrainOptions o = tiny_options();
+  o.epochs = 6;
+  std::vector<int> evaluated;
+  const Model model = train(kTiny, kTiny, o, [&](const TrainingProgress& p) {
+    if (p.epoch_done && p.dev_exact_match) evaluated.push_back(p.epoch);
+  });
+  EXPECT_EQ(evaluated, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_NE(model.metadata().find("best_epoch="), std::string::npos);
+}
+
+TEST(Training, RejectsBadOptions) {
+  TrainOptions o = tiny_options();
+  o.model.bidirectional = true;
+  o.model.hidden = 31;
+  EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument);
+  EXPECT_THROW(train({}, {}, tiny_options()), std::invalid_argument);
+}
+
+// The decoder's incremental path and the trainer's batched path compute the
+// same function: the log-probability of a gold sequence forced through beam
+// search equals minus the training loss of that pair.
+TEST(Decoding, ForcedDecodingMatchesTrainingLoss) {
+  const Model& model = tiny_model();
+  const TrainingPair& pair = kTiny[3];
+  std::vector<int> gold;
+  for (const std::string& t : tokenize(pair.target)) gold.push_back(model.target_vocabulary().id(t));
+  DecodeOptions forced;
+  forced.constraint = [&](std::span<const int> prefix, std::vector<std::uint8_t>& allowed) {
+    allowed[prefix.size() < gold.size() ? gold[prefix.size()] : Vocabulary::kEnd] = 1;
+  };
+  const std::vector<Hypothesis> best = model.decode(tokenize(pair.source), forced);
+  ASSERT_EQ(best.size(), 1u);
+  EXPECT_EQ(best[0].tokens, gold);
+
+  const Model::Impl impl = deserialize_model(model.to_bytes(), "copy");
+  detail::Batch<float> b;
+  b.size = 1;
+  for (const std::string& t : tokenize(pair.source)) b.src.push_back(impl.source.id(t));
+  b.src_steps = static_cast<Eigen::Index>(b.src.size());
+  b.tgt_steps = static_cast<Eigen::Index>(gold.size()) + 1;
+  b.src_mask = detail::Mat<float>::Ones(b.src_steps, 1);
+  b.tgt_mask = detail::Mat<float>::Ones(b.tgt_steps, 1);
+  b.tgt_in.push_back(Vocabulary::kBegin);
+  b.tgt_in.insert(b.tgt_in.end(), gold.begin(), gold.end());
+  b.tgt_out = gold;
+  b.tgt_out.push_back(Vocabulary::kEnd);
+  b.tgt_weight.assign(gold.size() + 1, 1.0f);
+  std::vector<float> grad(impl.params.size());
+  auto g = detail::bind_views<float, detail::MatMap<float>>(grad.data(), impl.shapes());
+  detail::Workspace<float> ws;
+  const float loss = detail::forward_backward(impl.weights(), impl.shapes(), b, {}, ws, g);
+  EXPECT_NEAR(best[0].log_prob, -loss, 1e-4 * std::max(1.0f, loss));
+  EXPECT_NEAR(best[0].score, best[0].log_prob / static_cast<double>(gold.size() + 1), 1e-12);
+}
+
+TEST(Decoding, NeverExceedsMaxLength) {
+  TrainOptions o = tiny_options();
+  o.epochs = 0;  // an untrained model babbles: the length limit must stop it
+  const Model model = train(kTiny, {}, o);
+  for (int beam : {1, 5}) {
+    for (int max_length : {0, 1, 7, 30}) {
+      DecodeOptions d;
+      d.beam_size = beam;
+      d.n_best = beam;
+      d.max_length = max_length;
+      const std::vector<Hypothesis> n_best = model.decode(tokenize("move s0 in the x direction"), d);
+      ASSERT_FALSE(n_best.empty());
+      for (const Hypothesis& h : n_best) EXPECT_LE(static_cast<int>(h.tokens.size()), max_length);
+    }
+  }
+  // A constraint that never allows </s>: decoding still stops, with cut-off hypotheses.
+  DecodeOptions endless;
+  endless.beam_size = 3;
+  endless.max_length = 12;
+  endless.constraint = [](std::span<const int>, std::vector<std::uint8_t>& allowed) { allowed[5] = 1; };
+  const std::vector<Hypothesis> cut = model.decode(tokenize("say s0"), endless);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_FALSE(cut[0].complete);
+  EXPECT_EQ(cut[0].tokens, std::vector<int>(12, 5));
+}
+
+TEST(Decoding, NBestIsSortedAndRespectsTheConstraint) {
+  const Model& model = tiny_model();
+  const Vocabulary& out = model.target_vocabulary();
+  DecodeOptions d;
+  d.beam_size = 5;
+  d.n_best = 5;
+  const std::vector<Hypothesis> n_best = model.decode(tokenize("say s0 then roll s1 degrees"), d);
+  ASSERT_EQ(n_best.size(), 5u);
+  for (std::size_t i = 1; i < n_best.size(); ++i) EXPECT_GE(n_best[i - 1].score, n_best[i].score);
+  EXPECT_EQ(model.join(n_best[0]), kTiny[3].target);
+
+  // Forbid "say": the best hypothesis must do without it.
+  const int say = out.id("say");
+  ASSERT_NE(say, Vocabulary::kUnknown);
+  d.constraint = [&](std::span<const int>, std::vector<std::uint8_t>& allowed) {
+    std::fill(allowed.begin(), allowed.end(), std::uint8_t{1});
+    allowed[static_cast<std::size_t>(say)] = 0;
+  };
+  for (const Hypothesis& h : model.decode(tokenize("say s0 then roll s1 degrees"), d))
+    EXPECT_EQ(std::count(h.tokens.begin(), h.tokens.end(), say), 0);
+}
+
+TEST(Decoding, UnknownAndEmptyInputsDecode) {
+  const Model& model = tiny_model();
+  EXPECT_EQ(model.source_vocabulary().id("xylophone"), Vocabulary::kUnknown);
+  EXPECT_FALSE(model.decode(tokenize("xylophone s0 quickly")).empty());
+  EXPECT_FALSE(model.decode({}).empty());
+}
+
+TEST(ModelFile, SaveLoadGivesBitIdenticalPredictions) {
+  const Model& model = tiny_model();
+  const std::string path = temp_path("roundtrip.nlbtc");
+  model.save(path);
+  const Model loaded = Model::load(path);
+  EXPECT_EQ(loaded.to_bytes(), model.to_bytes());
+  EXPECT_EQ(loaded.source_vocabulary().tokens(), model.source_vocabulary().tokens());
+  EXPECT_EQ(loaded.target_vocabulary().tokens(), model.target_vocabulary().tokens());
+  EXPECT_EQ(loaded.metadata(), model.metadata());
+  DecodeOptions d;
+  d.beam_size = 5;
+  d.n_best = 5;
+  for (const TrainingPair& p : kTiny) {
+    const auto a = model.decode(tokenize(p.source), d);
+    const auto b = loaded.decode(tokenize(p.source), d);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].tokens, b[i].tokens);
+      EXPECT_EQ(a[i].log_prob, b[i].log_prob);  // bit-identical, not approximately
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(ModelFile, SaveIsAtomicAndLeavesNoTemporaryFiles) {
+  const std::filesystem::path dir = temp_path("atomic_dir");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  tiny_model().save((dir / "m.nlbtc").string());
+  tiny_model().save((dir / "m.nlbtc").string());  // overwrite
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"m.nlbtc"});
+  EXPECT_THROW(tiny_model().save((dir / "missing" / "m.nlbtc").string()), ModelError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelFile, EmptyFile) {
+  EXPECT_EQ(message_of_loading(""), "model/robot.nlbtc: empty file, not an nlbtc model");
+}
+
+TEST(ModelFile, ForeignFile) {
+  EXPECT_EQ(message_of_loading("move s0 in the x direction\t( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )\n"),
+            "model/robot.nlbtc: not an nlbtc model (bad magic)");
+  EXPECT_EQ(message_of_loading("\x7f" "ELF\x02\x01\x01"), "model/robot.nlbtc: not an nlbtc model (bad magic)");
+}
+
+TEST(ModelFile, TruncatedAtEveryKindOfOffset) {
+  const std::string bytes = tiny_model().to_bytes();
+  for (std::size_t size : {std::size_t{3}, std::size_t{6}, std::size_t{12}, std::size_t{17}, std::size_t{18},
+                           std::size_t{40}, bytes.size() / 2, bytes.size() - 4, bytes.size() - 1}) {
+    const std::string message = message_of_loading(std::string_view(bytes).substr(0, size));
+    EXPECT_TRUE(message.starts_with("model/robot.nlbtc: truncated")) << size << ": " << message;
+  }
+}
+
+TEST(ModelFile, FlippedByteIsAChecksumMismatch) {
+  const std::string good = tiny_model().to_bytes();
+  for (std::size_t at : {std::size_t{30}, good.size() / 3, good.size() / 2, good.size() - 10, good.size() - 2}) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x10);
+    EXPECT_EQ(message_of_loading(bad), "model/robot.nlbtc: checksum mismatch — the file is damaged") << at;
+  }
+  std::string bad_magic = good;
+  bad_magic[1] = 'X';
+  EXPECT_EQ(message_of_loading(bad_magic), "model/robot.nlbtc: not an nlbtc model (bad magic)");
+  std::string appended = good + "extra";
+  EXPECT_EQ(message_of_loading(appended), "model/robot.nlbtc: 5 unexpected bytes after the end of the model");
+}
+
+// Rewrites size and checksum so that only the semantic checks can catch the
+// damage. The CRC-32 is computed independently of zlib on purpose.
+std::string with_valid_checksum(std::string bytes) {
+  bytes.resize(bytes.size() - 4);
+  const std::uint64_t total = bytes.size() + 4;
+  for (int i = 0; i < 8; ++i) bytes[10 + i] = static_cast<char>((total >> (8 * i)) & 0xFF);
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char c : bytes) {
+    crc ^= c;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  crc ^= 0xFFFFFFFFu;
+  for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>((crc >> (8 * i)) & 0xFF));
+  return bytes;
+}
+
+void put_u32(std::string& bytes, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+
+TEST(ModelFile, NewerFormatVersion) {
+  std::string bytes = tiny_model().to_bytes();
+  put_u32(bytes, 6, 7);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(bytes)),
+            "model/robot.nlbtc: format version 7 is newer than this nlbtc (1)");
+}
+
+TEST(ModelFile, HugeSizesInAValidlyChecksummedHeaderDoNotAllocate) {
+  const std::string good = tiny_model().to_bytes();
+  // Header: magic(6) version(4) size(8) embedding(4) hidden(4) flags(4) metadata length(4).
+  std::string huge_hidden = good;
+  put_u32(huge_hidden, 22, 1u << 20);
+  EXPECT_TRUE(message_of_loading(with_valid_checksum(huge_hidden)).starts_with("model/robot.nlbtc: corrupt model: "));
+  std::string huge_metadata = good;
+  put_u32(huge_metadata, 30, 0xFFFFFFF0u);
+  EXPECT_TRUE(
+      message_of_loading(with_valid_checksum(huge_metadata)).starts_with("model/robot.nlbtc: corrupt model: "));
+  std::uint32_t metadata_length = 0;
+  for (int i = 0; i < 4; ++i) metadata_length |= static_cast<std::uint32_t>(static_cast<unsigned char>(good[30 + i])) << (8 * i);
+  std::string huge_vocabulary = good;
+  put_u32(huge_vocabulary, 34 + metadata_length, 0x7FFFFFFFu);
+  const std::string message = message_of_loading(with_valid_checksum(huge_vocabulary));
+  EXPECT_EQ(message.rfind("model/robot.nlbtc: corrupt model: source vocabulary size 2147483647 is impossible", 0), 0u)
+      << message;
+}
+
+TEST(ModelFile, MissingFileAndDirectory) {
+  EXPECT_THROW(Model::load(temp_path("does_not_exist.nlbtc")), ModelError);
+  EXPECT_THROW(Model::load(std::filesystem::temp_directory_path().string()), ModelError);
+}
+
+}  // namespace
+}  // namespace nlbtc::nn
