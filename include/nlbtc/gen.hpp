@@ -78,7 +78,7 @@ std::vector<SeedClause> extract_clauses(const Corpus& seed, const TemplateSet& t
                                         AlignmentReport& report);
 
 struct GenOptions {
-  std::size_t train_count = 1500;
+  std::size_t train_count = 2000;
   std::size_t heldout_count = 300;
   std::uint64_t seed = 1;
   int heldout_combination_percent = 25;  // share of action combinations reserved for held-out

@@ -18,7 +18,7 @@ struct GenCommand {
   std::string templates;    // data/templates/constructs.txt
   std::string out_train;
   std::string out_heldout;
-  std::size_t count = 1500;
+  std::size_t count = 2000;
   std::size_t heldout_count = 300;
   std::uint64_t seed = 1;
   int heldout_combination_percent = 25;

@@ -71,6 +71,12 @@ constexpr std::array<std::pair<ConstructKind, int>, 4> kKindWeights{{
     {ConstructKind::Fallback, 3}, {ConstructKind::Repeat, 3}, {ConstructKind::Retry, 3}, {ConstructKind::Run, 1}}};
 constexpr int kRoutineUnitPercent = 15;  // a step slot filled by a routine call instead of a clause
 constexpr int kSecondConstructPercent = 25;
+// Training pairs that are plain sequences of 2..4 recombined seed steps: the
+// seed's sequences come in few fixed templates and lengths (most have 4-7
+// steps), and a model that has only seen those keeps adding steps to a short
+// typed command. Held-out pairs always hold a construct. Single steps are left
+// out: they are the ones that could equal a seed test utterance.
+constexpr int kPlainSequencePercent = 20;
 constexpr int kByActionPercent = 50;  // clause drawn by action first, then within it
 constexpr int kReuseRoutinePercent = 25;
 constexpr int kMaxRoutines = 4;  // the model's vocabulary has r0..r3
@@ -108,9 +114,14 @@ class Composer {
   }
 
   std::optional<Pair> compose() {
-    const int constructs = random_.percent(kSecondConstructPercent) ? 2 : 1;
+    const bool plain_sequence = split_ == Split::Train && random_.percent(kPlainSequencePercent);
+    int constructs = random_.percent(kSecondConstructPercent) ? 2 : 1;
     const int roll = static_cast<int>(random_.below(100));
-    const int plain_steps = roll < 35 ? 0 : (roll < 75 ? 1 : 2);
+    int plain_steps = roll < 35 ? 0 : (roll < 75 ? 1 : 2);
+    if (plain_sequence) {
+      constructs = 0;
+      plain_steps = 2 + static_cast<int>(random_.below(3));
+    }
     std::vector<const PhraseTemplate*> items;
     const PhraseTemplate* last = nullptr;
     for (int i = 0; i < constructs; ++i) {
@@ -375,7 +386,10 @@ Generated generate(const TemplateSet& templates, std::span<const SeedClause> cla
         // Keys of routine calls only (no action) belong to both splits.
         if (names_an_action(key) && is_heldout_combination(key, options) != heldout) right_split = false;
       }
-      if (!right_split || !has_new_token(pair->utterance)) continue;
+      // A plain sequence may use only seed words; it still never repeats a seed
+      // train utterance (`taken`), and tests/gen checks it repeats no test one.
+      const bool plain = combination_keys(pair->logical_form).empty();
+      if (!right_split || (!plain && !has_new_token(pair->utterance))) continue;
       if (!taken.insert(pair->utterance).second) continue;
       out.push_back(std::move(*pair));
     }

@@ -380,8 +380,11 @@ TEST(Generate, NoDuplicatesNoSeedUtterancesHeldOutCombinationsUnseen) {
     for (const Pair& pair : *pairs) {
       EXPECT_TRUE(seen.insert(pair.utterance).second) << "repeated or seed utterance: " << pair.utterance;
       const std::vector<std::string> words = words_of(pair.utterance);
-      EXPECT_TRUE(std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !seed_vocabulary.count(w); }))
-          << pair.utterance;
+      // Only plain recombined sequences may be made of seed words alone.
+      if (!combination_keys(pair.logical_form).empty()) {
+        EXPECT_TRUE(std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !seed_vocabulary.count(w); }))
+            << pair.utterance;
+      }
     }
   }
   GenOptions all_heldout;
@@ -452,6 +455,24 @@ TEST(Generate, CommittedCorporaAreReproducible) {
   ASSERT_EQ(cli::run_gen(command), 0);
   EXPECT_EQ(read_file(command.out_train), read_file(kRoot + "/data/generated/train.tsv"));
   EXPECT_EQ(read_file(command.out_heldout), read_file(kRoot + "/data/generated/heldout.tsv"));
+}
+
+std::vector<Pair> read_pairs(const std::string& path);
+
+// The generator never reads the seed test file; this test does, to prove no
+// generated utterance (plain recombined sequences use only seed words) is one
+// of the test utterances, so the seed-test score stays uncontaminated.
+TEST(GeneratedCorpora, RepeatNoSeedTestUtterance) {
+  std::set<std::string> test_utterances;
+  DiagnosticList diagnostics;
+  SourceFile test_file("test_data.txt", read_file(kRoot + "/data/seed/test_data.txt"));
+  for (const Example& example : read_corpus(test_file, diagnostics).examples) test_utterances.insert(example.utterance);
+  ASSERT_EQ(test_utterances.size(), 245u);  // 250 lines, 5 repeated utterances
+  for (const char* name : {"train.tsv", "heldout.tsv"}) {
+    for (const Pair& pair : read_pairs(kRoot + "/data/generated/" + name)) {
+      EXPECT_FALSE(test_utterances.count(pair.utterance)) << name << ": " << pair.utterance;
+    }
+  }
 }
 
 std::vector<Pair> read_pairs(const std::string& path) {
