@@ -91,6 +91,11 @@ void Model::Impl::prepare_inference() {
   }
   dec_table = w.dec[0] * w.tgt_embedding;
   dec_table.colwise() += w.dec[2].col(0);
+  enc_fwd_wh = detail::PackedMatrix(w.enc_fwd[1]);
+  enc_bwd_wh = s.bidirectional ? detail::PackedMatrix(w.enc_bwd[1]) : detail::PackedMatrix();
+  dec_wh = detail::PackedMatrix(w.dec[1]);
+  combine_ws = detail::PackedMatrix(w.combine_ws);
+  out_w = detail::PackedMatrix(w.out_w);
 }
 
 Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, std::vector<float> params) {
@@ -142,24 +147,24 @@ std::string Model::translate(std::string_view source, const DecodeOptions& optio
 
 namespace {
 
-// One GRU step for `cols` states given their input projections.
-void gru_step(const detail::GruWeights<float>& w, const Mat<float>& xproj_table, const int* tokens, int cols,
-              const Mat<float>& h, Mat<float>& hproj, Mat<float>& h_next) {
+// One GRU step for `cols` states given their input projections (looked up
+// per token), vectorized over the whole block as in training.
+void gru_step(const detail::GruWeights<float>& w, const detail::PackedMatrix& wh, const Mat<float>& xproj_table,
+              const int* tokens, int cols, const Mat<float>& h, Mat<float>& xproj, Mat<float>& hproj,
+              Mat<float>& h_next) {
   const Eigen::Index H = w.hidden();
-  hproj.leftCols(cols).noalias() = w.wh * h.leftCols(cols);
+  wh.multiply(h, cols, hproj);
   for (int k = 0; k < cols; ++k) {
-    const float* x = xproj_table.col(tokens[k]).data();
-    const float* hp = hproj.col(k).data();
-    const float* bh = w.bh.data();
-    const float* hprev = h.col(k).data();
-    float* out = h_next.col(k).data();
-    for (Eigen::Index i = 0; i < H; ++i) {
-      const float r = detail::sigmoid(x[i] + hp[i] + bh[i]);
-      const float z = detail::sigmoid(x[H + i] + hp[H + i] + bh[H + i]);
-      const float n = std::tanh(x[2 * H + i] + r * (hp[2 * H + i] + bh[2 * H + i]));
-      out[i] = (1.0f - z) * n + z * hprev[i];
-    }
+    xproj.col(k) = xproj_table.col(tokens[k]);
+    hproj.col(k) += w.bh.col(0);
   }
+  auto xp = xproj.leftCols(cols);
+  auto hp = hproj.leftCols(cols);
+  hp.topRows(2 * H) = (xp.topRows(2 * H) + hp.topRows(2 * H)).array().logistic().matrix();  // r, z
+  xp.bottomRows(H) = (xp.bottomRows(H).array() + hp.topRows(H).array() * hp.bottomRows(H).array()).tanh().matrix();
+  h_next.leftCols(cols) = ((1.0f - hp.middleRows(H, H).array()) * xp.bottomRows(H).array() +
+                           hp.middleRows(H, H).array() * h.leftCols(cols).array())
+                              .matrix();
 }
 
 struct Candidate {
@@ -186,10 +191,10 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   const int Tx = static_cast<int>(src.size());
   Mat<float> enc(H, Tx), h0(H, 1);
   {
-    Mat<float> h = Mat<float>::Zero(he, 1), hproj(3 * he, 1), next(he, 1);
+    Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), next(he, 1);
     const auto fwd = detail::gru_weights(w.enc_fwd);
     for (int t = 0; t < Tx; ++t) {
-      gru_step(fwd, m.enc_fwd_table, &src[t], 1, h, hproj, next);
+      gru_step(fwd, m.enc_fwd_wh, m.enc_fwd_table, &src[t], 1, h, xproj, hproj, next);
       h = next;
       enc.col(t).head(he) = h;
     }
@@ -198,7 +203,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       const auto bwd = detail::gru_weights(w.enc_bwd);
       h.setZero();
       for (int t = Tx - 1; t >= 0; --t) {
-        gru_step(bwd, m.enc_bwd_table, &src[t], 1, h, hproj, next);
+        gru_step(bwd, m.enc_bwd_wh, m.enc_bwd_table, &src[t], 1, h, xproj, hproj, next);
         h = next;
         enc.col(t).tail(he) = h;
       }
@@ -208,7 +213,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
   const Mat<float> wc_enc = w.combine_wc * enc;
 
-  Mat<float> state(H, K), next(H, K), hproj(3 * H, K), scores(Tx, K), combined(H, K), logits(V, K);
+  Mat<float> state(H, K), next(H, K), xproj(3 * H, K), hproj(3 * H, K), scores(Tx, K), combined(H, K), logits(V, K);
   state.col(0) = h0;
   std::vector<std::vector<int>> alive(1);
   std::vector<double> alive_log_prob(1, 0.0);
@@ -221,7 +226,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
 
   for (int step = 0; step < max_length + 1 && !alive.empty(); ++step) {
     const int n = static_cast<int>(alive.size());
-    gru_step(dec, m.dec_table, last_token.data(), n, state, hproj, next);
+    gru_step(dec, m.dec_wh, m.dec_table, last_token.data(), n, state, xproj, hproj, next);
     // Attention, combination, output distribution for all n hypotheses at once.
     scores.leftCols(n).noalias() = enc.transpose() * next.leftCols(n);
     for (int k = 0; k < n; ++k) {
@@ -229,11 +234,11 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       col.array() = (col.array() - col.maxCoeff()).exp();
       col /= col.sum();
     }
-    combined.leftCols(n).noalias() = w.combine_ws * next.leftCols(n);
+    m.combine_ws.multiply(next, n, combined);
     combined.leftCols(n).noalias() += wc_enc * scores.leftCols(n);
     combined.leftCols(n).colwise() += w.combine_b.col(0);
     combined.leftCols(n) = combined.leftCols(n).array().tanh().matrix();
-    logits.leftCols(n).noalias() = w.out_w * combined.leftCols(n);
+    m.out_w.multiply(combined, n, logits);
     logits.leftCols(n).colwise() += w.out_b.col(0);
 
     candidates.clear();

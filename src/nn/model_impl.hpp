@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "network.hpp"
+#include "packed_matrix.hpp"
 #include "nlbtc/nn.hpp"
 
 namespace nlbtc::nn {
@@ -20,6 +21,8 @@ struct Model::Impl {
   // Input projections of every vocabulary entry (wx * embedding + bx): with
   // no dropout at inference a token's projection is a lookup, not a GEMV.
   detail::Mat<float> enc_fwd_table, enc_bwd_table, dec_table;
+  // The matrices applied at every decoding step, packed for few-vector products.
+  detail::PackedMatrix enc_fwd_wh, enc_bwd_wh, dec_wh, combine_ws, out_w;
 
   detail::Shapes shapes() const {
     return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional};

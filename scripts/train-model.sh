@@ -1,0 +1,19 @@
+#!/bin/sh
+# Reproduces model/robot.nlbtc from data/: the published training set with the
+# audited label corrections applied, default settings (Dong & Lapata 2016:
+# hidden 200, dropout 0.5, RMSProp lr 0.01 x0.98/epoch, batch 20, clip 5,
+# 90 epochs; bidirectional encoder, chosen on a 10% dev split), seed 1,
+# 2 threads. Training is deterministic for a given seed and thread count.
+#
+#   scripts/train-model.sh [BUILD_DIR] [extra nlbtc train flags]
+#
+# BUILD_DIR defaults to ./build (it must contain the nlbtc binary).
+set -eu
+cd "$(dirname "$0")/.."
+build=${1:-build}
+[ $# -gt 0 ] && shift
+exec "$build/nlbtc" train \
+  --train data/seed/train_data.txt \
+  --corrections data/corrections/train.tsv \
+  --out model/robot.nlbtc \
+  --seed 1 --threads 2 "$@"
