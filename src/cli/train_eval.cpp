@@ -32,25 +32,25 @@ constexpr int kExitUsage = 2;
 // A corpus with its corrections applied; diagnostics (malformed lines with
 // their line numbers, correction mismatches) go to stderr. nullopt when a
 // file cannot be read.
-std::optional<Corpus> load_corpus(const std::string& path, const std::string& corrections_path) {
-  std::optional<SourceFile> source;
+// The file as a SourceFile, or nullopt (reported) when it cannot be read.
+std::optional<SourceFile> read_source(const std::string& path) {
   try {
-    source.emplace(path, read_file(path));
+    return SourceFile(path, read_file(path));
   } catch (const IoError& e) {
     std::cerr << "nlbtc: error: " << e.what() << "\n";
     return std::nullopt;
   }
+}
+
+std::optional<Corpus> load_corpus(const std::string& path, const std::string& corrections_path) {
+  const std::optional<SourceFile> source = read_source(path);
+  if (!source) return std::nullopt;
   DiagnosticList diagnostics;
   Corpus corpus = read_corpus(*source, diagnostics);
   std::cerr << render_all(diagnostics, *source);
   if (!corrections_path.empty()) {
-    std::optional<SourceFile> corrections_source;
-    try {
-      corrections_source.emplace(corrections_path, read_file(corrections_path));
-    } catch (const IoError& e) {
-      std::cerr << "nlbtc: error: " << e.what() << "\n";
-      return std::nullopt;
-    }
+    const std::optional<SourceFile> corrections_source = read_source(corrections_path);
+    if (!corrections_source) return std::nullopt;
     DiagnosticList correction_diagnostics;
     const std::vector<Correction> corrections = read_corrections(*corrections_source, correction_diagnostics);
     const int applied = apply_corrections(corpus, corrections, *corrections_source, correction_diagnostics);
@@ -303,16 +303,11 @@ int run_eval(const EvalCommand& c) {
 #ifdef NLBTC_HAVE_BACKEND
   const std::string schema_path =
       c.schema.empty() ? std::string(NLBTC_SOURCE_DIR) + "/data/schema/robot.xml" : c.schema;
-  std::optional<Schema> schema;
-  try {
-    SourceFile schema_source(schema_path, read_file(schema_path));
-    DiagnosticList schema_diagnostics;
-    schema = load_schema(schema_source, schema_diagnostics);
-    std::cerr << render_all(schema_diagnostics, schema_source);
-  } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  const std::optional<SourceFile> schema_source = read_source(schema_path);
+  if (!schema_source) return kExitUsage;
+  DiagnosticList schema_diagnostics;
+  const std::optional<Schema> schema = load_schema(*schema_source, schema_diagnostics);
+  std::cerr << render_all(schema_diagnostics, *schema_source);
   if (!schema) return kExitUsage;
 #endif
 
