@@ -13,6 +13,8 @@
 #include <limits>
 #include <vector>
 
+#include "packed_matrix.hpp"
+
 namespace nlbtc::nn::detail {
 
 template <class T>
@@ -94,6 +96,9 @@ struct GruCache {
   Mat<T> d_hproj;  // 3H x TB
   Mat<T> d_carry;  // H x B
   Mat<T> d_h0;     // H x B
+  // wh and its transpose packed once per batch for the per-step products
+  // (a few columns each; see packed_matrix.hpp).
+  BasicPackedMatrix<T> wh, wh_t;
   Eigen::Index steps = 0, batch = 0;
   bool reverse = false;
 };
@@ -142,6 +147,7 @@ void gru_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eig
   reserve(c.gates, 3 * H, n);
   reserve(c.h_prev, H, n);
   reserve(c.out, H, n);
+  c.wh.pack(w.wh);
   for (Eigen::Index s = 0; s < steps; ++s) {
     const Eigen::Index t = reverse ? steps - 1 - s : s;
     const Eigen::Index col = t * batch;
@@ -153,7 +159,7 @@ void gru_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eig
       h_prev = c.out.middleCols(prev, batch);
     }
     auto hp = c.hproj.middleCols(col, batch);
-    hp.noalias() = w.wh * h_prev;
+    c.wh.multiply(h_prev, static_cast<int>(batch), hp);
     hp.colwise() += w.bh.col(0);
     auto xp = c.xproj.middleCols(col, batch);
     auto g = c.gates.middleCols(col, batch);
@@ -189,6 +195,7 @@ void gru_backward_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>
   reserve(c.d_carry, H, batch);
   reserve(c.d_h0, H, batch);
   c.d_carry.leftCols(batch).setZero();
+  c.wh_t.pack(w.wh.transpose());
   for (Eigen::Index s = steps - 1; s >= 0; --s) {
     const Eigen::Index t = c.reverse ? steps - 1 - s : s;
     const Eigen::Index col = t * batch;
@@ -216,7 +223,7 @@ void gru_backward_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>
         carry.col(b).array() *= z.col(b);  // the z * h_prev path
       }
     }
-    carry.noalias() += w.wh.transpose() * dhp;
+    c.wh_t.multiply(dhp, static_cast<int>(batch), carry, true);
   }
   c.d_h0.leftCols(batch) = c.d_carry.leftCols(batch);
   // Weight gradients for all steps at once: one big GEMM instead of T small ones.

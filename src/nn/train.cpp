@@ -124,6 +124,15 @@ void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size
   }
 }
 
+// Runs fn(part, begin, end) on `parts` contiguous slices of [0, n), one thread each.
+template <class Fn>
+void parallel_ranges(int parts, std::size_t n, const Fn& fn) {
+  const std::size_t p = static_cast<std::size_t>(std::max(1, parts));
+  std::vector<std::jthread> pool;
+  for (std::size_t k = 1; k < p; ++k) pool.emplace_back([&, k] { fn(k, n * k / p, n * (k + 1) / p); });
+  fn(0, 0, n / p);
+}
+
 void shuffle(std::vector<std::size_t>& v, std::mt19937_64& rng) {
   for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[detail::uniform_below(rng, i)]);
 }
@@ -230,32 +239,42 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
         for (std::size_t k = 1; k < used; ++k) pool.emplace_back(work, k);
         work(0);
       }
-      std::copy(workers[0].grad.begin(), workers[0].grad.end(), grad.begin());
-      double batch_loss = workers[0].loss;
-      for (std::size_t k = 1; k < used; ++k) {
-        const std::vector<float>& g = workers[k].grad;
-        for (std::size_t i = 0; i < n_params; ++i) grad[i] += g[i];
-        batch_loss += workers[k].loss;
-      }
+      double batch_loss = 0;
+      for (std::size_t k = 0; k < used; ++k) batch_loss += workers[k].loss;
       double tokens = 0;
       for (std::size_t i = lo; i < hi; ++i) tokens += static_cast<double>(data[order[i]].tgt.size() + 1);
       epoch_loss += batch_loss * static_cast<double>(count);
       epoch_tokens += tokens;
 
-      // Global-norm clipping, then RMSProp (Tieleman & Hinton; as torch.optim.RMSprop).
+      // Sum the workers' gradients, clip by global norm, then RMSProp (as
+      // torch.optim.RMSprop): element-wise, so split across the threads too,
+      // with the norm's partial sums combined in a fixed order.
+      std::vector<double> partial_norm2(static_cast<std::size_t>(threads), 0.0);
+      parallel_ranges(threads, n_params, [&](std::size_t part, std::size_t a, std::size_t b) {
+        double sum = 0;
+        for (std::size_t i = a; i < b; ++i) {
+          float g = workers[0].grad[i];
+          for (std::size_t k = 1; k < used; ++k) g += workers[k].grad[i];
+          grad[i] = g;
+          sum += static_cast<double>(g) * g;
+        }
+        partial_norm2[part] = sum;
+      });
       double norm2 = 0;
-      for (float g : grad) norm2 += static_cast<double>(g) * g;
+      for (double v : partial_norm2) norm2 += v;
       const double norm = std::sqrt(norm2);
       const float clip = options.clip_norm > 0 && norm > options.clip_norm
                              ? static_cast<float>(options.clip_norm / norm) : 1.0f;
       const float alpha = static_cast<float>(options.rmsprop_alpha);
       const float eps = static_cast<float>(options.rmsprop_epsilon);
       const float lr = static_cast<float>(learning_rate);
-      for (std::size_t i = 0; i < n_params; ++i) {
-        const float g = grad[i] * clip;
-        mean_square[i] = alpha * mean_square[i] + (1.0f - alpha) * g * g;
-        params[i] -= lr * g / (std::sqrt(mean_square[i]) + eps);
-      }
+      parallel_ranges(threads, n_params, [&](std::size_t, std::size_t a, std::size_t b) {
+        for (std::size_t i = a; i < b; ++i) {
+          const float g = grad[i] * clip;
+          mean_square[i] = alpha * mean_square[i] + (1.0f - alpha) * g * g;
+          params[i] -= lr * g / (std::sqrt(mean_square[i]) + eps);
+        }
+      });
       if (progress) {
         TrainingProgress p;
         p.epoch = epoch;

@@ -2,7 +2,7 @@
 // exercise partial panels and every column-group size.
 #include <gtest/gtest.h>
 
-#include "packed_matrix.hpp"
+#include "layers.hpp"
 
 namespace nlbtc::nn::detail {
 namespace {
@@ -23,6 +23,17 @@ TEST(PackedMatrix, MatchesEigenProduct) {
       }
     }
   }
+}
+
+TEST(PackedMatrix, AccumulatesAndPacksTransposesInDouble) {
+  const Mat<double> w = Mat<double>::Random(23, 9);
+  BasicPackedMatrix<double> packed;
+  packed.pack(w.transpose());
+  const Mat<double> x = Mat<double>::Random(23, 3);
+  Mat<double> out = Mat<double>::Ones(9, 3);
+  packed.multiply(x, 3, out, true);
+  const Mat<double> expected = Mat<double>::Ones(9, 3) + w.transpose() * x;
+  EXPECT_LT((out - expected).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace
