@@ -21,6 +21,7 @@ namespace nlbtc::frontend {
 // many known routines (r0, r1, ...) it names.
 struct DecodeContext {
   std::vector<bool> value_is_number;  // value_is_number[k] for placeholder s<k>
+  bool value_types_known = true;      // false for already anonymised text (eval): any port takes any value
   std::vector<long long> counts;
   int routines = 0;
 };

@@ -13,7 +13,9 @@
 #include <sstream>
 
 #include "nlbtc/dataset.hpp"
+#include "nlbtc/frontend.hpp"
 #include "nlbtc/io.hpp"
+#include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
 #include "nlbtc/source.hpp"
 #ifdef NLBTC_HAVE_BACKEND
@@ -66,6 +68,39 @@ std::vector<nn::TrainingPair> to_pairs(const Corpus& corpus) {
   pairs.reserve(corpus.examples.size());
   for (const Example& e : corpus.examples) pairs.push_back({e.utterance, e.logical_form});
   return pairs;
+}
+
+// The model records that it was trained on normalised utterances, so eval
+// normalises the same way without being told (the front end always does).
+constexpr const char* kNormalizedMetadata = "normalize_text=1";
+
+void normalize_utterances(std::vector<nn::TrainingPair>& pairs) {
+  for (nn::TrainingPair& pair : pairs) pair.source = text::normalize_anonymized(pair.source);
+}
+
+bool model_wants_normalized_text(const nn::Model& model) {
+  return model.metadata().find(kNormalizedMetadata) != std::string::npos;
+}
+
+// What an already anonymised utterance offers the decoder: its placeholders
+// (types unknown: the value itself is gone), its counts and routines.
+frontend::DecodeContext anonymized_context(const std::string& utterance) {
+  frontend::DecodeContext context;
+  context.value_types_known = false;
+  int values = 0;
+  for (const std::string& token : nn::tokenize(utterance)) {
+    const bool digits = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
+    if (token.size() > 1 && (token[0] == 's' || token[0] == 'r') &&
+        token.find_first_not_of("0123456789", 1) == std::string::npos) {
+      const int k = std::stoi(token.substr(1)) + 1;
+      if (token[0] == 's') values = std::max(values, k);
+      else context.routines = std::max(context.routines, k);
+    } else if (digits && token.size() < 3) {
+      context.counts.push_back(std::stoll(token));
+    }
+  }
+  context.value_is_number.assign(static_cast<std::size_t>(values), false);
+  return context;
 }
 
 std::string format_duration(double seconds) {
@@ -163,6 +198,9 @@ void add_train_command(CLI::App& app, TrainCommand& c) {
   CLI::App* sub = app.add_subcommand("train", "Train a seq2seq model on utterance<TAB>logical-form lines");
   sub->add_option("--train", c.train, "Training corpus (utterance<TAB>LF per line)")->required();
   sub->add_option("--corrections", c.corrections, "Label corrections applied to --train");
+  sub->add_option("--also", c.also, "More corpora for the training set (added after any --dev-split)");
+  sub->add_flag("--normalize-text", c.normalize_text,
+                "Normalise utterances as the robot front end does at run time (recorded in the model)");
   sub->add_option("--dev", c.dev, "Dev corpus: evaluated during training, best epoch kept");
   sub->add_option("--dev-corrections", c.dev_corrections, "Label corrections applied to --dev");
   sub->add_option("--dev-split", c.dev_split, "Without --dev: hold out this fraction of --train as dev")
@@ -206,6 +244,7 @@ void add_eval_command(CLI::App& app, EvalCommand& c) {
   sub->add_option("--max-length", c.max_length, "Longest decoded output")->capture_default_str();
   sub->add_flag("--errors", c.errors, "List every miss: utterance, gold, prediction");
   sub->add_option("--predictions", c.predictions, "Write one predicted LF per input line, in order");
+  sub->add_flag("--constrained", c.constrained, "Decode under the LF grammar and schema constraint");
 }
 
 int run_train(const TrainCommand& c) {
@@ -232,6 +271,16 @@ int run_train(const TrainCommand& c) {
     std::vector<nn::TrainingPair> rest;
     for (std::size_t i = 0; i < order.size(); ++i) (i < dev_size ? dev : rest).push_back(train[order[i]]);
     train = std::move(rest);
+  }
+  for (const std::string& path : c.also) {
+    std::optional<Corpus> extra = load_corpus(path, "");
+    if (!extra) return kExitUsage;
+    const std::vector<nn::TrainingPair> pairs = to_pairs(*extra);
+    train.insert(train.end(), pairs.begin(), pairs.end());
+  }
+  if (c.normalize_text) {
+    normalize_utterances(train);
+    normalize_utterances(dev);
   }
   if (train.empty()) {
     std::cerr << "nlbtc: error: " << c.train << ": no usable training examples\n";
@@ -272,6 +321,7 @@ int run_train(const TrainCommand& c) {
     return kExitUsage;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
   try {
     model->save(c.out);
   } catch (const nn::ModelError& e) {
@@ -318,8 +368,17 @@ int run_eval(const EvalCommand& c) {
   std::map<int, std::pair<std::size_t, std::size_t>> by_actions;  // actions -> (hits, total)
   std::map<int, std::string> predictions;                          // file line -> prediction
   std::ostringstream errors;
+  const bool normalize = model_wants_normalized_text(*model);
   for (const Example& e : corpus->examples) {
-    const std::string predicted = model->translate(e.utterance, options);
+    const std::string utterance = normalize ? text::normalize_anonymized(e.utterance) : e.utterance;
+#ifdef NLBTC_HAVE_BACKEND
+    const std::string predicted =
+        c.constrained ? frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
+                                                   frontend::Options{c.beam, c.max_length, true})
+                      : model->translate(utterance, options);
+#else
+    const std::string predicted = model->translate(utterance, options);
+#endif
     const std::string gold = normalized(e.logical_form);
     const bool hit = predicted == gold;
     hits += hit;

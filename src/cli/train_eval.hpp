@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -13,6 +14,8 @@ namespace nlbtc {
 struct TrainCommand {
   std::string train;             // utterance<TAB>LF corpus
   std::string corrections;       // applied to --train
+  std::vector<std::string> also; // more corpora added to the training set after any --dev-split
+  bool normalize_text = false;   // run utterances through the robot text stage's normalisation
   std::string dev;               // optional dev corpus
   std::string dev_corrections;   // applied to --dev
   double dev_split = 0;          // with no --dev: hold out this fraction of --train
@@ -48,6 +51,7 @@ struct EvalCommand {
   int max_length = 100;
   bool errors = false;
   std::string predictions;  // one predicted LF per input line
+  bool constrained = false; // decode under the grammar + schema constraint
 };
 
 void add_train_command(CLI::App& app, TrainCommand& command);

@@ -194,7 +194,8 @@ class Constraint {
         }
         if (!parent || parent->kind != FrameKind::Param) return false;
         const Frame& param = *parent;
-        return !param.port || !port_takes_number(*param.port) || context_.value_is_number[static_cast<std::size_t>(*k)];
+        return !context_.value_types_known || !param.port || !port_takes_number(*param.port) ||
+               context_.value_is_number[static_cast<std::size_t>(*k)];
       }
       case Terminal::Placeholder: {
         const auto k = indexed(token, 's');

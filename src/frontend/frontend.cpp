@@ -53,7 +53,8 @@ DecodeContext context_of(const Command& command) {
 void report_on_line(const DiagnosticList& from, const SourceFile& file, int line, const std::string& lf,
                     DiagnosticList& to) {
   for (const Diagnostic& d : from.all()) {
-    std::string message = d.message + " (in the logical form \"" + lf + "\" read from this command)";
+    std::string message = d.message;
+    if (!lf.empty()) message += " (in the logical form \"" + lf + "\" read from this command)";
     switch (d.severity) {
       case Severity::Error: to.error(whole_line(file, line), std::move(message)); break;
       case Severity::Warning: to.warning(whole_line(file, line), std::move(message)); break;
@@ -144,6 +145,10 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
     }
     ast::Form form = std::move(parsed.forms.front());
     form.subtree_name = command.utterance.label;
+    if (form.subtree_name) {
+      const auto& label = command.utterance.label_source;
+      form.name_range = {{command.line, static_cast<int>(label.begin) + 1}, {command.line, static_cast<int>(label.end) + 1}};
+    }
     program.forms.push_back(std::move(form));
     lf_of_line[command.line] = named_lf;
   }

@@ -26,7 +26,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/../cli/train_eval.cpp")
   # The compile check under the default schema needs the back end; eval reports
   # it only when these stages are part of the build.
   if(TARGET nlbtc_grammar AND TARGET nlbtc_sema AND TARGET nlbtc_schema)
-    target_link_libraries(nlbtc_cli_train PRIVATE nlbtc_grammar nlbtc_sema nlbtc_schema)
+    target_link_libraries(nlbtc_cli_train PRIVATE nlbtc_grammar nlbtc_sema nlbtc_schema nlbtc_frontend nlbtc_text)
     target_compile_definitions(nlbtc_cli_train PRIVATE NLBTC_HAVE_BACKEND=1)
   endif()
   target_compile_definitions(nlbtc_cli_train PRIVATE NLBTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
