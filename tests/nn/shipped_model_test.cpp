@@ -15,9 +15,9 @@ namespace {
 
 // Measured with model/robot.nlbtc as trained by scripts/train-model.sh.
 constexpr int kTestExamples = 250;
-constexpr int kExactPublishedBeam5 = 198;  // 79.2% against the published gold
-constexpr int kExactAuditedBeam5 = 239;    // 95.6% against the audited labels
-constexpr int kExactAuditedGreedy = 239;
+constexpr int kExactPublishedBeam5 = 199;  // 79.6% against the published gold
+constexpr int kExactAuditedBeam5 = 241;    // 96.4% against the audited labels
+constexpr int kExactAuditedGreedy = 241;
 
 std::string first_existing(std::initializer_list<std::string> paths) {
   for (const std::string& p : paths)
