@@ -1,9 +1,13 @@
 #!/bin/sh
 # Reproduces model/robot.nlbtc from data/: the published training set with the
-# audited label corrections applied, default settings (Dong & Lapata 2016:
-# hidden 200, dropout 0.5, RMSProp lr 0.01 x0.98/epoch, batch 20, clip 5,
-# 90 epochs; bidirectional encoder, chosen on a 10% dev split), seed 1,
-# 2 threads. Training is deterministic for a given seed and thread count.
+# audited label corrections applied (data/corrections/train.tsv), plus the
+# generated construct corpus (data/generated/train.tsv: fallback, repeat,
+# retry, routine calls and recombined sequences; its held-out twin is never
+# trained on), utterances normalised as the front end does at run time.
+# Default settings (Dong & Lapata 2016: hidden 200, dropout 0.5, RMSProp lr
+# 0.01 x0.98/epoch, batch 20, clip 5, 90 epochs; bidirectional encoder, chosen
+# on a 10% dev split of the seed training set), seed 1, 2 threads. Training is
+# deterministic for a given seed and thread count.
 #
 #   scripts/train-model.sh [BUILD_DIR] [extra nlbtc train flags]
 #
@@ -15,5 +19,7 @@ build=${1:-build}
 exec "$build/nlbtc" train \
   --train data/seed/train_data.txt \
   --corrections data/corrections/train.tsv \
+  --also data/generated/train.tsv \
+  --normalize-text \
   --out model/robot.nlbtc \
   --seed 1 --threads 2 "$@"

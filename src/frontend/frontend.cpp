@@ -87,7 +87,8 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
   std::vector<Command> commands;
   text::AnonymizeOptions text_options;
   std::vector<std::string>& routines = text_options.routines;
-  for (int line = 1; line <= static_cast<int>(std::count(file.text().begin(), file.text().end(), '\n')) + 1; ++line) {
+  const int lines = static_cast<int>(std::count(file.text().begin(), file.text().end(), '\n')) + 1;
+  for (int line = 1; line <= lines; ++line) {
     const std::string_view text = file.line(line);
     const auto first = text.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || text[first] == '#') continue;

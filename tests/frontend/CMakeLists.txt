@@ -1,1 +1,3 @@
 nlbtc_add_test(frontend_constraint_test SOURCES constraint_test.cpp LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_io)
+nlbtc_add_test(frontend_end_to_end_test SOURCES end_to_end_test.cpp
+  LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_codegen nlbtc_io nlbtc_btcpp_rules)

@@ -9,15 +9,16 @@
 #include "nlbtc/dataset.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/nn.hpp"
+#include "nlbtc/text.hpp"
 
 namespace nlbtc {
 namespace {
 
 // Measured with model/robot.nlbtc as trained by scripts/train-model.sh.
 constexpr int kTestExamples = 250;
-constexpr int kExactPublishedBeam5 = 199;  // 79.6% against the published gold
-constexpr int kExactAuditedBeam5 = 241;    // 96.4% against the audited labels
-constexpr int kExactAuditedGreedy = 241;
+constexpr int kExactPublishedBeam5 = 200;  // 80.0% against the published gold
+constexpr int kExactAuditedBeam5 = 243;    // 97.2% against the audited labels
+constexpr int kExactAuditedGreedy = 243;
 
 std::string first_existing(std::initializer_list<std::string> paths) {
   for (const std::string& p : paths)
@@ -28,11 +29,14 @@ std::string first_existing(std::initializer_list<std::string> paths) {
 int exact_matches(const nn::Model& model, const Corpus& corpus, int beam) {
   nn::DecodeOptions options;
   options.beam_size = beam;
+  // A model trained with --normalize-text reads normalised utterances, as eval gives it.
+  const bool normalize = model.metadata().find("normalize_text=1") != std::string::npos;
   int hits = 0;
   for (const Example& e : corpus.examples) {
     std::string gold;
     for (const std::string& t : nn::tokenize(e.logical_form)) gold += (gold.empty() ? "" : " ") + t;
-    hits += model.translate(e.utterance, options) == gold;
+    const std::string utterance = normalize ? text::normalize_anonymized(e.utterance) : e.utterance;
+    hits += model.translate(utterance, options) == gold;
   }
   return hits;
 }

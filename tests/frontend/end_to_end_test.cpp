@@ -1,0 +1,135 @@
+// The main job through the shipped model: golden mission, bad input, scale.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "btcpp_rules.hpp"
+#include "nlbtc/codegen.hpp"
+#include "nlbtc/frontend.hpp"
+#include "nlbtc/io.hpp"
+
+namespace nlbtc::frontend {
+namespace {
+
+const std::string kRoot = NLBTC_SOURCE_DIR;
+
+class EndToEnd : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = new nn::Model(nn::Model::load(kRoot + "/model/robot.nlbtc"));
+    SourceFile source("robot.xml", read_file(kRoot + "/data/schema/robot.xml"));
+    DiagnosticList diagnostics;
+    schema_ = new Schema(*load_schema(source, diagnostics));
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete schema_;
+  }
+
+  struct Compiled {
+    ast::Program program;
+    DiagnosticList diagnostics;
+    std::string rendered;
+  };
+  static Compiled compile(const std::string& name, std::string text) {
+    Compiled out;
+    SourceFile file(name, std::move(text));
+    out.program = compile_commands(file, *model_, *schema_, Options{}, out.diagnostics);
+    out.rendered = render_all(out.diagnostics, file);
+    return out;
+  }
+
+  static nn::Model* model_;
+  static Schema* schema_;
+};
+nn::Model* EndToEnd::model_ = nullptr;
+Schema* EndToEnd::schema_ = nullptr;
+
+// examples/mission.txt compiles to the XML checked in beside it.
+// NLBTC_UPDATE_GOLDEN=1 rewrites the golden file after a deliberate change.
+TEST_F(EndToEnd, ExampleMissionMatchesGoldenXml) {
+  Compiled mission = compile("examples/mission.txt", read_file(kRoot + "/examples/mission.txt"));
+  EXPECT_FALSE(mission.diagnostics.has_errors()) << mission.rendered;
+  const std::string xml = emit_xml(mission.program, *schema_);
+  const std::string golden_path = kRoot + "/examples/mission.xml";
+  if (std::getenv("NLBTC_UPDATE_GOLDEN")) write_file_atomically(golden_path, xml);
+  EXPECT_EQ(xml, read_file(golden_path));
+}
+
+// The mission loads under BehaviorTree.CPP's rules and runs its steps in
+// order; with the orange buoy missing, the fallback speaks instead, and the
+// marker grab is retried until it succeeds.
+TEST_F(EndToEnd, ExampleMissionTicksInOrder) {
+  const std::string xml = read_file(kRoot + "/examples/mission.xml");
+  EXPECT_EQ(nlbtc::testing::check_btcpp_rules(xml), std::vector<std::string>{});
+  nlbtc::testing::MockBehaviour behaviour;
+  behaviour.failures["Find"] = 1;  // the first Find (orange buoy) fails once
+  behaviour.failures["Grab"] = 2;  // two failed grabs before the third works
+  const nlbtc::testing::TickResult run = nlbtc::testing::mock_tick(xml, behaviour);
+  ASSERT_TRUE(run.success) << run.error;
+  const std::vector<std::string> expected = {
+      "Say words=starting the mission", "Flatten num=1.5", "Move x=10", "Gate", "Say words=gate passed",
+      "Move roll=30", "Find val=orange buoy", "Say words=no orange buoy", "Move yaw=90", "Move y=4",
+      "Grab val=marker", "Grab val=marker", "Grab val=marker", "Move yaw=45", "Find val=red buoy", "Move yaw=45",
+      "Find val=red buoy", "Move pitch=-10", "Flatten num=0.5", "Say words=mission complete"};
+  EXPECT_EQ(run.ticks, expected);
+}
+
+TEST_F(EndToEnd, RealValuesReachTheTree) {
+  Compiled c = compile("t", "Move 2.5 feet in the X direction, then say \"gate passed\"!\n");
+  ASSERT_FALSE(c.diagnostics.has_errors()) << c.rendered;
+  EXPECT_EQ(emit_lf(c.program),
+            "( seq ( move ( x lambda ( $0 ( 2.5 ) ) ) ) ( say ( words lambda ( $1 ( \"gate passed\" ) ) ) ) )\n");
+}
+
+TEST_F(EndToEnd, EmptyFileIsAnErrorNotACrash) {
+  Compiled c = compile("empty.txt", "");
+  EXPECT_TRUE(c.program.forms.empty());
+  EXPECT_EQ(c.rendered, "");
+  Compiled comments = compile("comments.txt", "# only a comment\n\n   \n");
+  EXPECT_TRUE(comments.program.forms.empty());
+  EXPECT_EQ(comments.rendered, "");
+}
+
+TEST_F(EndToEnd, InvalidUtf8AndBinaryAreReportedPerLine) {
+  Compiled c = compile("bad.txt", "say hi\n\xff\xfe garbage\nflatten 2\n\x01\x02\x03\n");
+  EXPECT_EQ(c.program.forms.size(), 2u) << c.rendered;
+  EXPECT_EQ(c.diagnostics.error_count(), 2u) << c.rendered;
+  EXPECT_NE(c.rendered.find("bad.txt:2:1: error:"), std::string::npos) << c.rendered;
+  EXPECT_NE(c.rendered.find("bad.txt:4:1: error:"), std::string::npos) << c.rendered;
+}
+
+TEST_F(EndToEnd, UnknownRoutineIsADiagnosticNamingTheLine) {
+  Compiled c = compile("r.txt", "patrol: move 5 feet in the x direction then yaw 180 units\nrun patrol twice\n");
+  EXPECT_FALSE(c.diagnostics.has_errors()) << c.rendered;
+  Compiled bad = compile("r.txt", "patrol: move 5 feet in the x direction\npatrol: yaw 90 units\n");
+  EXPECT_NE(bad.rendered.find("r.txt:2:1: error: routine \"patrol\" is defined twice"), std::string::npos)
+      << bad.rendered;
+}
+
+TEST_F(EndToEnd, MegabyteLineGetsAnErrorOrATree) {
+  std::string line = "say \"";
+  line.append(1 << 20, 'a');
+  line += "\"\n";
+  Compiled c = compile("big.txt", line);
+  // Either way it ends: a tree whose value is the whole string, or a located error.
+  if (c.diagnostics.has_errors()) {
+    EXPECT_NE(c.rendered.find("big.txt:1:"), std::string::npos);
+  } else {
+    ASSERT_EQ(c.program.forms.size(), 1u);
+  }
+}
+
+TEST_F(EndToEnd, HundredThousandLinesAreAllProcessed) {
+  // Lines that fail in the text stage cost no decoding, so this measures that
+  // every line is reached and reported, not the model's speed (see bench/).
+  std::string text;
+  for (int i = 0; i < 100000; ++i) text += "say \"unterminated\n";
+  Compiled c = compile("many.txt", text);
+  EXPECT_EQ(c.diagnostics.error_count(), 100000u);
+  EXPECT_NE(c.rendered.find("many.txt:100000:5: error: unterminated quoted string"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace nlbtc::frontend
