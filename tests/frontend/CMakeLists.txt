@@ -1,3 +1,5 @@
 nlbtc_add_test(frontend_constraint_test SOURCES constraint_test.cpp LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_io)
 nlbtc_add_test(frontend_end_to_end_test SOURCES end_to_end_test.cpp
   LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_codegen nlbtc_io nlbtc_btcpp_rules)
+nlbtc_add_test(frontend_new_action_test SOURCES new_action_test.cpp
+  LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_codegen nlbtc_io)
