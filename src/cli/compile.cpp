@@ -41,6 +41,16 @@ std::optional<Schema> load_schema_file(const std::string& requested, const std::
   return schema;
 }
 
+std::optional<nn::Model> load_model_file(const std::string& requested, const std::string& argv0) {
+  const std::string path = requested.empty() ? find_resource("model/robot.nlbtc", argv0) : requested;
+  try {
+    return nn::Model::load(path);
+  } catch (const nn::ModelError& e) {
+    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
 int emit_program(const ast::Program& program, const Schema& schema, const CompileCommand& command) {
   std::string text;
   if (command.emit == "xml") {

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "nlbtc/ast.hpp"
+#include "nlbtc/nn.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
 
@@ -13,6 +14,9 @@ namespace nlbtc::cli {
 
 // Loads --schema (or the default); prints located errors and returns nullopt on failure.
 std::optional<Schema> load_schema_file(const std::string& requested, const std::string& argv0);
+
+// Loads --model (or the shipped model); prints the error and returns nullopt on failure.
+std::optional<nn::Model> load_model_file(const std::string& requested, const std::string& argv0);
 
 // Writes the program in the --emit form to -o atomically; returns an exit code.
 int emit_program(const ast::Program& program, const Schema& schema, const CompileCommand& command);

@@ -35,14 +35,8 @@ int run_score(const ScoreCommand& command, const std::string& argv0) {
   }
   const std::optional<Schema> schema = load_schema_file(command.schema, argv0);
   if (!schema) return kExitUsage;
-  const std::string model_path = command.model.empty() ? find_resource("model/robot.nlbtc", argv0) : command.model;
-  std::optional<nn::Model> model;
-  try {
-    model.emplace(nn::Model::load(model_path));
-  } catch (const nn::ModelError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  const std::optional<nn::Model> model = load_model_file(command.model, argv0);
+  if (!model) return kExitUsage;
   SourceFile source(command.input, std::move(text));
   DiagnosticList load_diagnostics;
   const Corpus corpus = read_corpus(source, load_diagnostics);

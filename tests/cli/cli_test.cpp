@@ -118,6 +118,24 @@ TEST_F(Cli, EmitFormsAllWork) {
   EXPECT_EQ(run("--lf - --emit lf", kGoodLf).out, kGoodLf);
 }
 
+TEST_F(Cli, DamagedModelIsAClearErrorNotACrash) {
+  const std::string empty = write("empty.nlbtc", "");
+  RunResult r = run("- --model " + empty, "say hi\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "nlbtc: error: " + empty + ": empty file, not an nlbtc model\n");
+  const std::string shipped = nlbtc::read_file(std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc");
+  const std::string truncated = write("truncated.nlbtc", shipped.substr(0, 1000));
+  r = run("- --model " + truncated, "say hi\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "nlbtc: error: " + truncated + ": truncated (1000 of " + std::to_string(shipped.size()) + " bytes)\n");
+}
+
+TEST_F(Cli, UtterancesFromStdinUseTheShippedModel) {
+  const RunResult r = run("- --emit lf", "Say \"hello\" then flatten 2.5\n");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "( seq ( say ( words lambda ( $0 ( \"hello\" ) ) ) ) ( flatten ( num lambda ( $1 ( 2.5 ) ) ) ) )\n");
+}
+
 TEST_F(Cli, CheckFindsEveryBrokenLineOfADataset) {
   const std::string tsv = write("d.tsv",
                                 "move s0 in the x direction\t( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )\n"
