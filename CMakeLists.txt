@@ -38,6 +38,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(nlbtc_warnings INTERFACE -Wno-restrict)
 endif()
+# Sanitizer instrumentation defeats GCC's flow analysis: -Wmaybe-uninitialized
+# then fires inside libstdc++ (std::regex, std::function) in code that builds
+# cleanly without it. The sanitizers themselves check what the warning guesses.
+if(NLBTC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(nlbtc_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 # Where the CLI looks for model/ and data/ when run from the build tree.
 set(NLBTC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
