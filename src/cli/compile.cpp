@@ -24,16 +24,20 @@ void add_compile_options(CLI::App& app, CompileCommand& command) {
   app.add_flag("--unconstrained", command.unconstrained, "decode without the grammar constraint (for comparison)");
 }
 
-std::optional<Schema> load_schema_file(const std::string& requested, const std::string& argv0) {
-  const std::string path = requested.empty() ? find_resource("schema/robot.xml", argv0) : requested;
-  std::string text;
+std::optional<std::string> read_input(const std::string& path) {
   try {
-    text = read_file(path);
+    return read_file(path);
   } catch (const IoError& e) {
     std::cerr << "nlbtc: error: " << e.what() << "\n";
     return std::nullopt;
   }
-  SourceFile source(path, std::move(text));
+}
+
+std::optional<Schema> load_schema_file(const std::string& requested, const std::string& argv0) {
+  const std::string path = requested.empty() ? find_resource("schema/robot.xml", argv0) : requested;
+  std::optional<std::string> text = read_input(path);
+  if (!text) return std::nullopt;
+  SourceFile source(path, std::move(*text));
   DiagnosticList diagnostics;
   std::optional<Schema> schema = load_schema(source, diagnostics);
   std::cerr << render_all(diagnostics, source);
@@ -105,17 +109,12 @@ void keep_valid_forms(ast::Program& program, const Schema& schema, DiagnosticLis
 
 int compile_lf(const CompileCommand& command, const std::string& argv0) {
   const std::string& path = *command.lf_input;
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  std::optional<std::string> text = read_input(path);
+  if (!text) return kExitUsage;
   const std::optional<Schema> schema = load_schema_file(command.schema, argv0);
   if (!schema) return kExitUsage;
 
-  SourceFile source(path == "-" ? "<stdin>" : path, std::move(text));
+  SourceFile source(path == "-" ? "<stdin>" : path, std::move(*text));
   DiagnosticList diagnostics;
   ast::Program program = parse_lf(source, diagnostics);
   validate(program, *schema, diagnostics);

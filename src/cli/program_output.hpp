@@ -12,6 +12,9 @@
 
 namespace nlbtc::cli {
 
+// Reads an input file ("-": stdin); prints the I/O error and returns nullopt on failure.
+std::optional<std::string> read_input(const std::string& path);
+
 // Loads --schema (or the default); prints located errors and returns nullopt on failure.
 std::optional<Schema> load_schema_file(const std::string& requested, const std::string& argv0);
 

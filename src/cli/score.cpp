@@ -26,18 +26,13 @@ void add_score_command(CLI::App& app, ScoreCommand& command) {
 }
 
 int run_score(const ScoreCommand& command, const std::string& argv0) {
-  std::string text;
-  try {
-    text = read_file(command.input);
-  } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  std::optional<std::string> text = read_input(command.input);
+  if (!text) return kExitUsage;
   const std::optional<Schema> schema = load_schema_file(command.schema, argv0);
   if (!schema) return kExitUsage;
   const std::optional<nn::Model> model = load_model_file(command.model, argv0);
   if (!model) return kExitUsage;
-  SourceFile source(command.input, std::move(text));
+  SourceFile source(command.input, std::move(*text));
   DiagnosticList load_diagnostics;
   const Corpus corpus = read_corpus(source, load_diagnostics);
   std::cerr << render_all(load_diagnostics, source);

@@ -47,14 +47,9 @@ int compile_utterances(const CompileCommand& command, const std::string& argv0) 
   if (!model) return kExitUsage;
   if (command.input == "-" && ::isatty(STDIN_FILENO)) return interactive(command, *model, *schema);
 
-  std::string text;
-  try {
-    text = read_file(command.input);
-  } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
-  SourceFile source(command.input == "-" ? "<stdin>" : command.input, std::move(text));
+  std::optional<std::string> text = read_input(command.input);
+  if (!text) return kExitUsage;
+  SourceFile source(command.input == "-" ? "<stdin>" : command.input, std::move(*text));
   DiagnosticList diagnostics;
   ast::Program program = frontend::compile_commands(source, *model, *schema, frontend_options(command), diagnostics);
   return finish_program(program, *schema, diagnostics, source, command);
