@@ -35,7 +35,14 @@ class TokenListSource final : public TokenSource {
       case Terminal::Identifier: return Parser::make_IDENTIFIER(token, range);
       case Terminal::LambdaVar: return Parser::make_LAMBDA_VAR(index(token, range), range);
       case Terminal::Placeholder: return Parser::make_PLACEHOLDER(index(token, range), range);
-      case Terminal::Integer: return Parser::make_INTEGER(token, range);
+      case Terminal::Integer:
+        // A repeat/retry count is range-checked only when its rule is reduced,
+        // after the closing ')': check it here so the prefix is non-viable as
+        // soon as parse_lf would reject the form.
+        if (next_ >= 2 && (tokens_[next_ - 2] == "repeat" || tokens_[next_ - 2] == "retry")) {
+          driver_.count(token, range);
+        }
+        return Parser::make_INTEGER(token, range);
       case Terminal::Decimal: return Parser::make_DECIMAL(token, range);
       // The value is never used: prefix analysis builds no program.
       case Terminal::String: return Parser::make_STRING(std::string(), range);

@@ -58,6 +58,7 @@ TEST(Prefix, ExpectedSetsAreExact) {
 TEST(Prefix, ErrorsInsideThePrefixAreNotViable) {
   for (const char* prefix : {")", "( )", "( seq ( x lambda", "( seq (s0", "( seq # )", "( repeat 2.5",
                              "( seq ( subtree", "( gate ) )", "( repeat 99999999999999999999 ( gate ) )",
+                             "( repeat 999999999999999999999 ( gate )", "( retry 99999999999999999999",
                              "( move ( x lambda ( $99999999999"}) {
     const PrefixAnalysis analysis = analyze(prefix);
     EXPECT_FALSE(analysis.viable) << prefix;
