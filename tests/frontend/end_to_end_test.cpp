@@ -108,17 +108,14 @@ TEST_F(EndToEnd, UnknownRoutineIsADiagnosticNamingTheLine) {
       << bad.rendered;
 }
 
-TEST_F(EndToEnd, MegabyteLineGetsAnErrorOrATree) {
+TEST_F(EndToEnd, MegabyteLineBecomesOneValue) {
   std::string line = "say \"";
   line.append(1 << 20, 'a');
   line += "\"\n";
   Compiled c = compile("big.txt", line);
-  // Either way it ends: a tree whose value is the whole string, or a located error.
-  if (c.diagnostics.has_errors()) {
-    EXPECT_NE(c.rendered.find("big.txt:1:"), std::string::npos);
-  } else {
-    ASSERT_EQ(c.program.forms.size(), 1u);
-  }
+  ASSERT_FALSE(c.diagnostics.has_errors()) << c.rendered.substr(0, 400);
+  const std::string xml = emit_xml(c.program, *schema_);
+  EXPECT_NE(xml.find("<Say words=\"" + std::string(1 << 20, 'a') + "\"/>"), std::string::npos);
 }
 
 TEST_F(EndToEnd, HundredThousandLinesAreAllProcessed) {
