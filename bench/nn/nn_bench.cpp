@@ -47,13 +47,20 @@ void decode_benchmark(benchmark::State& state, int beam) {
   for (const nn::TrainingPair& p : test) inputs.push_back(nn::tokenize(p.source));
   nn::DecodeOptions options;
   options.beam_size = beam;
-  std::size_t i = 0, tokens = 0;
+  // Every iteration decodes the whole test set, so runs of different lengths
+  // time the same utterances and medians are comparable.
+  std::size_t tokens = 0;
   for (auto _ : state) {
-    const auto best = model.decode(inputs[i], options);
-    tokens += best.empty() ? 0 : best.front().tokens.size();
-    i = (i + 1) % inputs.size();
+    for (const auto& input : inputs) {
+      const auto best = model.decode(input, options);
+      tokens += best.empty() ? 0 : best.front().tokens.size();
+    }
   }
-  state.counters["output_tokens"] = benchmark::Counter(static_cast<double>(tokens), benchmark::Counter::kAvgIterations);
+  const auto n = static_cast<double>(inputs.size());
+  state.counters["per_utterance"] =
+      benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["output_tokens"] =
+      benchmark::Counter(static_cast<double>(tokens) / n, benchmark::Counter::kAvgIterations);
 }
 void BM_DecodeGreedy(benchmark::State& state) { decode_benchmark(state, 1); }
 void BM_DecodeBeam5(benchmark::State& state) { decode_benchmark(state, 5); }
