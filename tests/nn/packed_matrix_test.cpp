@@ -2,6 +2,10 @@
 // exercise partial panels and every column-group size.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <vector>
+
 #include "layers.hpp"
 
 namespace nlbtc::nn::detail {
@@ -23,6 +27,45 @@ TEST(PackedMatrix, MatchesEigenProduct) {
       }
     }
   }
+}
+
+// The kernels differ only in vector width and how many panels they run at
+// once; each output entry is the same chain of fused multiply-adds, so every
+// kernel this machine has must agree to the bit (decoding is then the same on
+// every CPU). The expected values come from std::fma in column order.
+TEST(PackedMatrix, EveryKernelComputesTheSameBits) {
+  std::vector<PackedKernel> kernels;
+  for (PackedKernel k : {PackedKernel::portable, PackedKernel::avx2, PackedKernel::avx512})
+    if (packed_kernel_available(k)) kernels.push_back(k);
+  ASSERT_FALSE(kernels.empty());
+  for (int rows : {1, 16, 17, 75, 600}) {
+    for (int cols : {1, 9, 200}) {
+      const Mat<float> w = Mat<float>::Random(rows, cols);
+      for (int n : {1, 2, 3, 4, 5, 7, 12}) {
+        const Mat<float> x = Mat<float>::Random(cols, n);
+        Mat<float> expected(rows, n);
+        for (int c = 0; c < n; ++c)
+          for (int r = 0; r < rows; ++r) {
+            float sum = 0.0f;
+            for (int j = 0; j < cols; ++j) sum = std::fma(w(r, j), x(j, c), sum);
+            expected(r, c) = sum;
+          }
+        for (PackedKernel kernel : kernels) {
+          const PackedMatrix packed(w, kernel);
+          Mat<float> out = Mat<float>::Zero(rows, n);
+          packed.multiply(x, n, out);
+          EXPECT_EQ(std::memcmp(out.data(), expected.data(), sizeof(float) * static_cast<std::size_t>(rows * n)), 0)
+              << "kernel " << static_cast<int>(kernel) << ", " << rows << "x" << cols << " times " << n
+              << ": largest difference " << (out - expected).cwiseAbs().maxCoeff();
+        }
+      }
+    }
+  }
+}
+
+TEST(PackedMatrix, BestKernelIsAvailable) {
+  EXPECT_TRUE(packed_kernel_available(best_packed_kernel()));
+  EXPECT_EQ(PackedMatrix(Mat<float>::Ones(3, 3)).kernel(), best_packed_kernel());
 }
 
 TEST(PackedMatrix, AccumulatesAndPacksTransposesInDouble) {
