@@ -148,23 +148,29 @@ std::string Model::translate(std::string_view source, const DecodeOptions& optio
 namespace {
 
 // One GRU step for `cols` states given their input projections (looked up
-// per token), vectorized over the whole block as in training.
+// per token), vectorized over the whole block as in training. State k is
+// h.col(parent_of[k]) (identity when parent_of is null): beam hypotheses
+// extended from the same parent share its state, and its recurrent product
+// is computed once for the `parents` distinct columns of h.
 void gru_step(const detail::GruWeights<float>& w, const detail::PackedMatrix& wh, const Mat<float>& xproj_table,
-              const int* tokens, int cols, const Mat<float>& h, Mat<float>& xproj, Mat<float>& hproj,
-              Mat<float>& h_next) {
+              const int* tokens, int cols, const Mat<float>& h, int parents, const int* parent_of,
+              Mat<float>& xproj, Mat<float>& hproj_parents, Mat<float>& hproj, Mat<float>& h_next) {
   const Eigen::Index H = w.hidden();
-  wh.multiply(h, cols, hproj);
+  auto parent = [&](int k) { return parent_of ? parent_of[k] : k; };
+  wh.multiply(h, parents, hproj_parents);
   for (int k = 0; k < cols; ++k) {
     xproj.col(k) = xproj_table.col(tokens[k]);
-    hproj.col(k) += w.bh.col(0);
+    hproj.col(k) = hproj_parents.col(parent(k)) + w.bh.col(0);
   }
   auto xp = xproj.leftCols(cols);
   auto hp = hproj.leftCols(cols);
   hp.topRows(2 * H) = (xp.topRows(2 * H) + hp.topRows(2 * H)).array().logistic().matrix();  // r, z
   xp.bottomRows(H) = (xp.bottomRows(H).array() + hp.topRows(H).array() * hp.bottomRows(H).array()).tanh().matrix();
-  h_next.leftCols(cols) = ((1.0f - hp.middleRows(H, H).array()) * xp.bottomRows(H).array() +
-                           hp.middleRows(H, H).array() * h.leftCols(cols).array())
-                              .matrix();
+  for (int k = 0; k < cols; ++k) {
+    h_next.col(k) = ((1.0f - hp.col(k).segment(H, H).array()) * xp.col(k).tail(H).array() +
+                     hp.col(k).segment(H, H).array() * h.col(parent(k)).array())
+                        .matrix();
+  }
 }
 
 struct Candidate {
@@ -191,10 +197,11 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   const int Tx = static_cast<int>(src.size());
   Mat<float> enc(H, Tx), h0(H, 1);
   {
-    Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), next(he, 1);
+    Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), hproj_parent(3 * he, 1),
+               next(he, 1);
     const auto fwd = detail::gru_weights(w.enc_fwd);
     for (int t = 0; t < Tx; ++t) {
-      gru_step(fwd, m.enc_fwd_wh, m.enc_fwd_table, &src[t], 1, h, xproj, hproj, next);
+      gru_step(fwd, m.enc_fwd_wh, m.enc_fwd_table, &src[t], 1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
       h = next;
       enc.col(t).head(he) = h;
     }
@@ -203,7 +210,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       const auto bwd = detail::gru_weights(w.enc_bwd);
       h.setZero();
       for (int t = Tx - 1; t >= 0; --t) {
-        gru_step(bwd, m.enc_bwd_wh, m.enc_bwd_table, &src[t], 1, h, xproj, hproj, next);
+        gru_step(bwd, m.enc_bwd_wh, m.enc_bwd_table, &src[t], 1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
         h = next;
         enc.col(t).tail(he) = h;
       }
@@ -211,10 +218,17 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     }
   }
   // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
-  const Mat<float> wc_enc = w.combine_wc * enc;
+  // Both attention products take a handful of columns per step: packed once
+  // per utterance they skip Eigen's per-call GEMM packing.
+  const detail::PackedMatrix wc_enc(w.combine_wc * enc);
+  const detail::PackedMatrix enc_t(enc.transpose());
 
-  Mat<float> state(H, K), next(H, K), xproj(3 * H, K), hproj(3 * H, K), scores(Tx, K), combined(H, K), logits(V, K);
+  // state holds the distinct parent states of the live hypotheses.
+  Mat<float> state(H, K), next(H, K), xproj(3 * H, K), hproj(3 * H, K), hproj_parents(3 * H, K), scores(Tx, K),
+      combined(H, K), logits(V, K);
   state.col(0) = h0;
+  int parents = 1;
+  std::vector<int> parent_of(K, 0), slot_of_parent(K);
   std::vector<std::vector<int>> alive(1);
   std::vector<double> alive_log_prob(1, 0.0);
   std::vector<int> last_token(K, Vocabulary::kBegin);
@@ -226,16 +240,17 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
 
   for (int step = 0; step < max_length + 1 && !alive.empty(); ++step) {
     const int n = static_cast<int>(alive.size());
-    gru_step(dec, m.dec_wh, m.dec_table, last_token.data(), n, state, xproj, hproj, next);
+    gru_step(dec, m.dec_wh, m.dec_table, last_token.data(), n, state, parents, parent_of.data(), xproj, hproj_parents,
+             hproj, next);
     // Attention, combination, output distribution for all n hypotheses at once.
-    scores.leftCols(n).noalias() = enc.transpose() * next.leftCols(n);
+    enc_t.multiply(next, n, scores);
     for (int k = 0; k < n; ++k) {
       auto col = scores.col(k);
       col.array() = (col.array() - col.maxCoeff()).exp();
       col /= col.sum();
     }
     m.combine_ws.multiply(next, n, combined);
-    combined.leftCols(n).noalias() += wc_enc * scores.leftCols(n);
+    wc_enc.multiply(scores, n, combined, true);
     combined.leftCols(n).colwise() += w.combine_b.col(0);
     combined.leftCols(n) = combined.leftCols(n).array().tanh().matrix();
     m.out_w.multiply(combined, n, logits);
@@ -270,6 +285,8 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
                       });
     std::vector<std::vector<int>> new_alive;
     std::vector<double> new_log_prob;
+    std::fill(slot_of_parent.begin(), slot_of_parent.end(), -1);
+    parents = 0;
     for (std::size_t c = 0; c < keep && static_cast<int>(new_alive.size()) < K; ++c) {
       const Candidate& cand = candidates[c];
       const std::vector<int>& prefix = alive[static_cast<std::size_t>(cand.parent)];
@@ -287,7 +304,12 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       extended.push_back(cand.token);
       new_alive.push_back(std::move(extended));
       new_log_prob.push_back(cand.log_prob);
-      state.col(slot) = next.col(cand.parent);
+      int& parent_slot = slot_of_parent[static_cast<std::size_t>(cand.parent)];
+      if (parent_slot < 0) {
+        parent_slot = parents++;
+        state.col(parent_slot) = next.col(cand.parent);
+      }
+      parent_of[static_cast<std::size_t>(slot)] = parent_slot;
       last_token[static_cast<std::size_t>(slot)] = cand.token;
     }
     if (last_step) break;
