@@ -37,7 +37,7 @@ nn::ConstraintFn make_constraint(const nn::Vocabulary& target_vocabulary, const 
 
 struct Options {
   int beam = 5;
-  int max_length = 120;
+  int max_length = 0;  // 0: automatic (nn::DecodeOptions::max_length)
   bool constrained = true;
 };
 

@@ -3,6 +3,7 @@
 // trainer, beam search with an optional constraint, and the model file.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -73,7 +74,7 @@ struct TrainOptions {
   std::uint64_t seed = 1;
   int threads = 2;                    // data-parallel workers per batch
   int eval_every = 1;                 // epochs between dev evaluations (with a dev set)
-  int max_output_length = 100;        // for dev decoding
+  int max_output_length = 0;          // for dev decoding; 0: automatic (see DecodeOptions)
 };
 
 struct TrainingPair {
@@ -105,7 +106,14 @@ using ConstraintFn = std::function<void(std::span<const int> prefix, std::vector
 struct DecodeOptions {
   int beam_size = 1;       // 1 is greedy search
   int n_best = 1;          // how many hypotheses to return (at most beam_size)
-  int max_length = 100;    // output tokens, </s> not counted; decoding stops here
+  // Output tokens, </s> not counted; decoding stops here. 0 (the default) is
+  // automatic: kTokensPerSourceToken per source token, at least
+  // kMinimumAutomaticLength, so a long command is never cut off by a fixed
+  // cap (the robot corpus's forms reach 97 tokens, about 4 per word).
+  int max_length = 0;
+  static constexpr int kTokensPerSourceToken = 10;
+  static constexpr int kMinimumAutomaticLength = 100;
+  int length_limit(std::size_t source_tokens) const;
   ConstraintFn constraint; // empty: unconstrained
 };
 
@@ -161,6 +169,6 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
             const TrainOptions& options, const ProgressFn& progress = {});
 
 // Greedy exact match of `model` on `pairs`, in [0, 1] (0 for an empty set).
-double exact_match(const Model& model, std::span<const TrainingPair> pairs, int max_length = 100);
+double exact_match(const Model& model, std::span<const TrainingPair> pairs, int max_length = 0);
 
 }  // namespace nlbtc::nn

@@ -38,7 +38,7 @@ struct TrainCommand {
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;
-  int max_length = 100;
+  int max_length = 0;  // 0: automatic
   bool quiet = false;
 };
 
@@ -48,7 +48,7 @@ struct EvalCommand {
   std::string corrections;  // applied to the input
   std::string schema;       // empty: data/schema/robot.xml
   int beam = 5;
-  int max_length = 100;
+  int max_length = 0;  // 0: automatic
   bool errors = false;
   std::string predictions;  // one predicted LF per input line
   bool constrained = false; // decode under the grammar + schema constraint

@@ -145,6 +145,12 @@ std::string Model::translate(std::string_view source, const DecodeOptions& optio
 
 // ---------------------------------------------------------------- decoding
 
+int DecodeOptions::length_limit(std::size_t source_tokens) const {
+  if (max_length > 0) return max_length;
+  const std::size_t proportional = std::min<std::size_t>(source_tokens, 1u << 20) * kTokensPerSourceToken;
+  return static_cast<int>(std::max<std::size_t>(kMinimumAutomaticLength, proportional));
+}
+
 namespace {
 
 // One GRU step for `cols` states given their input projections (looked up
@@ -188,13 +194,13 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   const int K = std::max(1, options.beam_size);
   const int V = s.tgt_vocab;
   const Eigen::Index H = s.hidden, he = s.encoder_hidden();
-  const int max_length = std::max(0, options.max_length);
 
   // Encoder (an empty utterance still gets one </s> so attention has a target).
   std::vector<int> src;
   for (const std::string& t : source_tokens) src.push_back(m.source.id(t));
   if (src.empty()) src.push_back(Vocabulary::kEnd);
   const int Tx = static_cast<int>(src.size());
+  const int max_length = options.length_limit(source_tokens.size());
   Mat<float> enc(H, Tx), h0(H, 1);
   {
     Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), hproj_parent(3 * he, 1),

@@ -177,7 +177,7 @@ TEST(Decoding, NeverExceedsMaxLength) {
   o.epochs = 0;  // an untrained model babbles: the length limit must stop it
   const Model model = train(kTiny, {}, o);
   for (int beam : {1, 5}) {
-    for (int max_length : {0, 1, 7, 30}) {
+    for (int max_length : {1, 7, 30}) {
       DecodeOptions d;
       d.beam_size = beam;
       d.n_best = beam;
@@ -196,6 +196,31 @@ TEST(Decoding, NeverExceedsMaxLength) {
   ASSERT_EQ(cut.size(), 1u);
   EXPECT_FALSE(cut[0].complete);
   EXPECT_EQ(cut[0].tokens, std::vector<int>(12, 5));
+}
+
+// max_length 0: 10 output tokens per source token, at least 100, so a
+// command longer than any seen in training is not cut off by a fixed cap.
+TEST(Decoding, AutomaticLengthLimitGrowsWithTheSource) {
+  EXPECT_EQ(DecodeOptions{}.length_limit(0), 100);
+  EXPECT_EQ(DecodeOptions{}.length_limit(10), 100);
+  EXPECT_EQ(DecodeOptions{}.length_limit(23), 230);
+  DecodeOptions fixed;
+  fixed.max_length = 40;
+  EXPECT_EQ(fixed.length_limit(23), 40);
+
+  TrainOptions o = tiny_options();
+  o.epochs = 0;
+  const Model model = train(kTiny, {}, o);
+  DecodeOptions endless;
+  endless.beam_size = 2;
+  endless.constraint = [](std::span<const int>, std::vector<std::uint8_t>& allowed) { allowed[5] = 1; };
+  std::string source = "say";
+  for (int i = 1; i < 23; ++i) source += " s0";  // 23 tokens
+  const std::vector<Hypothesis> cut = model.decode(tokenize(source), endless);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_FALSE(cut[0].complete);
+  EXPECT_EQ(cut[0].tokens.size(), 230u);
+  EXPECT_EQ(model.decode(tokenize("say s0"), endless).at(0).tokens.size(), 100u);
 }
 
 TEST(Decoding, NBestIsSortedAndRespectsTheConstraint) {
