@@ -9,6 +9,13 @@ add_library(nlbtc_nn_arch INTERFACE)
 if(NLBTC_NN_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(nlbtc_nn_arch INTERFACE -march=x86-64-v3)
 endif()
+# The few-vector products used in decoding (and the trainer's recurrent
+# products) also have an AVX-512 kernel, picked at run time when the CPU has
+# it; it gives bit-identical results, so this switch only changes speed.
+option(NLBTC_NN_AVX512 "Use the AVX-512 product kernel on CPUs that have it" ON)
+if(NOT NLBTC_NN_AVX512)
+  target_compile_definitions(nlbtc_nn_arch INTERFACE NLBTC_NN_NO_AVX512=1)
+endif()
 target_link_libraries(nlbtc_nn_arch INTERFACE Eigen3::Eigen)
 
 add_library(nlbtc_nn model.cpp model_file.cpp train.cpp)

@@ -30,7 +30,9 @@ enum class PackedKernel { portable, avx2, avx512 };
 // The fastest kernel this CPU runs (the AVX2 one only when the build targets AVX2).
 inline PackedKernel best_packed_kernel() {
 #if defined(NLBTC_NN_X86_KERNELS)
+#if !defined(NLBTC_NN_NO_AVX512)
   if (__builtin_cpu_supports("avx512f")) return PackedKernel::avx512;
+#endif
 #if defined(__AVX2__) && defined(__FMA__)
   return PackedKernel::avx2;
 #endif
@@ -47,7 +49,12 @@ inline bool packed_kernel_available(PackedKernel kernel) {
 #else
       return false;
 #endif
-    case PackedKernel::avx512: return best_packed_kernel() == PackedKernel::avx512;
+    case PackedKernel::avx512:
+#if defined(NLBTC_NN_X86_KERNELS)
+      return __builtin_cpu_supports("avx512f");
+#else
+      return false;
+#endif
   }
   return false;
 }
