@@ -235,8 +235,13 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   state.col(0) = h0;
   int parents = 1;
   std::vector<int> parent_of(K, 0), slot_of_parent(K);
-  std::vector<std::vector<int>> alive(1);
-  std::vector<double> alive_log_prob(1, 0.0);
+  // Token histories of the live hypotheses (the first `live` rows) and of
+  // their extensions; swapped every step, so once their capacity has grown no
+  // step allocates.
+  std::vector<std::vector<int>> alive(K), extended(K);
+  std::vector<double> alive_log_prob(K, 0.0), extended_log_prob(K);
+  int live = 1;
+  std::vector<double> finished_scores;
   std::vector<int> last_token(K, Vocabulary::kBegin);
   std::vector<Hypothesis> finished;
   std::vector<std::uint8_t> allowed(static_cast<std::size_t>(V));
@@ -244,8 +249,8 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   candidates.reserve(static_cast<std::size_t>(K) * V);
   const auto dec = detail::gru_weights(w.dec);
 
-  for (int step = 0; step < max_length + 1 && !alive.empty(); ++step) {
-    const int n = static_cast<int>(alive.size());
+  for (int step = 0; step < max_length + 1 && live > 0; ++step) {
+    const int n = live;
     gru_step(dec, m.dec_wh, m.dec_table, last_token.data(), n, state, parents, parent_of.data(), xproj, hproj_parents,
              hproj, next);
     // Attention, combination, output distribution for all n hypotheses at once.
@@ -289,11 +294,10 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
                         if (a.parent != b.parent) return a.parent < b.parent;
                         return a.token < b.token;
                       });
-    std::vector<std::vector<int>> new_alive;
-    std::vector<double> new_log_prob;
+    int extended_count = 0;
     std::fill(slot_of_parent.begin(), slot_of_parent.end(), -1);
     parents = 0;
-    for (std::size_t c = 0; c < keep && static_cast<int>(new_alive.size()) < K; ++c) {
+    for (std::size_t c = 0; c < keep && extended_count < K; ++c) {
       const Candidate& cand = candidates[c];
       const std::vector<int>& prefix = alive[static_cast<std::size_t>(cand.parent)];
       if (cand.token == Vocabulary::kEnd) {
@@ -305,11 +309,11 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
         finished.push_back(std::move(h));
         continue;
       }
-      const int slot = static_cast<int>(new_alive.size());
-      std::vector<int> extended = prefix;
-      extended.push_back(cand.token);
-      new_alive.push_back(std::move(extended));
-      new_log_prob.push_back(cand.log_prob);
+      const int slot = extended_count++;
+      std::vector<int>& row = extended[static_cast<std::size_t>(slot)];
+      row.assign(prefix.begin(), prefix.end());
+      row.push_back(cand.token);
+      extended_log_prob[static_cast<std::size_t>(slot)] = cand.log_prob;
       int& parent_slot = slot_of_parent[static_cast<std::size_t>(cand.parent)];
       if (parent_slot < 0) {
         parent_slot = parents++;
@@ -319,26 +323,28 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       last_token[static_cast<std::size_t>(slot)] = cand.token;
     }
     if (last_step) break;
-    alive = std::move(new_alive);
-    alive_log_prob = std::move(new_log_prob);
+    std::swap(alive, extended);
+    std::swap(alive_log_prob, extended_log_prob);
+    live = extended_count;
     // Stop once K hypotheses are complete and no live one scores (so far,
     // length-normalized) better than the K-th of them: a short wrong
     // completion must not end the search while a better long one is alive.
     if (K == 1 && !finished.empty()) break;  // greedy: the first completion is the answer
     if (static_cast<int>(finished.size()) >= K) {
-      std::vector<double> scores_done;
-      for (const Hypothesis& h : finished) scores_done.push_back(h.score);
-      std::nth_element(scores_done.begin(), scores_done.begin() + (K - 1), scores_done.end(), std::greater<>());
-      const double kth = scores_done[static_cast<std::size_t>(K - 1)];
+      finished_scores.clear();
+      for (const Hypothesis& h : finished) finished_scores.push_back(h.score);
+      std::nth_element(finished_scores.begin(), finished_scores.begin() + (K - 1), finished_scores.end(),
+                       std::greater<>());
+      const double kth = finished_scores[static_cast<std::size_t>(K - 1)];
       bool promising = false;
-      for (std::size_t k = 0; k < alive.size(); ++k)
+      for (std::size_t k = 0; k < static_cast<std::size_t>(live); ++k)
         promising = promising || alive_log_prob[k] / static_cast<double>(alive[k].size() + 1) > kth;
       if (!promising) break;
     }
   }
   if (finished.empty()) {
     // Nothing completed within max_length: return the cut-off hypotheses.
-    for (std::size_t k = 0; k < alive.size(); ++k) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(live); ++k) {
       Hypothesis h;
       h.tokens = alive[k];
       h.log_prob = alive_log_prob[k];
