@@ -186,6 +186,9 @@ int action_count(const std::string& lf) {
   return std::max(1, children);
 }
 
+// Gold length bucket for corpora that are not robot LFs: "1-10", "11-20", ...
+int length_bucket(const std::string& lf) { return static_cast<int>((nn::tokenize(lf).size() + 9) / 10); }
+
 std::string normalized(const std::string& text) {
   std::string out;
   for (const std::string& t : nn::tokenize(text)) out += (out.empty() ? "" : " ") + t;
@@ -368,8 +371,9 @@ int run_eval(const EvalCommand& c) {
   nn::DecodeOptions options;
   options.beam_size = c.beam;
   options.max_length = c.max_length;
-  std::size_t hits = 0, compiles = 0;
+  std::size_t hits = 0, compiles = 0, gold_compiles = 0;
   std::map<int, std::pair<std::size_t, std::size_t>> by_actions;  // actions -> (hits, total)
+  std::map<int, std::pair<std::size_t, std::size_t>> by_length;   // gold length / 10 -> (hits, total)
   std::map<int, std::string> predictions;                          // file line -> prediction
   std::ostringstream errors;
   const bool normalize = model_wants_normalized_text(*model);
@@ -389,13 +393,21 @@ int run_eval(const EvalCommand& c) {
     auto& bucket = by_actions[action_count(gold)];
     bucket.first += hit;
     ++bucket.second;
+    auto& length = by_length[length_bucket(gold)];
+    length.first += hit;
+    ++length.second;
     predictions[e.line] = predicted;
 #ifdef NLBTC_HAVE_BACKEND
-    SourceFile lf_source(c.input + ":" + std::to_string(e.line), predicted);
-    DiagnosticList lf_diagnostics;
-    const ast::Program program = parse_lf(lf_source, lf_diagnostics);
-    if (!lf_diagnostics.has_errors()) validate(program, *schema, lf_diagnostics);
-    compiles += !lf_diagnostics.has_errors() && !predicted.empty();
+    auto compiles_under_schema = [&](const std::string& lf) {
+      if (lf.empty()) return false;
+      SourceFile lf_source(c.input + ":" + std::to_string(e.line), lf);
+      DiagnosticList lf_diagnostics;
+      const ast::Program program = parse_lf(lf_source, lf_diagnostics);
+      if (!lf_diagnostics.has_errors()) validate(program, *schema, lf_diagnostics);
+      return !lf_diagnostics.has_errors();
+    };
+    compiles += compiles_under_schema(predicted);
+    gold_compiles += compiles_under_schema(gold);
 #endif
     if (!hit && c.errors) {
       errors << c.input << ":" << e.line << ": miss\n  utterance: " << e.utterance << "\n  gold:      " << gold
@@ -405,15 +417,29 @@ int run_eval(const EvalCommand& c) {
   const std::size_t total = corpus->examples.size();
   std::cout << errors.str();
   std::cout << "exact match: " << percent(hits, total) << "\n";
+  // A corpus in another meaning language (GeoQuery, ATIS, ...) has no
+  // actions and nothing to compile: its breakdown is by gold length instead.
+  bool robot_corpus = true;
 #ifdef NLBTC_HAVE_BACKEND
-  std::cout << "compiles under the schema: " << percent(compiles, total) << "\n";
+  robot_corpus = gold_compiles > 0;
+  if (robot_corpus)
+    std::cout << "compiles under the schema: " << percent(compiles, total) << "\n";
+  else
+    std::cout << "compiles under the schema: not applicable (no gold form of this corpus is a robot LF)\n";
 #else
   std::cout << "compiles under the schema: not checked (built without the LF parser and validator)\n";
 #endif
-  std::cout << "by number of actions:\n";
-  for (const auto& [actions, counts] : by_actions)
-    std::cout << "  " << actions << (actions == 1 ? " action:  " : " actions: ") << percent(counts.first, counts.second)
-              << "\n";
+  if (robot_corpus) {
+    std::cout << "by number of actions:\n";
+    for (const auto& [actions, counts] : by_actions)
+      std::cout << "  " << actions << (actions == 1 ? " action:  " : " actions: ")
+                << percent(counts.first, counts.second) << "\n";
+  } else {
+    std::cout << "by gold length:\n";
+    for (const auto& [bucket, counts] : by_length)
+      std::cout << "  " << (bucket == 0 ? 0 : bucket * 10 - 9) << "-" << bucket * 10 << " tokens: "
+                << percent(counts.first, counts.second) << "\n";
+  }
 
   if (!c.predictions.empty()) {
     // One line per line of the input, so predictions line up with it; lines

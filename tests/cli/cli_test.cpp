@@ -151,3 +151,34 @@ TEST_F(Cli, CheckFindsEveryBrokenLineOfADataset) {
 }
 
 }  // namespace
+
+// The trainer is corpus-agnostic: a corpus in another meaning language
+// (GeoQuery-style lambda calculus) trains, its malformed line is reported with
+// its number and skipped, and eval's breakdown falls back from actions (which
+// such forms do not have) to gold length.
+TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
+  std::string corpus;
+  for (int i = 0; i < 10; ++i) {
+    corpus += "what is the capital of s0\t( capital:c s0 )\n";
+    corpus += "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n";
+    if (i == 3) corpus += "a line without any tab\n";
+  }
+  const std::string train = write("geo.tsv", corpus);
+  const RunResult trained =
+      run("train --train " + train + " --out " + path("geo.nlbtc") + " --epochs 60 --hidden 32 --quiet");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  EXPECT_NE(trained.err.find(train + ":9:1: error: expected \"utterance<TAB>logical form\""), std::string::npos)
+      << trained.err;
+
+  const std::string test = write("test.tsv",
+                                 "what is the capital of s0\t( capital:c s0 )\n"
+                                 "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
+  const RunResult evaluated = run("eval --model " + path("geo.nlbtc") + " " + test);
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  EXPECT_EQ(evaluated.out,
+            "exact match: 2/2 = 100.0%\n"
+            "compiles under the schema: not applicable (no gold form of this corpus is a robot LF)\n"
+            "by gold length:\n"
+            "  1-10 tokens: 1/1 = 100.0%\n"
+            "  11-20 tokens: 1/1 = 100.0%\n");
+}
