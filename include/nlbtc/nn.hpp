@@ -108,11 +108,14 @@ struct DecodeOptions {
   int n_best = 1;          // how many hypotheses to return (at most beam_size)
   // Output tokens, </s> not counted; decoding stops here. 0 (the default) is
   // automatic: kTokensPerSourceToken per source token, at least
-  // kMinimumAutomaticLength, so a long command is never cut off by a fixed
-  // cap (the robot corpus's forms reach 97 tokens, about 4 per word).
+  // kMinimumAutomaticLength, so a long command is not cut off by a fixed cap
+  // (the robot corpus's forms reach 97 tokens, about 4 per word); at most
+  // kMaximumAutomaticLength, so a pathological input (a 100,000-word line)
+  // cannot make a hypothesis that never ends run for minutes.
   int max_length = 0;
   static constexpr int kTokensPerSourceToken = 10;
   static constexpr int kMinimumAutomaticLength = 100;
+  static constexpr int kMaximumAutomaticLength = 1000;
   int length_limit(std::size_t source_tokens) const;
   ConstraintFn constraint; // empty: unconstrained
 };

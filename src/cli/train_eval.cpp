@@ -233,7 +233,7 @@ void add_train_command(CLI::App& app, TrainCommand& c) {
       ->capture_default_str();
   sub->add_option("--eval-every", c.eval_every, "Epochs between dev evaluations")->capture_default_str();
   sub->add_option("--max-length", c.max_length,
-                  "Longest decoded output during dev evaluation (0: 10 tokens per source token, at least 100)")
+                  "Longest decoded output during dev evaluation (0: 10 per source token, 100 to 1000)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--quiet,-q", c.quiet, "No progress output");
@@ -246,7 +246,7 @@ void add_eval_command(CLI::App& app, EvalCommand& c) {
   sub->add_option("--corrections", c.corrections, "Label corrections applied to the corpus");
   sub->add_option("--schema", c.schema, "Action schema for the compile check (default: data/schema/robot.xml)");
   sub->add_option("--beam", c.beam, "Beam width (1: greedy)")->capture_default_str()->check(CLI::Range(1, 100));
-  sub->add_option("--max-length", c.max_length, "Longest decoded output (0: 10 tokens per source token, at least 100)")
+  sub->add_option("--max-length", c.max_length, "Longest decoded output (0: 10 per source token, 100 to 1000)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--errors", c.errors, "List every miss: utterance, gold, prediction");

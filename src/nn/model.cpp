@@ -147,8 +147,8 @@ std::string Model::translate(std::string_view source, const DecodeOptions& optio
 
 int DecodeOptions::length_limit(std::size_t source_tokens) const {
   if (max_length > 0) return max_length;
-  const std::size_t proportional = std::min<std::size_t>(source_tokens, 1u << 20) * kTokensPerSourceToken;
-  return static_cast<int>(std::max<std::size_t>(kMinimumAutomaticLength, proportional));
+  const std::size_t proportional = std::min<std::size_t>(source_tokens, kMaximumAutomaticLength) * kTokensPerSourceToken;
+  return static_cast<int>(std::clamp<std::size_t>(proportional, kMinimumAutomaticLength, kMaximumAutomaticLength));
 }
 
 namespace {

@@ -198,12 +198,15 @@ TEST(Decoding, NeverExceedsMaxLength) {
   EXPECT_EQ(cut[0].tokens, std::vector<int>(12, 5));
 }
 
-// max_length 0: 10 output tokens per source token, at least 100, so a
-// command longer than any seen in training is not cut off by a fixed cap.
+// max_length 0: 10 output tokens per source token, at least 100 and at most
+// 1000, so a command longer than any seen in training is not cut off by a
+// fixed cap, and a pathological input is still bounded.
 TEST(Decoding, AutomaticLengthLimitGrowsWithTheSource) {
   EXPECT_EQ(DecodeOptions{}.length_limit(0), 100);
   EXPECT_EQ(DecodeOptions{}.length_limit(10), 100);
   EXPECT_EQ(DecodeOptions{}.length_limit(23), 230);
+  EXPECT_EQ(DecodeOptions{}.length_limit(100), 1000);
+  EXPECT_EQ(DecodeOptions{}.length_limit(100000), 1000);
   DecodeOptions fixed;
   fixed.max_length = 40;
   EXPECT_EQ(fixed.length_limit(23), 40);
