@@ -98,7 +98,7 @@ void Model::Impl::prepare_inference() {
   out_w = detail::PackedMatrix(w.out_w);
 }
 
-Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, std::vector<float> params) {
+Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, detail::FloatBuffer params) {
   Model::Impl impl;
   impl.hyper = hyper;
   impl.source = std::move(source);

@@ -208,7 +208,7 @@ Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   std::size_t total = 0;
   for (const detail::TensorShape& t : expected) total += static_cast<std::size_t>(t.rows) * t.cols;
   if (total > r.remaining() / sizeof(float)) r.fail("tensors larger than the file");
-  std::vector<float> params(total);
+  detail::FloatBuffer params(total);
   float* p = params.data();
   for (const detail::TensorShape& t : expected) {
     const std::uint32_t rows = r.u32("tensor rows"), cols = r.u32("tensor cols");

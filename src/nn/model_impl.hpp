@@ -16,7 +16,7 @@ struct Model::Impl {
   Vocabulary source;
   Vocabulary target;
   std::string metadata;
-  std::vector<float> params;
+  detail::FloatBuffer params;
 
   // Input projections of every vocabulary entry (wx * embedding + bx): with
   // no dropout at inference a token's projection is a lookup, not a GEMV.
@@ -34,7 +34,7 @@ struct Model::Impl {
   void prepare_inference();
 };
 
-Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, std::vector<float> params);
+Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, detail::FloatBuffer params);
 
 // The file format (model_file.cpp).
 std::string serialize_model(const Model::Impl& impl);

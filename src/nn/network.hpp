@@ -4,12 +4,31 @@
 #pragma once
 
 #include <cstdint>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "layers.hpp"
 
 namespace nlbtc::nn::detail {
+
+// Buffers that Eigen reads through maps (parameters, gradients, optimizer
+// state) start on a 64-byte boundary. Eigen's vectorized loops peel to an
+// aligned address, so a buffer at another alignment is summed in another
+// order: without this, training results depended on where the allocator put
+// them (seen: two trainings in one process with different weights).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, kAlignment); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+};
+using FloatBuffer = std::vector<float, CacheLineAllocator<float>>;
 
 struct Shapes {
   int src_vocab = 0;

@@ -34,7 +34,7 @@ struct Worker {
   detail::Workspace<float> workspace;
   detail::Batch<float> batch;
   detail::DropoutMasks<float> dropout;
-  std::vector<float> grad;
+  detail::FloatBuffer grad;
   double loss = 0;
 };
 
@@ -179,9 +179,9 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
                               options.model.bidirectional};
   const std::size_t n_params = detail::parameter_count(shapes);
   std::mt19937_64 rng(options.seed);
-  std::vector<float> params(n_params);
+  detail::FloatBuffer params(n_params);
   for (float& p : params) p = static_cast<float>((2.0 * detail::uniform01(rng) - 1.0) * options.init_scale);
-  std::vector<float> grad(n_params), mean_square(n_params, 0.0f);
+  detail::FloatBuffer grad(n_params), mean_square(n_params, 0.0f);
 
   const int threads = options.threads;
   std::vector<Worker> workers(static_cast<std::size_t>(threads));
@@ -191,7 +191,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   std::iota(order.begin(), order.end(), std::size_t{0});
   const int batches = static_cast<int>((data.size() + options.batch_size - 1) / options.batch_size);
   double learning_rate = options.learning_rate;
-  std::vector<float> best_params;
+  detail::FloatBuffer best_params;
   double best_dev = -1;
   int best_epoch = 0;
 

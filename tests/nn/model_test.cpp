@@ -1,6 +1,8 @@
 // Training, decoding and the model file, on tiny corpora (no full training).
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -90,6 +92,31 @@ TEST(Training, TinyCorpusIsLearnedPerfectly) {
   DecodeOptions beam;
   beam.beam_size = 5;
   for (const TrainingPair& p : kTiny) EXPECT_EQ(model.translate(p.source, beam), p.target) << p.source;
+}
+
+// Eigen's vectorized loops peel to an aligned address, so over a buffer at
+// another alignment they sum in another order: results must not depend on
+// where the allocator happens to put the parameters. Trainings in one process
+// see different heaps; live padding blocks move them around further. Small
+// models take Eigen's coefficient-wise product paths, where it showed.
+TEST(Training, WeightsDoNotDependOnWhereTheHeapPutsThem) {
+  for (bool bidirectional : {false, true}) {
+    TrainOptions o = tiny_options();
+    o.model.embedding = 8;
+    o.model.hidden = 8;
+    o.model.bidirectional = bidirectional;
+    o.epochs = 2;
+    o.threads = 1;
+    const Model reference = train(kTiny, {}, o);
+    for (std::size_t padding : {0u, 8u, 24u, 40u, 1000u, 4104u}) {
+      std::vector<std::unique_ptr<char[]>> blocks;
+      for (int i = 0; i < 64 && padding > 0; ++i) blocks.push_back(std::make_unique<char[]>(padding));
+      const Model again = train(kTiny, {}, o);
+      EXPECT_TRUE(std::equal(reference.parameters().begin(), reference.parameters().end(),
+                             again.parameters().begin(), again.parameters().end()))
+          << (bidirectional ? "bidirectional" : "unidirectional") << ", padding " << padding;
+    }
+  }
 }
 
 TEST(Training, SameSeedSameThreadsGivesIdenticalWeights) {
