@@ -55,6 +55,9 @@ struct Hyperparameters {
   int hidden = 200;            // decoder state; each encoder direction gets hidden/2 when bidirectional
   // Chosen on a dev split of the robot corpus: 92% vs 19% exact match after 30 epochs.
   bool bidirectional = true;
+  // Stacked GRU layers in the encoder and in the decoder (the paper: 1).
+  int layers = 1;
+  static constexpr int kMaxLayers = 8;
 };
 
 struct TrainOptions {

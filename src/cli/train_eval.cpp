@@ -213,6 +213,9 @@ void add_train_command(CLI::App& app, TrainCommand& c) {
   sub->add_option("--epochs", c.epochs, "Training epochs")->capture_default_str();
   sub->add_option("--hidden", c.hidden, "Hidden size (decoder; encoder directions get half when bidirectional)")
       ->capture_default_str();
+  sub->add_option("--layers", c.layers, "Stacked GRU layers in the encoder and in the decoder")
+      ->capture_default_str()
+      ->check(CLI::Range(1, nn::Hyperparameters::kMaxLayers));
   sub->add_option("--embedding", c.embedding, "Token embedding size")->capture_default_str();
   sub->add_flag("--bidirectional,!--unidirectional", c.bidirectional,
                 "Bidirectional encoder (the default) or a unidirectional one");
@@ -296,6 +299,7 @@ int run_train(const TrainCommand& c) {
 
   nn::TrainOptions o;
   o.model.hidden = c.hidden;
+  o.model.layers = c.layers;
   o.model.embedding = c.embedding;
   o.model.bidirectional = c.bidirectional;
   o.epochs = c.epochs;

@@ -23,6 +23,7 @@ struct TrainCommand {
   std::string out;
   int epochs = 90;
   int hidden = 200;
+  int layers = 1;
   int embedding = 200;
   bool bidirectional = true;
   int batch = 20;

@@ -96,6 +96,16 @@ void Model::Impl::prepare_inference() {
   dec_wh = detail::PackedMatrix(w.dec[1]);
   combine_ws = detail::PackedMatrix(w.combine_ws);
   out_w = detail::PackedMatrix(w.out_w);
+  enc_fwd_up_wh.clear();
+  enc_bwd_up_wh.clear();
+  dec_up_wh.clear();
+  dec_up_wx.clear();
+  for (int l = 1; l < s.layers; ++l) {
+    enc_fwd_up_wh.emplace_back(detail::gru_weights(w.enc_fwd_up, l).wh);
+    if (s.bidirectional) enc_bwd_up_wh.emplace_back(detail::gru_weights(w.enc_bwd_up, l).wh);
+    dec_up_wh.emplace_back(detail::gru_weights(w.dec_up, l).wh);
+    dec_up_wx.emplace_back(detail::gru_weights(w.dec_up, l).wx);
+  }
 }
 
 Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, detail::FloatBuffer params) {
@@ -223,6 +233,41 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       h0.bottomRows(he) = h;
     }
   }
+  // Layers above the first read the whole output of the layer below: its
+  // input projection is one product per layer, looked up by position.
+  const int L = s.layers;
+  std::vector<int> position(static_cast<std::size_t>(std::max(Tx, K)));
+  std::iota(position.begin(), position.end(), 0);
+  std::vector<Mat<float>> upper_h0;
+  for (int l = 1; l < L; ++l) {
+    const Mat<float> below = enc;
+    Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), hproj_parent(3 * he, 1),
+               next(he, 1), h0_layer(H, 1);
+    const auto fwd = detail::gru_weights(w.enc_fwd_up, l);
+    Mat<float> table = fwd.wx * below;
+    table.colwise() += fwd.bx.col(0);
+    for (int t = 0; t < Tx; ++t) {
+      gru_step(fwd, m.enc_fwd_up_wh[static_cast<std::size_t>(l - 1)], table, &position[static_cast<std::size_t>(t)],
+               1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
+      h = next;
+      enc.col(t).head(he) = h;
+    }
+    h0_layer.topRows(he) = h;
+    if (s.bidirectional) {
+      const auto bwd = detail::gru_weights(w.enc_bwd_up, l);
+      table = bwd.wx * below;
+      table.colwise() += bwd.bx.col(0);
+      h.setZero();
+      for (int t = Tx - 1; t >= 0; --t) {
+        gru_step(bwd, m.enc_bwd_up_wh[static_cast<std::size_t>(l - 1)], table,
+                 &position[static_cast<std::size_t>(t)], 1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
+        h = next;
+        enc.col(t).tail(he) = h;
+      }
+      h0_layer.bottomRows(he) = h;
+    }
+    upper_h0.push_back(std::move(h0_layer));
+  }
   // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
   // Both attention products take a handful of columns per step: packed once
   // per utterance they skip Eigen's per-call GEMM packing.
@@ -233,6 +278,12 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   Mat<float> state(H, K), next(H, K), xproj(3 * H, K), hproj(3 * H, K), hproj_parents(3 * H, K), scores(Tx, K),
       combined(H, K), logits(V, K);
   state.col(0) = h0;
+  // The same for layers 1.. of the decoder; `top` is what attention reads.
+  std::vector<Mat<float>> upper_state(static_cast<std::size_t>(L - 1), Mat<float>(H, K)),
+      upper_next(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
+  Mat<float> upper_xproj(3 * H, K);
+  for (int l = 1; l < L; ++l) upper_state[static_cast<std::size_t>(l - 1)].col(0) = upper_h0[static_cast<std::size_t>(l - 1)];
+  const Mat<float>& top = L == 1 ? next : upper_next.back();
   int parents = 1;
   std::vector<int> parent_of(K, 0), slot_of_parent(K);
   // Token histories of the live hypotheses (the first `live` rows) and of
@@ -253,14 +304,22 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     const int n = live;
     gru_step(dec, m.dec_wh, m.dec_table, last_token.data(), n, state, parents, parent_of.data(), xproj, hproj_parents,
              hproj, next);
+    for (int l = 1; l < L; ++l) {
+      const auto i = static_cast<std::size_t>(l - 1);
+      const auto upper = detail::gru_weights(w.dec_up, l);
+      m.dec_up_wx[i].multiply(l == 1 ? next : upper_next[i - 1], n, upper_xproj);
+      upper_xproj.leftCols(n).colwise() += upper.bx.col(0);
+      gru_step(upper, m.dec_up_wh[i], upper_xproj, position.data(), n, upper_state[i], parents, parent_of.data(),
+               xproj, hproj_parents, hproj, upper_next[i]);
+    }
     // Attention, combination, output distribution for all n hypotheses at once.
-    enc_t.multiply(next, n, scores);
+    enc_t.multiply(top, n, scores);
     for (int k = 0; k < n; ++k) {
       auto col = scores.col(k);
       col.array() = (col.array() - col.maxCoeff()).exp();
       col /= col.sum();
     }
-    m.combine_ws.multiply(next, n, combined);
+    m.combine_ws.multiply(top, n, combined);
     wc_enc.multiply(scores, n, combined, true);
     combined.leftCols(n).colwise() += w.combine_b.col(0);
     combined.leftCols(n) = combined.leftCols(n).array().tanh().matrix();
@@ -318,6 +377,8 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       if (parent_slot < 0) {
         parent_slot = parents++;
         state.col(parent_slot) = next.col(cand.parent);
+        for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L); ++i)
+          upper_state[i].col(parent_slot) = upper_next[i].col(cand.parent);
       }
       parent_of[static_cast<std::size_t>(slot)] = parent_slot;
       last_token[static_cast<std::size_t>(slot)] = cand.token;

@@ -3,7 +3,8 @@
 //   "NLBTC\0"                 6 bytes magic
 //   u32 format version        kFormatVersion
 //   u64 file size             total bytes, checksum included (tells truncation from damage)
-//   u32 embedding, u32 hidden, u32 flags (bit 0: bidirectional)
+//   u32 embedding, u32 hidden, u32 flags (bit 0: bidirectional; bits 8-15:
+//   layers - 1, so one-layer files are those of the first format version)
 //   u32 metadata length, bytes
 //   2 x vocabulary:           u32 count, then per token u32 length, bytes
 //   u32 tensor count, then per tensor u32 rows, u32 cols, rows*cols f32 (column-major)
@@ -28,6 +29,7 @@ constexpr char kMagic[6] = {'N', 'L', 'B', 'T', 'C', '\0'};
 constexpr std::uint32_t kFormatVersion = 1;
 constexpr std::size_t kPreambleSize = 6 + 4 + 8;
 constexpr std::uint32_t kMaxDimension = 1u << 20;
+constexpr std::uint32_t kLayerShift = 8, kLayerMask = 0xFFu << kLayerShift;
 
 class Writer {
  public:
@@ -140,7 +142,7 @@ std::string serialize_model(const Model::Impl& impl) {
   w.u64(0);  // file size, patched below
   w.u32(static_cast<std::uint32_t>(impl.hyper.embedding));
   w.u32(static_cast<std::uint32_t>(impl.hyper.hidden));
-  w.u32(impl.hyper.bidirectional ? 1u : 0u);
+  w.u32((impl.hyper.bidirectional ? 1u : 0u) | (static_cast<std::uint32_t>(impl.hyper.layers - 1) << kLayerShift));
   w.text(impl.metadata);
   write_vocabulary(w, impl.source);
   write_vocabulary(w, impl.target);
@@ -190,16 +192,20 @@ Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   Reader r(body, name);
   Hyperparameters hyper;
   const std::uint32_t embedding = r.u32("embedding size"), hidden = r.u32("hidden size"), flags = r.u32("flags");
-  if (embedding == 0 || embedding > kMaxDimension || hidden == 0 || hidden > kMaxDimension || flags > 1)
+  const std::uint32_t layers = ((flags & kLayerMask) >> kLayerShift) + 1;
+  if (embedding == 0 || embedding > kMaxDimension || hidden == 0 || hidden > kMaxDimension ||
+      (flags & ~(1u | kLayerMask)) != 0 || layers > static_cast<std::uint32_t>(Hyperparameters::kMaxLayers))
     r.fail("impossible hyperparameters");
   hyper.embedding = static_cast<int>(embedding);
   hyper.hidden = static_cast<int>(hidden);
   hyper.bidirectional = (flags & 1u) != 0;
+  hyper.layers = static_cast<int>(layers);
   if (hyper.bidirectional && hidden % 2 != 0) r.fail("bidirectional model with odd hidden size");
   std::string metadata = r.text("metadata");
   Vocabulary source = read_vocabulary(r, "source");
   Vocabulary target = read_vocabulary(r, "target");
-  const detail::Shapes shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional};
+  const detail::Shapes shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
+                              hyper.layers};
   const std::vector<detail::TensorShape> expected = detail::parameter_shapes(shapes);
   const std::uint32_t count = r.u32("tensor count");
   if (count != expected.size())

@@ -23,9 +23,13 @@ struct Model::Impl {
   detail::Mat<float> enc_fwd_table, enc_bwd_table, dec_table;
   // The matrices applied at every decoding step, packed for few-vector products.
   detail::PackedMatrix enc_fwd_wh, enc_bwd_wh, dec_wh, combine_ws, out_w;
+  // Layers 1.. (index l - 1): recurrent weights, and the decoder's input
+  // weights (its input is the layer below, a few vectors per step).
+  std::vector<detail::PackedMatrix> enc_fwd_up_wh, enc_bwd_up_wh, dec_up_wh, dec_up_wx;
 
   detail::Shapes shapes() const {
-    return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional};
+    return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
+                          hyper.layers};
   }
   detail::WeightViews<float> weights() const {
     return detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes());

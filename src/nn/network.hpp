@@ -3,6 +3,7 @@
 // and a batched forward + backward pass built from layers.hpp. Internal header.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <new>
 #include <string>
@@ -36,7 +37,9 @@ struct Shapes {
   int embedding = 200;
   int hidden = 200;
   bool bidirectional = false;
+  int layers = 1;  // stacked GRU layers, in the encoder and in the decoder
   int encoder_hidden() const { return bidirectional ? hidden / 2 : hidden; }
+  int encoder_output() const { return bidirectional ? 2 * encoder_hidden() : encoder_hidden(); }
 };
 
 struct TensorShape {
@@ -59,6 +62,19 @@ inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
                      {"dec.wx", 3 * h, e}, {"dec.wh", 3 * h, h}, {"dec.bx", 3 * h, 1}, {"dec.bh", 3 * h, 1},
                      {"combine.ws", h, h}, {"combine.wc", h, h}, {"combine.b", h, 1},
                      {"out.w", s.tgt_vocab, h}, {"out.b", s.tgt_vocab, 1}});
+  // Layers above the first come last, so a one-layer model's layout is that
+  // of the format's first version. Layer l reads layer l-1's outputs.
+  for (int l = 1; l < s.layers; ++l) {
+    const std::string n = std::to_string(l);
+    t.insert(t.end(), {{"enc_fwd." + n + ".wx", 3 * he, s.encoder_output()}, {"enc_fwd." + n + ".wh", 3 * he, he},
+                       {"enc_fwd." + n + ".bx", 3 * he, 1}, {"enc_fwd." + n + ".bh", 3 * he, 1}});
+    if (s.bidirectional) {
+      t.insert(t.end(), {{"enc_bwd." + n + ".wx", 3 * he, s.encoder_output()}, {"enc_bwd." + n + ".wh", 3 * he, he},
+                         {"enc_bwd." + n + ".bx", 3 * he, 1}, {"enc_bwd." + n + ".bh", 3 * he, 1}});
+    }
+    t.insert(t.end(), {{"dec." + n + ".wx", 3 * h, h}, {"dec." + n + ".wh", 3 * h, h}, {"dec." + n + ".bx", 3 * h, 1},
+                       {"dec." + n + ".bh", 3 * h, 1}});
+  }
   return t;
 }
 
@@ -79,6 +95,8 @@ struct Views {
   MapType dec[4] = {{nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}, {nullptr, 0, 0}};
   MapType combine_ws{nullptr, 0, 0}, combine_wc{nullptr, 0, 0}, combine_b{nullptr, 0, 0};
   MapType out_w{nullptr, 0, 0}, out_b{nullptr, 0, 0};
+  // Layers 1.. (4 tensors each, as enc_fwd): layer l at index 4 * (l - 1).
+  std::vector<MapType> enc_fwd_up, enc_bwd_up, dec_up;
 };
 
 template <class T, class MapType, class Ptr>
@@ -89,9 +107,21 @@ Views<T, MapType> bind_views(Ptr data, const Shapes& s) {
   slots.insert(slots.end(), {&v.tgt_embedding, &v.dec[0], &v.dec[1], &v.dec[2], &v.dec[3], &v.combine_ws,
                              &v.combine_wc, &v.combine_b, &v.out_w, &v.out_b});
   const std::vector<TensorShape> shapes = parameter_shapes(s);
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
+  std::size_t i = 0;
+  for (; i < slots.size(); ++i) {
     new (slots[i]) MapType(data, shapes[i].rows, shapes[i].cols);
     data += static_cast<std::size_t>(shapes[i].rows) * shapes[i].cols;
+  }
+  auto next = [&](std::vector<MapType>& into) {
+    for (int k = 0; k < 4; ++k, ++i) {
+      into.emplace_back(data, shapes[i].rows, shapes[i].cols);
+      data += static_cast<std::size_t>(shapes[i].rows) * shapes[i].cols;
+    }
+  };
+  for (int l = 1; l < s.layers; ++l) {
+    next(v.enc_fwd_up);
+    if (s.bidirectional) next(v.enc_bwd_up);
+    next(v.dec_up);
   }
   return v;
 }
@@ -108,6 +138,17 @@ GruWeights<T> gru_weights(const ConstMatMap<T> (&m)[4]) {
 template <class T>
 GruGrads<T> gru_grads(MatMap<T> (&m)[4]) {
   return GruGrads<T>{m[0], m[1], m[2], m[3]};
+}
+// Layer l >= 1 of a stack stored as in Views::enc_fwd_up.
+template <class T>
+GruWeights<T> gru_weights(const std::vector<ConstMatMap<T>>& up, int l) {
+  const std::size_t i = 4 * static_cast<std::size_t>(l - 1);
+  return GruWeights<T>{up[i], up[i + 1], up[i + 2], up[i + 3]};
+}
+template <class T>
+GruGrads<T> gru_grads(std::vector<MatMap<T>>& up, int l) {
+  const std::size_t i = 4 * static_cast<std::size_t>(l - 1);
+  return GruGrads<T>{up[i], up[i + 1], up[i + 2], up[i + 3]};
 }
 
 // A padded, time-major batch. Target step t predicts tgt_out from tgt_in
@@ -138,6 +179,11 @@ struct Workspace {
   OutputCache<T> output;
   Mat<T> zero_state, combined_dropped;
   Mat<T> enc_fwd_table, enc_bwd_table, dec_table, d_table;
+  // Layers 1..: their caches (index l - 1), every encoder layer's output and
+  // the decoder's initial state for it (index l), and gradient buffers.
+  std::vector<GruCache<T>> enc_fwd_up, enc_bwd_up, dec_up;
+  std::vector<Mat<T>> enc_layer_out, dec_layer_h0, d_enc_layer, d_dec_layer;
+  Mat<T> d_x_fwd, d_x_bwd;
 };
 
 // The encoder or decoder input: with dropout on the embeddings, embed, drop
@@ -170,45 +216,85 @@ void project_inputs_backward(const GruWeights<T>& w, const ConstMatMap<T>& embed
 }
 
 // Loss (sum of token cross-entropies, each weighted by tgt_weight) of one batch;
-// accumulates d loss / d params into `g`.
+// accumulates d loss / d params into `g`. With several layers, layer l of the
+// encoder reads layer l-1's outputs (both directions), decoder layer l starts
+// from encoder layer l's final state and reads decoder layer l-1's outputs,
+// and attention works on the top layers.
 template <class T>
 T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& batch, const DropoutMasks<T>& drop,
                    Workspace<T>& ws, GradViews<T>& g) {
   const Eigen::Index B = batch.size, Tx = batch.src_steps, Ty = batch.tgt_steps;
   const Eigen::Index nx = Tx * B, ny = Ty * B;
   const Eigen::Index he = s.encoder_hidden(), H = s.hidden;
+  const int L = std::max(1, s.layers);
+  const auto up = static_cast<std::size_t>(L - 1);
+  ws.enc_fwd_up.resize(up);
+  ws.enc_bwd_up.resize(up);
+  ws.dec_up.resize(up);
+  ws.enc_layer_out.resize(static_cast<std::size_t>(L));
+  ws.dec_layer_h0.resize(static_cast<std::size_t>(L));
+  ws.d_enc_layer.resize(static_cast<std::size_t>(L));
+  ws.d_dec_layer.resize(static_cast<std::size_t>(L));
+  auto layer = [](int l) { return static_cast<std::size_t>(l); };
+  auto enc_fwd_w = [&](int l) { return l == 0 ? gru_weights(w.enc_fwd) : gru_weights(w.enc_fwd_up, l); };
+  auto enc_bwd_w = [&](int l) { return l == 0 ? gru_weights(w.enc_bwd) : gru_weights(w.enc_bwd_up, l); };
+  auto dec_w = [&](int l) { return l == 0 ? gru_weights(w.dec) : gru_weights(w.dec_up, l); };
+  auto enc_fwd_c = [&](int l) -> GruCache<T>& { return l == 0 ? ws.enc_fwd : ws.enc_fwd_up[layer(l - 1)]; };
+  auto enc_bwd_c = [&](int l) -> GruCache<T>& { return l == 0 ? ws.enc_bwd : ws.enc_bwd_up[layer(l - 1)]; };
+  auto dec_c = [&](int l) -> GruCache<T>& { return l == 0 ? ws.dec : ws.dec_up[layer(l - 1)]; };
+  auto enc_out = [&](int l) -> Mat<T>& { return l == L - 1 ? ws.enc_out : ws.enc_layer_out[layer(l)]; };
+  auto dec_h0 = [&](int l) -> Mat<T>& { return l == 0 ? ws.dec_h0 : ws.dec_layer_h0[layer(l)]; };
 
   // Encoder.
-  reserve(ws.dec_h0, H, B);
   reserve(ws.zero_state, he, B);
   ws.zero_state.setZero();
-  const GruWeights<T> enc_fwd = gru_weights(w.enc_fwd);
-  project_inputs(enc_fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.enc_fwd_table, ws.enc_fwd);
-  gru_recur(enc_fwd, batch.src_mask, ws.zero_state, Tx, B, false, ws.enc_fwd);
-  reserve(ws.enc_out, H, nx);
-  if (s.bidirectional) {
-    const GruWeights<T> enc_bwd = gru_weights(w.enc_bwd);
-    if (drop.src.size() == 0) {
-      gru_project_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd_table, ws.enc_bwd);
+  for (int l = 0; l < L; ++l) {
+    const GruWeights<T> fwd = enc_fwd_w(l);
+    if (l == 0) {
+      project_inputs(fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.enc_fwd_table, ws.enc_fwd);
     } else {
-      gru_project(enc_bwd, ws.src_x, nx, ws.enc_bwd);  // same dropped embeddings as the forward direction
+      gru_project(fwd, enc_out(l - 1), nx, enc_fwd_c(l));
     }
-    gru_recur(enc_bwd, batch.src_mask, ws.zero_state, Tx, B, true, ws.enc_bwd);
-    ws.enc_out.topRows(he).leftCols(nx) = ws.enc_fwd.out.leftCols(nx);
-    ws.enc_out.bottomRows(he).leftCols(nx) = ws.enc_bwd.out.leftCols(nx);
-    ws.dec_h0.topRows(he).leftCols(B) = ws.enc_fwd.out.middleCols((Tx - 1) * B, B);
-    ws.dec_h0.bottomRows(he).leftCols(B) = ws.enc_bwd.out.leftCols(B);
-  } else {
-    ws.enc_out.leftCols(nx) = ws.enc_fwd.out.leftCols(nx);
-    ws.dec_h0.leftCols(B) = ws.enc_fwd.out.middleCols((Tx - 1) * B, B);
+    gru_recur(fwd, batch.src_mask, ws.zero_state, Tx, B, false, enc_fwd_c(l));
+    Mat<T>& out = enc_out(l);
+    Mat<T>& h0 = dec_h0(l);
+    reserve(out, H, nx);
+    reserve(h0, H, B);
+    const Mat<T>& fwd_out = enc_fwd_c(l).out;
+    if (s.bidirectional) {
+      const GruWeights<T> bwd = enc_bwd_w(l);
+      if (l > 0) {
+        gru_project(bwd, enc_out(l - 1), nx, enc_bwd_c(l));
+      } else if (drop.src.size() == 0) {
+        gru_project_vocabulary(bwd, w.src_embedding, batch.src, ws.enc_bwd_table, ws.enc_bwd);
+      } else {
+        gru_project(bwd, ws.src_x, nx, ws.enc_bwd);  // same dropped embeddings as the forward direction
+      }
+      gru_recur(bwd, batch.src_mask, ws.zero_state, Tx, B, true, enc_bwd_c(l));
+      const Mat<T>& bwd_out = enc_bwd_c(l).out;
+      out.topRows(he).leftCols(nx) = fwd_out.leftCols(nx);
+      out.bottomRows(he).leftCols(nx) = bwd_out.leftCols(nx);
+      h0.topRows(he).leftCols(B) = fwd_out.middleCols((Tx - 1) * B, B);
+      h0.bottomRows(he).leftCols(B) = bwd_out.leftCols(B);
+    } else {
+      out.leftCols(nx) = fwd_out.leftCols(nx);
+      h0.leftCols(B) = fwd_out.middleCols((Tx - 1) * B, B);
+    }
   }
 
   // Decoder, attention, combination, output.
-  const GruWeights<T> dec = gru_weights(w.dec);
-  project_inputs(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
-  gru_recur(dec, batch.tgt_mask, ws.dec_h0, Ty, B, false, ws.dec);
-  attention_forward(ws.enc_out, batch.src_mask, Tx, ws.dec.out, Ty, B, ws.attention, ws.context);
-  combine_forward(w.combine_ws, w.combine_wc, w.combine_b, ws.dec.out, ws.context, ny, ws.combined);
+  for (int l = 0; l < L; ++l) {
+    const GruWeights<T> dec = dec_w(l);
+    if (l == 0) {
+      project_inputs(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
+    } else {
+      gru_project(dec, dec_c(l - 1).out, ny, dec_c(l));
+    }
+    gru_recur(dec, batch.tgt_mask, dec_h0(l), Ty, B, false, dec_c(l));
+  }
+  const Mat<T>& dec_top = dec_c(L - 1).out;
+  attention_forward(ws.enc_out, batch.src_mask, Tx, dec_top, Ty, B, ws.attention, ws.context);
+  combine_forward(w.combine_ws, w.combine_wc, w.combine_b, dec_top, ws.context, ny, ws.combined);
   if (drop.combined.size() > 0) {
     reserve(ws.combined_dropped, H, ny);
     ws.combined_dropped.leftCols(ny) = ws.combined.leftCols(ny);
@@ -220,44 +306,67 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
 
   // Backward.
   if (drop.combined.size() > 0) dropout_apply(ws.d_combined, ny, drop.combined);
-  combine_backward(w.combine_ws, w.combine_wc, ws.dec.out, ws.context, ws.combined, ny, ws.d_combined,
+  combine_backward(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, ny, ws.d_combined,
                    g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
   reserve(ws.d_enc_out, H, nx);
   ws.d_enc_out.leftCols(nx).setZero();
-  attention_backward(ws.enc_out, Tx, ws.dec.out, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
-  GruGrads<T> g_dec = gru_grads(g.dec);
-  gru_backward_recur(dec, batch.tgt_mask, ws.d_dec_out, ws.dec, g_dec);
-  project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
-                          g_dec, g.tgt_embedding);
-
-  // The decoder's initial state is the encoder's final state.
-  const Mat<T>& d_h0 = ws.dec.d_h0;
-  GruGrads<T> g_fwd = gru_grads(g.enc_fwd);
-  if (s.bidirectional) {
-    ws.d_enc_out.topRows(he).middleCols((Tx - 1) * B, B) += d_h0.topRows(he).leftCols(B);
-    ws.d_enc_out.bottomRows(he).leftCols(B) += d_h0.bottomRows(he).leftCols(B);
-    reserve(ws.d_enc_half, he, nx);
-    ws.d_enc_half.leftCols(nx) = ws.d_enc_out.topRows(he).leftCols(nx);
-    gru_backward_recur(enc_fwd, batch.src_mask, ws.d_enc_half, ws.enc_fwd, g_fwd);
-    ws.d_enc_half.leftCols(nx) = ws.d_enc_out.bottomRows(he).leftCols(nx);
-    const GruWeights<T> enc_bwd = gru_weights(w.enc_bwd);
-    GruGrads<T> g_bwd = gru_grads(g.enc_bwd);
-    gru_backward_recur(enc_bwd, batch.src_mask, ws.d_enc_half, ws.enc_bwd, g_bwd);
-    if (drop.src.size() == 0) {
-      gru_backward_vocabulary(enc_fwd, w.src_embedding, batch.src, ws.enc_fwd, ws.d_table, g_fwd, g.src_embedding);
-      gru_backward_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd, ws.d_table, g_bwd, g.src_embedding);
+  attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
+  const Mat<T>* d_dec = &ws.d_dec_out;
+  for (int l = L - 1; l >= 0; --l) {
+    const GruWeights<T> dec = dec_w(l);
+    GruGrads<T> g_dec = l == 0 ? gru_grads(g.dec) : gru_grads(g.dec_up, l);
+    gru_backward_recur(dec, batch.tgt_mask, *d_dec, dec_c(l), g_dec);
+    if (l == 0) {
+      project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
+                              g_dec, g.tgt_embedding);
     } else {
-      gru_backward_project(enc_fwd, ws.src_x, ws.enc_fwd, g_fwd, ws.d_src_x);
-      gru_backward_project(enc_bwd, ws.src_x, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
-      ws.d_src_x.leftCols(nx) += ws.d_src_x_bwd.leftCols(nx);
-      dropout_apply(ws.d_src_x, nx, drop.src);
-      embedding_backward(batch.src, ws.d_src_x, g.src_embedding);
+      gru_backward_project(dec, dec_c(l - 1).out, dec_c(l), g_dec, ws.d_dec_layer[layer(l - 1)]);
+      d_dec = &ws.d_dec_layer[layer(l - 1)];
     }
-  } else {
-    ws.d_enc_out.middleCols((Tx - 1) * B, B) += d_h0.leftCols(B);
-    gru_backward_recur(enc_fwd, batch.src_mask, ws.d_enc_out, ws.enc_fwd, g_fwd);
-    project_inputs_backward(enc_fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.d_src_x, ws.d_table,
-                            ws.enc_fwd, g_fwd, g.src_embedding);
+  }
+
+  // Each decoder layer's initial state is its encoder layer's final state.
+  for (int l = L - 1; l >= 0; --l) {
+    Mat<T>& d_out = l == L - 1 ? ws.d_enc_out : ws.d_enc_layer[layer(l)];
+    const Mat<T>& d_h0 = dec_c(l).d_h0;
+    const GruWeights<T> enc_fwd = enc_fwd_w(l);
+    GruGrads<T> g_fwd = l == 0 ? gru_grads(g.enc_fwd) : gru_grads(g.enc_fwd_up, l);
+    if (s.bidirectional) {
+      d_out.topRows(he).middleCols((Tx - 1) * B, B) += d_h0.topRows(he).leftCols(B);
+      d_out.bottomRows(he).leftCols(B) += d_h0.bottomRows(he).leftCols(B);
+      reserve(ws.d_enc_half, he, nx);
+      ws.d_enc_half.leftCols(nx) = d_out.topRows(he).leftCols(nx);
+      gru_backward_recur(enc_fwd, batch.src_mask, ws.d_enc_half, enc_fwd_c(l), g_fwd);
+      ws.d_enc_half.leftCols(nx) = d_out.bottomRows(he).leftCols(nx);
+      const GruWeights<T> enc_bwd = enc_bwd_w(l);
+      GruGrads<T> g_bwd = l == 0 ? gru_grads(g.enc_bwd) : gru_grads(g.enc_bwd_up, l);
+      gru_backward_recur(enc_bwd, batch.src_mask, ws.d_enc_half, enc_bwd_c(l), g_bwd);
+      if (l > 0) {
+        gru_backward_project(enc_fwd, enc_out(l - 1), enc_fwd_c(l), g_fwd, ws.d_x_fwd);
+        gru_backward_project(enc_bwd, enc_out(l - 1), enc_bwd_c(l), g_bwd, ws.d_x_bwd);
+        Mat<T>& d_below = ws.d_enc_layer[layer(l - 1)];
+        reserve(d_below, H, nx);
+        d_below.leftCols(nx) = ws.d_x_fwd.leftCols(nx) + ws.d_x_bwd.leftCols(nx);
+      } else if (drop.src.size() == 0) {
+        gru_backward_vocabulary(enc_fwd, w.src_embedding, batch.src, ws.enc_fwd, ws.d_table, g_fwd, g.src_embedding);
+        gru_backward_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd, ws.d_table, g_bwd, g.src_embedding);
+      } else {
+        gru_backward_project(enc_fwd, ws.src_x, ws.enc_fwd, g_fwd, ws.d_src_x);
+        gru_backward_project(enc_bwd, ws.src_x, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
+        ws.d_src_x.leftCols(nx) += ws.d_src_x_bwd.leftCols(nx);
+        dropout_apply(ws.d_src_x, nx, drop.src);
+        embedding_backward(batch.src, ws.d_src_x, g.src_embedding);
+      }
+    } else {
+      d_out.middleCols((Tx - 1) * B, B) += d_h0.leftCols(B);
+      gru_backward_recur(enc_fwd, batch.src_mask, d_out, enc_fwd_c(l), g_fwd);
+      if (l > 0) {
+        gru_backward_project(enc_fwd, enc_out(l - 1), enc_fwd_c(l), g_fwd, ws.d_enc_layer[layer(l - 1)]);
+      } else {
+        project_inputs_backward(enc_fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.d_src_x, ws.d_table,
+                                ws.enc_fwd, g_fwd, g.src_embedding);
+      }
+    }
   }
   return loss;
 }

@@ -146,6 +146,7 @@ void validate(const TrainOptions& o) {
   require(o.model.hidden >= 1 && o.model.hidden <= 8192, "--hidden must be in 1..8192");
   require(o.model.embedding >= 1 && o.model.embedding <= 8192, "--embedding must be in 1..8192");
   require(!o.model.bidirectional || o.model.hidden % 2 == 0, "--bidirectional needs an even --hidden");
+  require(o.model.layers >= 1 && o.model.layers <= Hyperparameters::kMaxLayers, "--layers must be 1 to 8");
   require(o.dropout >= 0 && o.dropout < 1, "--dropout must be in [0, 1)");
   require(o.embedding_dropout >= 0 && o.embedding_dropout < 1, "--embedding-dropout must be in [0, 1)");
   require(o.learning_rate > 0, "--lr must be > 0");
@@ -176,7 +177,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
 
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
-                              options.model.bidirectional};
+                              options.model.bidirectional, options.model.layers};
   const std::size_t n_params = detail::parameter_count(shapes);
   std::mt19937_64 rng(options.seed);
   detail::FloatBuffer params(n_params);

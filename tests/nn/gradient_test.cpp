@@ -270,9 +270,9 @@ TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
 }
 
 // The whole model on a tiny padded batch, dropout masks fixed.
-void check_whole_model(bool bidirectional, bool embedding_dropout) {
+void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1) {
   Rng rng;
-  const Shapes shapes{7, 8, 3, 4, bidirectional};
+  const Shapes shapes{7, 8, 3, 4, bidirectional, layers};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
   Batch<double> batch;
   batch.size = 2;
@@ -311,8 +311,9 @@ void check_whole_model(bool bidirectional, bool embedding_dropout) {
     std::vector<double> scratch(params.size(), 0.0);
     return run(scratch);
   };
-  expect_gradient(bidirectional ? "bidirectional model" : "unidirectional model", params.data(), params.size(),
-                  grad, loss);
+  const std::string what = std::string(bidirectional ? "bidirectional" : "unidirectional") + " model, " +
+                           std::to_string(layers) + " layers";
+  expect_gradient(what.c_str(), params.data(), params.size(), grad, loss);
 }
 
 // Without embedding dropout the inputs go through the vocabulary projection
@@ -321,6 +322,10 @@ TEST(GradientCheck, WholeModelUnidirectional) { check_whole_model(false, false);
 TEST(GradientCheck, WholeModelBidirectional) { check_whole_model(true, false); }
 TEST(GradientCheck, WholeModelUnidirectionalEmbeddingDropout) { check_whole_model(false, true); }
 TEST(GradientCheck, WholeModelBidirectionalEmbeddingDropout) { check_whole_model(true, true); }
+// Stacked layers: every parameter of every layer, including the third's.
+TEST(GradientCheck, WholeModelUnidirectionalThreeLayers) { check_whole_model(false, false, 3); }
+TEST(GradientCheck, WholeModelBidirectionalThreeLayers) { check_whole_model(true, false, 3); }
+TEST(GradientCheck, WholeModelBidirectionalTwoLayersEmbeddingDropout) { check_whole_model(true, true, 2); }
 
 }  // namespace
 }  // namespace nlbtc::nn::detail

@@ -165,8 +165,9 @@ TEST(Training, RejectsBadOptions) {
 // The decoder's incremental path and the trainer's batched path compute the
 // same function: the log-probability of a gold sequence forced through beam
 // search equals minus the training loss of that pair.
-TEST(Decoding, ForcedDecodingMatchesTrainingLoss) {
-  const Model& model = tiny_model();
+// Decoding (inference code) and the training loss (training code) compute
+// the same network: the forced decode's log-probability is minus the loss.
+void expect_forced_decoding_matches_training_loss(const Model& model) {
   const TrainingPair& pair = kTiny[3];
   std::vector<int> gold;
   for (const std::string& t : tokenize(pair.target)) gold.push_back(model.target_vocabulary().id(t));
@@ -197,6 +198,56 @@ TEST(Decoding, ForcedDecodingMatchesTrainingLoss) {
   const float loss = detail::forward_backward(impl.weights(), impl.shapes(), b, {}, ws, g);
   EXPECT_NEAR(best[0].log_prob, -loss, 1e-4 * std::max(1.0f, loss));
   EXPECT_NEAR(best[0].score, best[0].log_prob / static_cast<double>(gold.size() + 1), 1e-12);
+}
+
+TEST(Decoding, ForcedDecodingMatchesTrainingLoss) { expect_forced_decoding_matches_training_loss(tiny_model()); }
+
+const Model& two_layer_model() {
+  static const Model model = [] {
+    TrainOptions o = tiny_options();
+    o.model.layers = 2;
+    return train(kTiny, {}, o);
+  }();
+  return model;
+}
+
+TEST(Layers, TwoLayerModelLearnsTheTinyCorpus) {
+  const Model& model = two_layer_model();
+  EXPECT_EQ(model.hyperparameters().layers, 2);
+  DecodeOptions beam;
+  beam.beam_size = 5;
+  for (const TrainingPair& p : kTiny) {
+    EXPECT_EQ(model.translate(p.source), p.target) << p.source;
+    EXPECT_EQ(model.translate(p.source, beam), p.target) << p.source;
+  }
+}
+
+TEST(Layers, ForcedDecodingMatchesTrainingLoss) {
+  expect_forced_decoding_matches_training_loss(two_layer_model());
+  TrainOptions o = tiny_options();
+  o.model.layers = 3;
+  o.model.bidirectional = false;
+  o.epochs = 5;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+}
+
+TEST(Layers, SaveLoadKeepsTheLayersAndThePredictions) {
+  const Model& model = two_layer_model();
+  const Model loaded = Model::from_bytes(model.to_bytes(), "two-layer");
+  EXPECT_EQ(loaded.hyperparameters().layers, 2);
+  EXPECT_TRUE(std::equal(model.parameters().begin(), model.parameters().end(), loaded.parameters().begin(),
+                         loaded.parameters().end()));
+  DecodeOptions beam;
+  beam.beam_size = 5;
+  beam.n_best = 5;
+  for (const TrainingPair& p : kTiny) {
+    const auto a = model.decode(tokenize(p.source), beam), b = loaded.decode(tokenize(p.source), beam);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].tokens, b[i].tokens);
+      EXPECT_EQ(a[i].log_prob, b[i].log_prob);
+    }
+  }
 }
 
 TEST(Decoding, NeverExceedsMaxLength) {
@@ -396,6 +447,28 @@ TEST(ModelFile, HugeSizesInAValidlyChecksummedHeaderDoNotAllocate) {
   const std::string message = message_of_loading(with_valid_checksum(huge_vocabulary));
   EXPECT_EQ(message.rfind("model/robot.nlbtc: corrupt model: source vocabulary size 2147483647 is impossible", 0), 0u)
       << message;
+}
+
+// The layer count sits in bits 8-15 of the header's flags (offset 26), so a
+// one-layer file is exactly the first format's: flags 0 or 1 (bidirectional).
+TEST(ModelFile, LayerCountInTheFlagsWord) {
+  auto flags_of = [](const std::string& bytes) {
+    std::uint32_t flags = 0;
+    for (int i = 0; i < 4; ++i) flags |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[26 + i])) << (8 * i);
+    return flags;
+  };
+  EXPECT_EQ(flags_of(tiny_model().to_bytes()), 1u);
+  EXPECT_EQ(flags_of(two_layer_model().to_bytes()), 0x101u);
+  std::string nine_layers = tiny_model().to_bytes();
+  put_u32(nine_layers, 26, 0x801u);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(nine_layers)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
+  std::string unknown_flag = tiny_model().to_bytes();
+  put_u32(unknown_flag, 26, 0x3u);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(unknown_flag)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
+
+  TrainOptions o = tiny_options();
+  o.model.layers = Hyperparameters::kMaxLayers + 1;
+  EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument);
 }
 
 TEST(ModelFile, MissingFileAndDirectory) {
