@@ -211,62 +211,47 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   if (src.empty()) src.push_back(Vocabulary::kEnd);
   const int Tx = static_cast<int>(src.size());
   const int max_length = options.length_limit(source_tokens.size());
-  Mat<float> enc(H, Tx), h0(H, 1);
-  {
-    Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), hproj_parent(3 * he, 1),
-               next(he, 1);
-    const auto fwd = detail::gru_weights(w.enc_fwd);
-    for (int t = 0; t < Tx; ++t) {
-      gru_step(fwd, m.enc_fwd_wh, m.enc_fwd_table, &src[t], 1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
-      h = next;
-      enc.col(t).head(he) = h;
-    }
-    h0.topRows(he) = h;
-    if (s.bidirectional) {
-      const auto bwd = detail::gru_weights(w.enc_bwd);
-      h.setZero();
-      for (int t = Tx - 1; t >= 0; --t) {
-        gru_step(bwd, m.enc_bwd_wh, m.enc_bwd_table, &src[t], 1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
-        h = next;
-        enc.col(t).tail(he) = h;
-      }
-      h0.bottomRows(he) = h;
-    }
-  }
-  // Layers above the first read the whole output of the layer below: its
-  // input projection is one product per layer, looked up by position.
+  // One encoder direction of one layer: step k reads column ids[k] of its
+  // input-projection table (token ids for the first layer, positions above),
+  // writes rows [row, row + he) of enc and returns the final state.
   const int L = s.layers;
   std::vector<int> position(static_cast<std::size_t>(std::max(Tx, K)));
   std::iota(position.begin(), position.end(), 0);
-  std::vector<Mat<float>> upper_h0;
+  Mat<float> enc(H, Tx);
+  Mat<float> h(he, 1), enc_xproj(3 * he, 1), enc_hproj(3 * he, 1), enc_hproj_parent(3 * he, 1), step_out(he, 1);
+  auto run_direction = [&](const detail::GruWeights<float>& gw, const detail::PackedMatrix& wh,
+                           const Mat<float>& table, const int* ids, bool reverse, Eigen::Index row) {
+    h.setZero();
+    for (int k = 0; k < Tx; ++k) {
+      const int t = reverse ? Tx - 1 - k : k;
+      gru_step(gw, wh, table, &ids[t], 1, h, 1, nullptr, enc_xproj, enc_hproj_parent, enc_hproj, step_out);
+      h = step_out;
+      enc.col(t).segment(row, he) = h;
+    }
+    return Mat<float>(h);
+  };
+  // Each decoder layer starts from its encoder layer's final states.
+  std::vector<Mat<float>> layer_h0(static_cast<std::size_t>(L), Mat<float>(H, 1));
+  layer_h0[0].topRows(he) = run_direction(detail::gru_weights(w.enc_fwd), m.enc_fwd_wh, m.enc_fwd_table, src.data(),
+                                          false, 0);
+  if (s.bidirectional)
+    layer_h0[0].bottomRows(he) = run_direction(detail::gru_weights(w.enc_bwd), m.enc_bwd_wh, m.enc_bwd_table,
+                                               src.data(), true, he);
+  // Layers above the first read the whole output of the layer below: its
+  // input projection is one product per layer, looked up by position.
   for (int l = 1; l < L; ++l) {
+    const auto i = static_cast<std::size_t>(l - 1);
     const Mat<float> below = enc;
-    Mat<float> h = Mat<float>::Zero(he, 1), xproj(3 * he, 1), hproj(3 * he, 1), hproj_parent(3 * he, 1),
-               next(he, 1), h0_layer(H, 1);
     const auto fwd = detail::gru_weights(w.enc_fwd_up, l);
     Mat<float> table = fwd.wx * below;
     table.colwise() += fwd.bx.col(0);
-    for (int t = 0; t < Tx; ++t) {
-      gru_step(fwd, m.enc_fwd_up_wh[static_cast<std::size_t>(l - 1)], table, &position[static_cast<std::size_t>(t)],
-               1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
-      h = next;
-      enc.col(t).head(he) = h;
-    }
-    h0_layer.topRows(he) = h;
+    layer_h0[i + 1].topRows(he) = run_direction(fwd, m.enc_fwd_up_wh[i], table, position.data(), false, 0);
     if (s.bidirectional) {
       const auto bwd = detail::gru_weights(w.enc_bwd_up, l);
       table = bwd.wx * below;
       table.colwise() += bwd.bx.col(0);
-      h.setZero();
-      for (int t = Tx - 1; t >= 0; --t) {
-        gru_step(bwd, m.enc_bwd_up_wh[static_cast<std::size_t>(l - 1)], table,
-                 &position[static_cast<std::size_t>(t)], 1, h, 1, nullptr, xproj, hproj_parent, hproj, next);
-        h = next;
-        enc.col(t).tail(he) = h;
-      }
-      h0_layer.bottomRows(he) = h;
+      layer_h0[i + 1].bottomRows(he) = run_direction(bwd, m.enc_bwd_up_wh[i], table, position.data(), true, he);
     }
-    upper_h0.push_back(std::move(h0_layer));
   }
   // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
   // Both attention products take a handful of columns per step: packed once
@@ -277,12 +262,12 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   // state holds the distinct parent states of the live hypotheses.
   Mat<float> state(H, K), next(H, K), xproj(3 * H, K), hproj(3 * H, K), hproj_parents(3 * H, K), scores(Tx, K),
       combined(H, K), logits(V, K);
-  state.col(0) = h0;
+  state.col(0) = layer_h0[0];
   // The same for layers 1.. of the decoder; `top` is what attention reads.
   std::vector<Mat<float>> upper_state(static_cast<std::size_t>(L - 1), Mat<float>(H, K)),
       upper_next(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
   Mat<float> upper_xproj(3 * H, K);
-  for (int l = 1; l < L; ++l) upper_state[static_cast<std::size_t>(l - 1)].col(0) = upper_h0[static_cast<std::size_t>(l - 1)];
+  for (int l = 1; l < L; ++l) upper_state[static_cast<std::size_t>(l - 1)].col(0) = layer_h0[static_cast<std::size_t>(l)];
   const Mat<float>& top = L == 1 ? next : upper_next.back();
   int parents = 1;
   std::vector<int> parent_of(K, 0), slot_of_parent(K);
