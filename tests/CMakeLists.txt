@@ -10,7 +10,7 @@ function(nlbtc_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite diagnostics io grammar schema sema codegen dataset gen text nn frontend cli)
+foreach(suite diagnostics io grammar schema sema codegen dataset gen text nn frontend eval cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

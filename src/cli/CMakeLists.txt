@@ -1,7 +1,7 @@
 # The CLI is thin: it parses flags and wires the stage libraries together.
 add_executable(nlbtc main.cpp compile.cpp check.cpp score.cpp resources.cpp utterances.cpp)
 target_link_libraries(nlbtc PRIVATE
-  nlbtc_frontend nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset nlbtc_io nlbtc_diagnostics
+  nlbtc_eval nlbtc_frontend nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset nlbtc_io nlbtc_diagnostics
   CLI11::CLI11 nlbtc_warnings)
 # Subcommands that live beside their stage (train/eval with nn, gen with gen).
 if(TARGET nlbtc_cli_train)
