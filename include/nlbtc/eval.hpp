@@ -21,8 +21,9 @@ enum class Frame { FLU, FRD };
 
 // Scoring file, one row a line; blank lines and lines starting with '#' are skipped:
 //   [category<TAB>]utterance<TAB>FLU LF[<TAB>FRD LF]
-// The first column after the utterance that starts with '(' or is REFUSE is the
-// FLU column, so a category column is optional. FRD "=" means the same tree as
+// The first column from the second on that starts with '(' or is REFUSE is the
+// FLU column, so a category column is optional (and an utterance in the second
+// column must not start with '('). FRD "=" means the same tree as
 // FLU; a row without an FRD column is scored against its FLU LF in both frames.
 // REFUSE (in both LF columns) means the command must be refused.
 inline constexpr const char* kRefuse = "REFUSE";
