@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "nlbtc/ast.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
 
@@ -50,10 +49,17 @@ struct ScoreSet {
 // (FILE:LINE:COL) and the row is left out, never scored against a wrong tree.
 ScoreSet read_score_set(const SourceFile& source, const Schema& schema, DiagnosticList& diagnostics);
 
-// What stands between the utterance and the tree: the model, the text stage,
-// sema. Called with a one-line source holding the utterance; an error in
-// `diagnostics` (or no form at all) means the command was refused.
-using CompileFn = std::function<ast::Program(const SourceFile& command, DiagnosticList& diagnostics)>;
+// What the compiler under test made of one utterance.
+struct Compiled {
+  bool refused = false;             // an error, or no tree at all
+  std::string xml;                  // BehaviorTree.CPP XML of the tree, when not refused
+  std::vector<std::string> errors;  // the compiler's error messages
+};
+
+// The compiler under test (the model, the text stage, sema ...): one utterance
+// in, named `source_name` for its diagnostics. Passing it in keeps this stage
+// free of the model, and lets tests score a controlled fake.
+using CompileFn = std::function<Compiled(const std::string& utterance, const std::string& source_name)>;
 
 struct RowResult {
   const Row* row = nullptr;
@@ -81,7 +87,7 @@ struct Report {
 };
 
 // Compiles every row and compares. Deterministic when `compile` is.
-Report score(const ScoreSet& set, Frame frame, const Schema& schema, const CompileFn& compile);
+Report score(const ScoreSet& set, Frame frame, const CompileFn& compile);
 
 // The report as `nlbtc score` prints it: with `list_misses`, first every row
 // that came out wrong (FILE:LINE, utterance, wanted and got trees, reasons),
@@ -95,6 +101,7 @@ std::string compact_tree(const std::string& xml);
 
 // Element by element, attribute by attribute; attribute values equal as
 // strings or, when both are numbers, to `relative_tolerance` of the larger.
+// <TreeNodesModel> is left out: it only restates which actions the trees use.
 bool same_tree(const std::string& expected_xml, const std::string& got_xml, double relative_tolerance = 1e-3);
 
 }  // namespace nlbtc::eval

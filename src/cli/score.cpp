@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "nlbtc/codegen.hpp"
 #include "nlbtc/eval.hpp"
 #include "nlbtc/frontend.hpp"
 #include "program_output.hpp"
@@ -40,13 +41,22 @@ int run_score(const ScoreCommand& command, const std::string& argv0) {
   frontend::Options options;
   options.beam = command.beam;
   options.constrained = !command.unconstrained;
-  const eval::CompileFn compile = [&](const SourceFile& one_command, DiagnosticList& compile_diagnostics) {
-    return frontend::compile_commands(one_command, *model, *schema, options, compile_diagnostics);
+  const eval::CompileFn compile = [&](const std::string& utterance, const std::string& source_name) {
+    const SourceFile one_command(source_name, utterance);
+    DiagnosticList compile_diagnostics;
+    const ast::Program program = frontend::compile_commands(one_command, *model, *schema, options, compile_diagnostics);
+    eval::Compiled compiled;
+    compiled.refused = compile_diagnostics.has_errors() || program.forms.empty();
+    for (const Diagnostic& d : compile_diagnostics.all()) {
+      if (d.severity == Severity::Error) compiled.errors.push_back(d.message);
+    }
+    if (!compiled.refused) compiled.xml = emit_xml(program, *schema);
+    return compiled;
   };
   // The schema does not declare its body frame yet (helper motion adds
   // nlbtc_frame); until it does, --frame picks the expected column.
   const eval::Frame frame = command.frame == "FRD" ? eval::Frame::FRD : eval::Frame::FLU;
-  const eval::Report report = eval::score(set, frame, *schema, compile);
+  const eval::Report report = eval::score(set, frame, compile);
   std::cout << eval::format_report(report, command.errors);
   return diagnostics.has_errors() ? kExitInputErrors : kExitOk;
 }

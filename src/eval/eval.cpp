@@ -21,8 +21,8 @@ namespace {
 constexpr std::size_t kFlu = static_cast<std::size_t>(Frame::FLU);
 constexpr std::size_t kFrd = static_cast<std::size_t>(Frame::FRD);
 
-// Trees are compared without the <TreeNodesModel>: it only restates which
-// actions the tree uses, so it differs exactly when the tree does.
+// The expected trees are written without the <TreeNodesModel>, which
+// same_tree skips anyway.
 const XmlOptions kCompareXml{XmlFormat::V4, /*include_nodes_model=*/false};
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -166,6 +166,14 @@ int attribute_count(const tinyxml2::XMLElement& element) {
   return count;
 }
 
+bool is_nodes_model(const tinyxml2::XMLElement& element) { return std::string_view(element.Name()) == "TreeNodesModel"; }
+
+// The next child element that is part of a tree (not the <TreeNodesModel>).
+const tinyxml2::XMLElement* next_tree_element(const tinyxml2::XMLElement* element) {
+  while (element != nullptr && is_nodes_model(*element)) element = element->NextSiblingElement();
+  return element;
+}
+
 bool same_element(const tinyxml2::XMLElement& expected, const tinyxml2::XMLElement& got, double relative_tolerance) {
   if (std::string_view(expected.Name()) != got.Name()) return false;
   if (attribute_count(expected) != attribute_count(got)) return false;
@@ -173,9 +181,10 @@ bool same_element(const tinyxml2::XMLElement& expected, const tinyxml2::XMLEleme
     const char* value = got.Attribute(a->Name());
     if (value == nullptr || !same_value(a->Value(), value, relative_tolerance)) return false;
   }
-  const tinyxml2::XMLElement* e = expected.FirstChildElement();
-  const tinyxml2::XMLElement* g = got.FirstChildElement();
-  for (; e != nullptr && g != nullptr; e = e->NextSiblingElement(), g = g->NextSiblingElement()) {
+  const tinyxml2::XMLElement* e = next_tree_element(expected.FirstChildElement());
+  const tinyxml2::XMLElement* g = next_tree_element(got.FirstChildElement());
+  for (; e != nullptr && g != nullptr;
+       e = next_tree_element(e->NextSiblingElement()), g = next_tree_element(g->NextSiblingElement())) {
     if (!same_element(*e, *g, relative_tolerance)) return false;
   }
   return e == nullptr && g == nullptr;
@@ -282,7 +291,7 @@ std::string compact_tree(const std::string& xml) {
   return out;
 }
 
-Report score(const ScoreSet& set, Frame frame, const Schema& schema, const CompileFn& compile) {
+Report score(const ScoreSet& set, Frame frame, const CompileFn& compile) {
   Report report;
   report.name = set.name;
   report.frame = frame;
@@ -290,21 +299,16 @@ Report score(const ScoreSet& set, Frame frame, const Schema& schema, const Compi
   std::map<std::string, std::size_t> category_index;
   const auto column = static_cast<std::size_t>(frame);
   for (const Row& row : set.rows) {
+    Compiled compiled = compile(row.utterance, set.name);
     RowResult result;
     result.row = &row;
-    SourceFile command(set.name, row.utterance);
-    DiagnosticList diagnostics;
-    const ast::Program program = compile(command, diagnostics);
-    result.refused = diagnostics.has_errors() || program.forms.empty();
-    for (const Diagnostic& d : diagnostics.all()) {
-      if (d.severity == Severity::Error) result.reasons.push_back(d.message);
-    }
+    result.refused = compiled.refused;
+    result.reasons = std::move(compiled.errors);
     if (result.refused) {
       result.right = row.must_refuse();
     } else {
-      const std::string got_xml = emit_xml(program, schema, kCompareXml);
-      result.got = compact_tree(got_xml);
-      result.right = !row.must_refuse() && same_tree(*row.expected_xml[column], got_xml);
+      result.got = compact_tree(compiled.xml);
+      result.right = !row.must_refuse() && same_tree(*row.expected_xml[column], compiled.xml);
     }
 
     ++report.overall.total;

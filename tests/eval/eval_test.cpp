@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "nlbtc/codegen.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
@@ -28,18 +29,23 @@ Schema robot_schema() {
 }
 
 // A compiler whose answer to each utterance is fixed: the LF it "decodes", or
-// no entry at all, which it refuses with a located error.
+// no entry at all, which it refuses.
 eval::CompileFn fake_compiler(const Schema& schema, std::map<std::string, std::string> answers) {
-  return [&schema, answers = std::move(answers)](const SourceFile& command, DiagnosticList& diagnostics) {
-    const auto it = answers.find(command.text());
+  return [&schema, answers = std::move(answers)](const std::string& utterance, const std::string& source_name) {
+    eval::Compiled compiled;
+    const auto it = answers.find(utterance);
     if (it == answers.end()) {
-      diagnostics.error({{1, 1}, {1, 2}}, "cannot place \"" + command.text() + "\"");
-      return nlbtc::ast::Program{};
+      compiled.refused = true;
+      compiled.errors.push_back("cannot place \"" + utterance + "\"");
+      return compiled;
     }
-    SourceFile lf(command.name(), it->second);
-    nlbtc::ast::Program program = nlbtc::parse_lf(lf, diagnostics);
+    SourceFile lf(source_name, it->second);
+    DiagnosticList diagnostics;
+    const nlbtc::ast::Program program = nlbtc::parse_lf(lf, diagnostics);
     nlbtc::validate(program, schema, diagnostics);
-    return program;
+    if (diagnostics.has_errors()) throw std::logic_error("the fake's own LF is wrong: " + it->second);
+    compiled.xml = nlbtc::emit_xml(program, schema);  // with its <TreeNodesModel>, which same_tree skips
+    return compiled;
   };
 }
 
@@ -91,7 +97,7 @@ TEST_F(Eval, ReadsCategoriesBothFramesAndRefusals) {
 }
 
 TEST_F(Eval, ExactReportUnderFlu) {
-  const eval::Report report = eval::score(set_, eval::Frame::FLU, schema_, fake_compiler(schema_, kAnswers));
+  const eval::Report report = eval::score(set_, eval::Frame::FLU, fake_compiler(schema_, kAnswers));
   EXPECT_EQ(eval::format_report(report, false),
             "fully right: 4/7 = 57.1% (FLU trees)\n"
             "  directions  2/2 = 100.0%\n"
@@ -104,7 +110,7 @@ TEST_F(Eval, ExactReportUnderFlu) {
 }
 
 TEST_F(Eval, FrdUsesTheFrdColumn) {
-  const eval::Report report = eval::score(set_, eval::Frame::FRD, schema_, fake_compiler(schema_, kAnswers));
+  const eval::Report report = eval::score(set_, eval::Frame::FRD, fake_compiler(schema_, kAnswers));
   EXPECT_EQ(report.overall.right, 3);
   EXPECT_EQ(report.categories[0].category, "directions");
   EXPECT_EQ(report.categories[0].right, 1);
@@ -113,7 +119,7 @@ TEST_F(Eval, FrdUsesTheFrdColumn) {
 }
 
 TEST_F(Eval, ListsEveryMissWithWantGotAndReason) {
-  const eval::Report report = eval::score(set_, eval::Frame::FRD, schema_, fake_compiler(schema_, kAnswers));
+  const eval::Report report = eval::score(set_, eval::Frame::FRD, fake_compiler(schema_, kAnswers));
   const std::string text = eval::format_report(report, true);
   EXPECT_EQ(text.substr(0, text.find("fully right")),
             "set.tsv:3: [directions] go left 2 meters\n"
@@ -133,7 +139,7 @@ TEST_F(Eval, ListsEveryMissWithWantGotAndReason) {
 }
 
 TEST_F(Eval, RefuseRowsAreRightOnlyWhenRefused) {
-  const eval::Report report = eval::score(set_, eval::Frame::FLU, schema_, fake_compiler(schema_, kAnswers));
+  const eval::Report report = eval::score(set_, eval::Frame::FLU, fake_compiler(schema_, kAnswers));
   EXPECT_TRUE(report.results[4].refused);
   EXPECT_TRUE(report.results[4].right);  // make me a sandwich: refused
   EXPECT_FALSE(report.results[5].refused);
@@ -145,7 +151,7 @@ TEST_F(Eval, RefuseRowsAreRightOnlyWhenRefused) {
   EXPECT_EQ(report.in_scope_refused.right, 1);
   EXPECT_EQ(report.in_scope_refused.total, 5);
   // A compiler that refuses everything gets every refusal and nothing else.
-  const eval::Report refuse_all = eval::score(set_, eval::Frame::FLU, schema_, fake_compiler(schema_, {}));
+  const eval::Report refuse_all = eval::score(set_, eval::Frame::FLU, fake_compiler(schema_, {}));
   EXPECT_EQ(refuse_all.overall.right, 2);
   EXPECT_EQ(refuse_all.in_scope_refused.right, 5);
 }
@@ -166,6 +172,11 @@ TEST(EvalTolerance, NumbersToOneTenthOfAPercent) {
   EXPECT_FALSE(eval::same_tree(move_x("1"), "<root><BehaviorTree ID=\"MainTree\"><Move y=\"1\"/></BehaviorTree></root>"));
   EXPECT_FALSE(eval::same_tree(move_x("1"), "<root><BehaviorTree ID=\"MainTree\"><Move x=\"1\" y=\"1\"/></BehaviorTree></root>"));
   EXPECT_FALSE(eval::same_tree(move_x("1"), "not xml"));
+  // The nodes model only restates the actions used; another tree is a difference.
+  EXPECT_TRUE(eval::same_tree(move_x("1"), "<root><BehaviorTree ID=\"MainTree\"><Move x=\"1\"/></BehaviorTree>"
+                                           "<TreeNodesModel><Action ID=\"Move\"/></TreeNodesModel></root>"));
+  EXPECT_FALSE(eval::same_tree(move_x("1"), "<root><BehaviorTree ID=\"MainTree\"><Move x=\"1\"/></BehaviorTree>"
+                                            "<BehaviorTree ID=\"patrol\"><Gate/></BehaviorTree></root>"));
 }
 
 TEST(EvalTolerance, AppliesToScoredRows) {
@@ -177,7 +188,7 @@ TEST(EvalTolerance, AppliesToScoredRows) {
   DiagnosticList diagnostics;
   const eval::ScoreSet set = eval::read_score_set(source, schema, diagnostics);
   ASSERT_EQ(set.rows.size(), 3u);
-  const eval::Report report = eval::score(set, eval::Frame::FLU, schema,
+  const eval::Report report = eval::score(set, eval::Frame::FLU,
                                           fake_compiler(schema, {{"a", "( seq ( move ( x lambda ( $0 ( 0.61 ) ) ) ) )"},
                                                                  {"b", "( seq ( move ( x lambda ( $0 ( 0.611 ) ) ) ) )"},
                                                                  {"c", "( seq ( say ( words lambda ( $0 ( 2 ) ) ) ) )"}}));
