@@ -31,6 +31,15 @@ class Driver;
 }
 }
 
+// The incremental prefix analysis (src/grammar/incremental.cpp) walks this
+// parser's own LALR tables, which lalr1.cc keeps private; this hook (expanded
+// inside the parser class) lets that one class read them. Bison 3.8 has it;
+// should a later Bison drop it, the build fails rather than the constraint
+// drifting from the grammar.
+%code yy_bison_internal_hook {
+  friend class Automaton;
+}
+
 %code {
 #include "driver.hpp"
 

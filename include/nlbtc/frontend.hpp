@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,8 +33,8 @@ struct DecodeContext {
 // positions, only the current action's unused parameters, a lambda variable
 // $k only for an unused value of the port's type and then exactly s<k>, only
 // counts the utterance mentions, and </s> only once every value is used.
-nn::ConstraintFn make_constraint(const nn::Vocabulary& target_vocabulary, const Schema& schema,
-                                 const DecodeContext& context);
+std::shared_ptr<const nn::Constraint> make_constraint(const nn::Vocabulary& target_vocabulary, const Schema& schema,
+                                                      const DecodeContext& context);
 
 struct Options {
   int beam = 5;

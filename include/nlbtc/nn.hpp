@@ -99,12 +99,34 @@ struct TrainingProgress {
 };
 using ProgressFn = std::function<void(const TrainingProgress&)>;
 
-// Decides which output ids may follow `prefix` (output ids so far, without
-// <s>). `allowed` arrives sized to the output vocabulary and all zero; set
+// Decides which output ids may follow a hypothesis, keeping what it knows of
+// each hypothesis in a State of its own, so no step re-reads a whole prefix
+// (as grammar-constrained decoders keep a parser state per hypothesis). Beam
+// search asks start() for the empty hypothesis's state and, for every
+// extension it keeps, advance()s a clone() of the parent's state by the new id:
+// a hypothesis that branches gets one copy per branch.
+//
+// allow(): `allowed` arrives sized to the output vocabulary and all zero; set
 // allowed[id] = 1 for each permitted id (Vocabulary::kEnd to allow stopping).
 // Everything else gets probability zero. A hypothesis with nothing allowed is
 // dropped.
+class Constraint {
+ public:
+  class State {
+   public:
+    virtual ~State() = default;
+    virtual std::unique_ptr<State> clone() const = 0;
+  };
+  virtual ~Constraint() = default;
+  virtual std::unique_ptr<State> start() const = 0;
+  virtual void allow(const State& state, std::vector<std::uint8_t>& allowed) const = 0;
+  virtual void advance(State& state, int id) const = 0;
+};
+
+// A constraint that only needs the prefix (output ids so far, without <s>):
+// its state is the prefix itself. For tests and simple rules.
 using ConstraintFn = std::function<void(std::span<const int> prefix, std::vector<std::uint8_t>& allowed)>;
+std::shared_ptr<const Constraint> prefix_constraint(ConstraintFn allow);
 
 struct DecodeOptions {
   int beam_size = 1;       // 1 is greedy search
@@ -120,7 +142,7 @@ struct DecodeOptions {
   static constexpr int kMinimumAutomaticLength = 100;
   static constexpr int kMaximumAutomaticLength = 1000;
   int length_limit(std::size_t source_tokens) const;
-  ConstraintFn constraint; // empty: unconstrained
+  std::shared_ptr<const Constraint> constraint;  // null: unconstrained
 };
 
 struct Hypothesis {

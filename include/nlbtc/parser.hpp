@@ -1,12 +1,14 @@
 // Stage 1 of the back end: LF text -> typed AST (Flex + Bison, grammar/lf.{l,y}).
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "nlbtc/ast.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/source.hpp"
 
 namespace nlbtc {
@@ -24,17 +26,6 @@ struct ParseOptions {
 ast::Program parse_lf(const SourceFile& source, DiagnosticList& diagnostics,
                       const ParseOptions& options = {});
 
-// Terminal classes of the LF grammar, as the decoder sees them.
-enum class Terminal {
-  LParen, RParen, Seq, Fallback, Repeat, Retry, SubTree, Run, Lambda,
-  Identifier, LambdaVar /* $k */, Placeholder /* s<k> */, Integer, Decimal, String,
-  EndOfInput, Invalid
-};
-
-// The terminal class of one whitespace-separated LF token, as the lexer
-// would classify it ("(" -> LParen, "move" -> Identifier, "$0" -> LambdaVar).
-Terminal classify_lf_token(std::string_view token);
-
 // Which terminals may follow a whitespace-tokenized prefix, read from the
 // Bison automaton itself (LAC), so the constraint can never drift from the
 // grammar. `viable` is false when the prefix already contains an error.
@@ -43,6 +34,36 @@ struct PrefixAnalysis {
   std::vector<Terminal> expected;  // sorted, unique; EndOfInput when the prefix is complete
 };
 PrefixAnalysis analyze_lf_prefix(std::span<const std::string> tokens);
+
+// The same analysis one token at a time, for a decoder that extends many
+// prefixes: push() reads one more token, and copying a state branches it. It
+// steps through the Bison parser's own LALR tables with the checks of the
+// driver (token classes, index and count ranges, nesting depth), and gives
+// the answer of analyze_lf_prefix on every prefix (tests/grammar/prefix_test.cpp
+// and the fuzz target compare the two).
+class LfPrefixState {
+ public:
+  LfPrefixState();  // the empty prefix
+
+  // Reads one whitespace token. A state that is not viable stays so.
+  void push(std::string_view token);
+
+  bool viable() const { return viable_; }
+  // Whether `terminal` may come next; never true once not viable.
+  bool expects(Terminal terminal) const { return (expected_ >> static_cast<unsigned>(terminal) & 1u) != 0; }
+  // As analyze_lf_prefix reports it.
+  PrefixAnalysis analysis() const;
+
+ private:
+  void fail();
+  void push_expected();  // recomputes expected_ from the stack
+
+  std::vector<int> stack_;      // LR states, the start state first
+  int depth_ = 0;               // open parentheses
+  bool count_follows_ = false;  // the last token was "repeat" or "retry"
+  bool viable_ = true;
+  std::uint32_t expected_ = 0;  // bit t: Terminal t may come next
+};
 
 // One token as the scanner sees it, for tests and tooling. Lexical errors are
 // reported to `diagnostics` and appear as Terminal::Invalid; the list ends

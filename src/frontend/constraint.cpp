@@ -1,24 +1,19 @@
-// The decoder's constraint. Syntax comes from the Bison automaton
-// (analyze_lf_prefix); this file only adds what the grammar cannot know: the
-// schema's names and types and the values this utterance actually holds.
+// The decoder's constraint. Syntax comes from the Bison automaton (an
+// LfPrefixState per hypothesis, stepped through the parser's own tables); this
+// file only adds what the grammar cannot know: the schema's names and types and
+// the values this utterance actually holds. Each hypothesis carries both as its
+// nn::Constraint::State, advanced by one token per step and copied when beam
+// search branches, so no step re-reads the prefix.
 #include <algorithm>
 #include <charconv>
 #include <optional>
 
 #include "nlbtc/frontend.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/parser.hpp"
 
 namespace nlbtc::frontend {
 namespace {
-
-// Index k of "s<k>", "$<k>" or "r<k>"; nullopt for anything else.
-std::optional<int> indexed(std::string_view token, char prefix) {
-  if (token.size() < 2 || token[0] != prefix) return std::nullopt;
-  int k = 0;
-  const auto [end, ec] = std::from_chars(token.data() + 1, token.data() + token.size(), k);
-  if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
-  return k;
-}
 
 enum class FrameKind { Open, Control, Decorator, Run, SubTree, Action, Param, LambdaBody, Value };
 
@@ -42,8 +37,8 @@ struct PrefixContext {
   std::vector<bool> count_used;
   bool finished = false;  // a whole top-level form has been closed
 
-  void read(std::string_view token, const Schema& schema, const DecodeContext& context) {
-    if (token == "(") {
+  void read(std::string_view token, Terminal terminal, const Schema& schema, const DecodeContext& context) {
+    if (terminal == Terminal::LParen) {
       FrameKind kind = FrameKind::Open;
       if (!stack.empty() && stack.back().kind == FrameKind::Param) kind = FrameKind::LambdaBody;
       else if (!stack.empty() && stack.back().kind == FrameKind::LambdaBody) kind = FrameKind::Value;
@@ -52,7 +47,7 @@ struct PrefixContext {
       stack.push_back(std::move(frame));
       return;
     }
-    if (token == ")") {
+    if (terminal == Terminal::RParen) {
       if (stack.empty()) return;
       stack.pop_back();
       if (stack.empty()) {
@@ -65,13 +60,13 @@ struct PrefixContext {
     if (stack.empty()) return;
     Frame& top = stack.back();
     if (top.kind == FrameKind::Open) {
-      if (token == "seq" || token == "fallback") {
+      if (terminal == Terminal::Seq || terminal == Terminal::Fallback) {
         top.kind = FrameKind::Control;
-        top.is_sequence = token == "seq";
+        top.is_sequence = terminal == Terminal::Seq;
       }
-      else if (token == "repeat" || token == "retry") top.kind = FrameKind::Decorator;
-      else if (token == "run") top.kind = FrameKind::Run;
-      else if (token == "subtree") top.kind = FrameKind::SubTree;
+      else if (terminal == Terminal::Repeat || terminal == Terminal::Retry) top.kind = FrameKind::Decorator;
+      else if (terminal == Terminal::Run) top.kind = FrameKind::Run;
+      else if (terminal == Terminal::SubTree) top.kind = FrameKind::SubTree;
       else if (stack.size() >= 2 && stack[stack.size() - 2].kind == FrameKind::Action) {
         Frame& action = stack[stack.size() - 2];
         top.kind = FrameKind::Param;
@@ -86,7 +81,7 @@ struct PrefixContext {
       return;
     }
     if (top.kind == FrameKind::LambdaBody) {
-      if (const auto k = indexed(token, '$')) {
+      if (const auto k = lf::parse_lambda_var(token)) {
         top.lambda_index = *k;
         if (*k >= 0 && static_cast<std::size_t>(*k) < value_used.size()) value_used[static_cast<std::size_t>(*k)] = true;
       }
@@ -112,36 +107,48 @@ struct PrefixContext {
 
 bool port_takes_number(const PortSpec& port) { return port.type != PortType::String; }
 
-class Constraint {
+class GrammarConstraint final : public nn::Constraint {
  public:
-  Constraint(const nn::Vocabulary& vocabulary, const Schema& schema, DecodeContext context)
+  GrammarConstraint(const nn::Vocabulary& vocabulary, const Schema& schema, DecodeContext context)
       : vocabulary_(vocabulary), schema_(schema), context_(std::move(context)) {
     terminals_.reserve(static_cast<std::size_t>(vocabulary.size()));
     for (int id = 0; id < vocabulary.size(); ++id) terminals_.push_back(classify_lf_token(vocabulary.token(id)));
   }
 
-  void operator()(std::span<const int> prefix, std::vector<std::uint8_t>& allowed) const {
-    tokens_.clear();
-    for (int id : prefix) tokens_.push_back(vocabulary_.token(id));
-    const PrefixAnalysis analysis = analyze_lf_prefix(tokens_);
-    if (!analysis.viable) return;
-
+  // Where one hypothesis stands: the parser state and what the prefix built.
+  struct Hypothesis final : State {
+    LfPrefixState syntax;
     PrefixContext where;
-    where.value_used.assign(context_.value_is_number.size(), false);
-    where.count_used.assign(context_.counts.size(), false);
-    for (const std::string& token : tokens_) where.read(token, schema_, context_);
+    std::unique_ptr<State> clone() const override { return std::make_unique<Hypothesis>(*this); }
+  };
 
+  std::unique_ptr<State> start() const override {
+    auto state = std::make_unique<Hypothesis>();
+    state->where.value_used.assign(context_.value_is_number.size(), false);
+    state->where.count_used.assign(context_.counts.size(), false);
+    return state;
+  }
+
+  void advance(State& state, int id) const override {
+    auto& hypothesis = static_cast<Hypothesis&>(state);
+    const std::string& token = vocabulary_.token(id);
+    hypothesis.syntax.push(token);
+    // Nothing follows a non-viable prefix, so what it built no longer matters.
+    if (hypothesis.syntax.viable()) hypothesis.where.read(token, terminal_of(id), schema_, context_);
+  }
+
+  void allow(const State& state, std::vector<std::uint8_t>& allowed) const override {
+    const auto& hypothesis = static_cast<const Hypothesis&>(state);
+    if (!hypothesis.syntax.viable()) return;
+    const PrefixContext& where = hypothesis.where;
     if (where.finished) {  // the model writes one form per command
       const bool all_values_used = std::all_of(where.value_used.begin(), where.value_used.end(), [](bool b) { return b; });
       if (all_values_used) allowed[nn::Vocabulary::kEnd] = 1;
       return;
     }
-    const auto expects = [&](Terminal t) {
-      return std::binary_search(analysis.expected.begin(), analysis.expected.end(), t);
-    };
     for (int id = 0; id < vocabulary_.size(); ++id) {
-      const Terminal terminal = terminals_[static_cast<std::size_t>(id)];
-      if (terminal == Terminal::Invalid || terminal == Terminal::EndOfInput || !expects(terminal)) continue;
+      const Terminal terminal = terminal_of(id);
+      if (terminal == Terminal::Invalid || terminal == Terminal::EndOfInput || !hypothesis.syntax.expects(terminal)) continue;
       if (permits(terminal, vocabulary_.token(id), where)) allowed[static_cast<std::size_t>(id)] = 1;
     }
   }
@@ -177,7 +184,7 @@ class Constraint {
       case Terminal::Identifier: {
         if (!top) return false;
         if (top->kind == FrameKind::Run) {
-          const auto k = indexed(token, 'r');
+          const auto k = lf::parse_routine(token);
           return k && *k < context_.routines;
         }
         if (top->kind != FrameKind::Open) return false;
@@ -188,7 +195,7 @@ class Constraint {
         return schema_.find_by_lf_name(token) != nullptr;
       }
       case Terminal::LambdaVar: {
-        const auto k = indexed(token, '$');
+        const auto k = lf::parse_lambda_var(token);
         if (!k || *k < 0 || static_cast<std::size_t>(*k) >= where.value_used.size() || where.value_used[static_cast<std::size_t>(*k)]) {
           return false;
         }
@@ -198,7 +205,7 @@ class Constraint {
                context_.value_is_number[static_cast<std::size_t>(*k)];
       }
       case Terminal::Placeholder: {
-        const auto k = indexed(token, 's');
+        const auto k = lf::parse_placeholder(token);
         return k && parent && parent->kind == FrameKind::LambdaBody && *k == parent->lambda_index;
       }
       case Terminal::Integer: {
@@ -230,19 +237,19 @@ class Constraint {
     return true;
   }
 
+  Terminal terminal_of(int id) const { return terminals_[static_cast<std::size_t>(id)]; }
+
   const nn::Vocabulary& vocabulary_;
   const Schema& schema_;
   DecodeContext context_;
-  std::vector<Terminal> terminals_;
-  mutable std::vector<std::string> tokens_;  // scratch, reused across steps of one decode
+  std::vector<Terminal> terminals_;  // of each output id
 };
 
 }  // namespace
 
-nn::ConstraintFn make_constraint(const nn::Vocabulary& target_vocabulary, const Schema& schema,
-                                 const DecodeContext& context) {
-  auto constraint = std::make_shared<Constraint>(target_vocabulary, schema, context);
-  return [constraint](std::span<const int> prefix, std::vector<std::uint8_t>& allowed) { (*constraint)(prefix, allowed); };
+std::shared_ptr<const nn::Constraint> make_constraint(const nn::Vocabulary& target_vocabulary, const Schema& schema,
+                                                      const DecodeContext& context) {
+  return std::make_shared<GrammarConstraint>(target_vocabulary, schema, context);
 }
 
 }  // namespace nlbtc::frontend

@@ -188,15 +188,12 @@ void Driver::add_form(std::optional<std::string> subtree_name, SourceRange name_
 }
 
 long long Driver::count(const std::string& spelling, const SourceRange& range) {
-  std::string_view digits = spelling;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-  long long value = 0;
-  const auto [end, status] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (status != std::errc{} || end != digits.data() + digits.size()) {
+  const std::optional<long long> value = parse_count(spelling);
+  if (!value) {
     error(range, "count " + quoted(spelling) + " is out of range");
     return 0;
   }
-  return value;
+  return *value;
 }
 
 ast::Value Driver::number(std::string spelling, const SourceRange& range) {

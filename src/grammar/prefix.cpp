@@ -1,7 +1,7 @@
 // The decoder's grammar constraint: which terminals may follow a prefix,
 // read from the Bison automaton by feeding it an end-of-prefix sentinel and
 // capturing the LAC-checked expected set of the resulting syntax error.
-#include <charconv>
+#include <optional>
 
 #include "driver.hpp"
 
@@ -33,13 +33,14 @@ class TokenListSource final : public TokenSource {
       case Terminal::Run: return Parser::make_RUN(range);
       case Terminal::Lambda: return Parser::make_LAMBDA(range);
       case Terminal::Identifier: return Parser::make_IDENTIFIER(token, range);
-      case Terminal::LambdaVar: return Parser::make_LAMBDA_VAR(index(token, range), range);
-      case Terminal::Placeholder: return Parser::make_PLACEHOLDER(index(token, range), range);
+      case Terminal::LambdaVar: return Parser::make_LAMBDA_VAR(index(parse_lambda_var(token), range), range);
+      case Terminal::Placeholder: return Parser::make_PLACEHOLDER(index(parse_placeholder(token), range), range);
       case Terminal::Integer:
         // A repeat/retry count is range-checked only when its rule is reduced,
         // after the closing ')': check it here so the prefix is non-viable as
         // soon as parse_lf would reject the form.
-        if (next_ >= 2 && (tokens_[next_ - 2] == "repeat" || tokens_[next_ - 2] == "retry")) {
+        if (next_ >= 2 && (tokens_[next_ - 2] == spelling(Terminal::Repeat) ||
+                           tokens_[next_ - 2] == spelling(Terminal::Retry))) {
           driver_.count(token, range);
         }
         return Parser::make_INTEGER(token, range);
@@ -58,11 +59,9 @@ class TokenListSource final : public TokenSource {
   }
 
  private:
-  int index(const std::string& token, const SourceRange& range) {
-    int value = 0;
-    const auto [end, status] = std::from_chars(token.data() + 1, token.data() + token.size(), value);
-    if (status != std::errc{} || end != token.data() + token.size()) driver_.error(range, "index out of range");
-    return value;
+  int index(std::optional<int> k, const SourceRange& range) {
+    if (!k) driver_.error(range, "index out of range");
+    return k.value_or(0);
   }
 
   std::span<const std::string> tokens_;

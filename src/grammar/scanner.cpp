@@ -46,22 +46,20 @@ Parser::symbol_type FlexTokenSource::identifier() {
   return note_token_end(Parser::make_IDENTIFIER(std::string(lexeme()), range_));
 }
 
-int FlexTokenSource::index_value(std::string_view digits, std::string_view what) {
-  int value = 0;
-  const auto [end, status] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (status != std::errc{} || end != digits.data() + digits.size()) {
+int FlexTokenSource::index_value(std::optional<int> index, std::string_view what) {
+  if (!index) {
     driver_.error(range_, std::string(what) + " " + quoted(lexeme()) + " is out of range");
     return 0;
   }
-  return value;
+  return *index;
 }
 
 Parser::symbol_type FlexTokenSource::placeholder() {
-  return note_token_end(Parser::make_PLACEHOLDER(index_value(lexeme().substr(1), "placeholder"), range_));
+  return note_token_end(Parser::make_PLACEHOLDER(index_value(parse_placeholder(lexeme()), "placeholder"), range_));
 }
 
 Parser::symbol_type FlexTokenSource::lambda_var() {
-  return note_token_end(Parser::make_LAMBDA_VAR(index_value(lexeme().substr(1), "lambda variable"), range_));
+  return note_token_end(Parser::make_LAMBDA_VAR(index_value(parse_lambda_var(lexeme()), "lambda variable"), range_));
 }
 
 Parser::symbol_type FlexTokenSource::integer() {

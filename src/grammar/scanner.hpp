@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,7 +41,7 @@ class FlexTokenSource final : public TokenSource {
  private:
   Parser::symbol_type note_token_end(Parser::symbol_type symbol);
   // The index of s<k> or $k; reports an out-of-range index.
-  int index_value(std::string_view digits, std::string_view what);
+  int index_value(std::optional<int> index, std::string_view what);
 
   std::string_view text_;
   Driver& driver_;

@@ -161,6 +161,26 @@ int DecodeOptions::length_limit(std::size_t source_tokens) const {
   return static_cast<int>(std::clamp<std::size_t>(proportional, kMinimumAutomaticLength, kMaximumAutomaticLength));
 }
 
+std::shared_ptr<const Constraint> prefix_constraint(ConstraintFn allow) {
+  class PrefixConstraint final : public Constraint {
+   public:
+    struct Prefix final : State {
+      std::vector<int> ids;
+      std::unique_ptr<State> clone() const override { return std::make_unique<Prefix>(*this); }
+    };
+    explicit PrefixConstraint(ConstraintFn allow) : allow_(std::move(allow)) {}
+    std::unique_ptr<State> start() const override { return std::make_unique<Prefix>(); }
+    void allow(const State& state, std::vector<std::uint8_t>& allowed) const override {
+      allow_(static_cast<const Prefix&>(state).ids, allowed);
+    }
+    void advance(State& state, int id) const override { static_cast<Prefix&>(state).ids.push_back(id); }
+
+   private:
+    ConstraintFn allow_;
+  };
+  return std::make_shared<PrefixConstraint>(std::move(allow));
+}
+
 namespace {
 
 // One GRU step for `cols` states given their input projections (looked up
@@ -275,6 +295,10 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   // their extensions; swapped every step, so once their capacity has grown no
   // step allocates.
   std::vector<std::vector<int>> alive(K), extended(K);
+  // The constraint's state of each live hypothesis and of each extension.
+  using ConstraintState = std::unique_ptr<Constraint::State>;
+  std::vector<ConstraintState> alive_constraint(K), extended_constraint(K);
+  if (options.constraint) alive_constraint[0] = options.constraint->start();
   std::vector<double> alive_log_prob(K, 0.0), extended_log_prob(K);
   int live = 1;
   std::vector<double> finished_scores;
@@ -319,7 +343,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       const double log_sum = best + std::log(static_cast<double>((col.array() - best).exp().sum()));
       if (options.constraint) {
         std::fill(allowed.begin(), allowed.end(), std::uint8_t{0});
-        options.constraint(alive[static_cast<std::size_t>(k)], allowed);
+        options.constraint->allow(*alive_constraint[static_cast<std::size_t>(k)], allowed);
       } else {
         std::fill(allowed.begin(), allowed.end(), std::uint8_t{1});
       }
@@ -357,6 +381,11 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       std::vector<int>& row = extended[static_cast<std::size_t>(slot)];
       row.assign(prefix.begin(), prefix.end());
       row.push_back(cand.token);
+      if (options.constraint) {
+        ConstraintState& state = extended_constraint[static_cast<std::size_t>(slot)];
+        state = alive_constraint[static_cast<std::size_t>(cand.parent)]->clone();
+        options.constraint->advance(*state, cand.token);
+      }
       extended_log_prob[static_cast<std::size_t>(slot)] = cand.log_prob;
       int& parent_slot = slot_of_parent[static_cast<std::size_t>(cand.parent)];
       if (parent_slot < 0) {
@@ -370,6 +399,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     }
     if (last_step) break;
     std::swap(alive, extended);
+    std::swap(alive_constraint, extended_constraint);
     std::swap(alive_log_prob, extended_log_prob);
     live = extended_count;
     // Stop once K hypotheses are complete and no live one scores (so far,

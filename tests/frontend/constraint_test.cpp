@@ -29,11 +29,21 @@ class ConstraintTest : public ::testing::Test {
   // Allowed tokens after `prefix`, in vocabulary order.
   std::vector<std::string> allowed_after(const std::string& prefix, const DecodeContext& context) const {
     const nn::Vocabulary vocab = vocabulary();
-    const nn::ConstraintFn constraint = make_constraint(vocab, schema_, context);
-    std::vector<int> ids;
-    for (const std::string& token : nn::tokenize(prefix)) ids.push_back(vocab.id(token));
+    const auto constraint = make_constraint(vocab, schema_, context);
+    const auto state = constraint->start();
+    advance(*constraint, *state, vocab, prefix);
+    return allowed(*constraint, *state, vocab);
+  }
+
+  static void advance(const nn::Constraint& constraint, nn::Constraint::State& state, const nn::Vocabulary& vocab,
+                      const std::string& tokens) {
+    for (const std::string& token : nn::tokenize(tokens)) constraint.advance(state, vocab.id(token));
+  }
+
+  static std::vector<std::string> allowed(const nn::Constraint& constraint, const nn::Constraint::State& state,
+                                          const nn::Vocabulary& vocab) {
     std::vector<std::uint8_t> mask(static_cast<std::size_t>(vocab.size()), 0);
-    constraint(ids, mask);
+    constraint.allow(state, mask);
     std::vector<std::string> out;
     for (int id = 0; id < vocab.size(); ++id) {
       if (mask[static_cast<std::size_t>(id)]) out.push_back(vocab.token(id));
@@ -122,6 +132,28 @@ TEST_F(ConstraintTest, RunNamesOnlyRoutinesOfTheUtterance) {
 TEST_F(ConstraintTest, UngrammaticalPrefixAllowsNothing) {
   EXPECT_EQ(allowed_after("( seq ) )", {}), Tokens({}));
   EXPECT_EQ(allowed_after("( seq ( move ( x ( ", {}), Tokens({}));
+}
+
+// Beam search clones a hypothesis's state when it branches: each clone goes
+// on alone, and answers as a state built from scratch for its own prefix.
+TEST_F(ConstraintTest, ClonedStatesBranchIndependently) {
+  const nn::Vocabulary vocab = vocabulary();
+  const DecodeContext context{{true, false}, true, {3}, 0};
+  const auto constraint = make_constraint(vocab, schema_, context);
+  const auto trunk = constraint->start();
+  advance(*constraint, *trunk, vocab, "( seq ( move ( x lambda ( $0 ( s0 ) ) ) )");
+  const auto say = trunk->clone();
+  const auto repeat = trunk->clone();
+  advance(*constraint, *say, vocab, "( say ( words lambda ( $1 (");
+  advance(*constraint, *repeat, vocab, "( repeat");
+  EXPECT_EQ(allowed(*constraint, *say, vocab), (Tokens{"s1"}));
+  EXPECT_EQ(allowed(*constraint, *repeat, vocab), (Tokens{"3"}));
+  EXPECT_EQ(allowed(*constraint, *trunk, vocab), (Tokens{"(", ")"}));
+  for (const auto& [state, prefix] :
+       {std::pair{say.get(), "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) ( say ( words lambda ( $1 ("},
+        std::pair{repeat.get(), "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) ( repeat"}}) {
+    EXPECT_EQ(allowed(*constraint, *state, vocab), allowed_after(prefix, context)) << prefix;
+  }
 }
 
 }  // namespace

@@ -172,9 +172,9 @@ void expect_forced_decoding_matches_training_loss(const Model& model) {
   std::vector<int> gold;
   for (const std::string& t : tokenize(pair.target)) gold.push_back(model.target_vocabulary().id(t));
   DecodeOptions forced;
-  forced.constraint = [&](std::span<const int> prefix, std::vector<std::uint8_t>& allowed) {
+  forced.constraint = prefix_constraint([&](std::span<const int> prefix, std::vector<std::uint8_t>& allowed) {
     allowed[prefix.size() < gold.size() ? gold[prefix.size()] : Vocabulary::kEnd] = 1;
-  };
+  });
   const std::vector<Hypothesis> best = model.decode(tokenize(pair.source), forced);
   ASSERT_EQ(best.size(), 1u);
   EXPECT_EQ(best[0].tokens, gold);
@@ -269,7 +269,8 @@ TEST(Decoding, NeverExceedsMaxLength) {
   DecodeOptions endless;
   endless.beam_size = 3;
   endless.max_length = 12;
-  endless.constraint = [](std::span<const int>, std::vector<std::uint8_t>& allowed) { allowed[5] = 1; };
+  endless.constraint =
+      prefix_constraint([](std::span<const int>, std::vector<std::uint8_t>& allowed) { allowed[5] = 1; });
   const std::vector<Hypothesis> cut = model.decode(tokenize("say s0"), endless);
   ASSERT_EQ(cut.size(), 1u);
   EXPECT_FALSE(cut[0].complete);
@@ -294,7 +295,8 @@ TEST(Decoding, AutomaticLengthLimitGrowsWithTheSource) {
   const Model model = train(kTiny, {}, o);
   DecodeOptions endless;
   endless.beam_size = 2;
-  endless.constraint = [](std::span<const int>, std::vector<std::uint8_t>& allowed) { allowed[5] = 1; };
+  endless.constraint =
+      prefix_constraint([](std::span<const int>, std::vector<std::uint8_t>& allowed) { allowed[5] = 1; });
   std::string source = "say";
   for (int i = 1; i < 23; ++i) source += " s0";  // 23 tokens
   const std::vector<Hypothesis> cut = model.decode(tokenize(source), endless);
@@ -318,10 +320,10 @@ TEST(Decoding, NBestIsSortedAndRespectsTheConstraint) {
   // Forbid "say": the best hypothesis must do without it.
   const int say = out.id("say");
   ASSERT_NE(say, Vocabulary::kUnknown);
-  d.constraint = [&](std::span<const int>, std::vector<std::uint8_t>& allowed) {
+  d.constraint = prefix_constraint([&](std::span<const int>, std::vector<std::uint8_t>& allowed) {
     std::fill(allowed.begin(), allowed.end(), std::uint8_t{1});
     allowed[static_cast<std::size_t>(say)] = 0;
-  };
+  });
   for (const Hypothesis& h : model.decode(tokenize("say s0 then roll s1 degrees"), d))
     EXPECT_EQ(std::count(h.tokens.begin(), h.tokens.end(), say), 0);
 }
