@@ -15,6 +15,7 @@
 #include "nlbtc/dataset.hpp"
 #include "nlbtc/frontend.hpp"
 #include "nlbtc/io.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
 #include "nlbtc/source.hpp"
@@ -90,11 +91,10 @@ frontend::DecodeContext anonymized_context(const std::string& utterance) {
   int values = 0;
   for (const std::string& token : nn::tokenize(utterance)) {
     const bool digits = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
-    if (token.size() > 1 && (token[0] == 's' || token[0] == 'r') &&
-        token.find_first_not_of("0123456789", 1) == std::string::npos) {
-      const int k = std::stoi(token.substr(1)) + 1;
-      if (token[0] == 's') values = std::max(values, k);
-      else context.routines = std::max(context.routines, k);
+    if (const auto k = lf::parse_placeholder(token)) {
+      values = std::max(values, *k + 1);
+    } else if (const auto r = lf::parse_routine(token)) {
+      context.routines = std::max(context.routines, *r + 1);
     } else if (digits && token.size() < 3) {
       context.counts.push_back(std::stoll(token));
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nlbtc/gen.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "sexpr.hpp"
 
 namespace nlbtc::gen {
@@ -42,13 +43,10 @@ int read_param(const Sexpr& param) {
 // Seed LFs are flat sequences of actions; anything else is left unused.
 bool read_steps(const Sexpr& root, std::vector<Step>& steps) {
   if (!root.is_list || root.items.size() < 2 || !root.items[0].is_atom("seq")) return false;
-  static constexpr const char* kNotActions[] = {"seq", "fallback", "repeat", "retry", "run", "subtree", "lambda"};
   for (std::size_t i = 1; i < root.items.size(); ++i) {
     const Sexpr& node = root.items[i];
     if (!node.is_list || node.items.empty() || node.items[0].is_list || !is_identifier(node.items[0].atom)) return false;
-    if (std::find(std::begin(kNotActions), std::end(kNotActions), node.items[0].atom) != std::end(kNotActions)) {
-      return false;
-    }
+    if (lf::keyword(node.items[0].atom)) return false;  // a construct, not an action
     Step step{node.items[0].atom, {}, &node};
     for (std::size_t p = 1; p < node.items.size(); ++p) {
       const int k = read_param(node.items[p]);
@@ -151,13 +149,13 @@ std::vector<SeedClause> extract_clauses(const Corpus& seed, const TemplateSet& t
       clause.placeholder_count = static_cast<int>(local.size());
       for (const std::string& word : words) {
         const int k = placeholder_index(word, 's');
-        clause.words.push_back(k >= 0 ? std::string("s").append(std::to_string(local.at(k))) : word);
+        clause.words.push_back(k >= 0 ? lf::placeholder_token(local.at(k)) : word);
       }
       std::vector<std::string> lf;
       flatten(*steps[i].node, lf);
       for (std::string& token : lf) {
-        if (const int k = placeholder_index(token, '$'); k >= 0) token = std::string("$").append(std::to_string(local.at(k)));
-        if (const int k = placeholder_index(token, 's'); k >= 0) token = std::string("s").append(std::to_string(local.at(k)));
+        if (const int k = placeholder_index(token, '$'); k >= 0) token = lf::lambda_var_token(local.at(k));
+        if (const int k = placeholder_index(token, 's'); k >= 0) token = lf::placeholder_token(local.at(k));
       }
       clause.step_lf = std::move(lf);
       candidates.push_back(std::move(clause));

@@ -1,31 +1,20 @@
 #include "sexpr.hpp"
 
-#include <charconv>
 #include <cstddef>
+
+#include "nlbtc/lf_tokens.hpp"
 
 namespace nlbtc::gen::detail {
 namespace {
 
-std::vector<std::string_view> tokens_of(std::string_view text) {
-  std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-    const std::size_t start = i;
-    while (i < text.size() && text[i] != ' ' && text[i] != '\t') ++i;
-    if (i > start) tokens.push_back(text.substr(start, i - start));
-  }
-  return tokens;
-}
-
-bool parse_at(const std::vector<std::string_view>& tokens, std::size_t& pos, Sexpr& out, int depth) {
+bool parse_at(const std::vector<std::string>& tokens, std::size_t& pos, Sexpr& out, int depth) {
   if (pos >= tokens.size() || depth > 64) return false;
-  const std::string_view token = tokens[pos++];
+  const std::string& token = tokens[pos++];
   if (token == ")") return false;
   if (token != "(") {
-    if (token.find_first_of("()") != std::string_view::npos) return false;
+    if (token.find_first_of("()") != std::string::npos) return false;
     out.is_list = false;
-    out.atom = std::string(token);
+    out.atom = token;
     return true;
   }
   out.is_list = true;
@@ -41,23 +30,12 @@ bool parse_at(const std::vector<std::string_view>& tokens, std::size_t& pos, Sex
 
 }  // namespace
 
-std::vector<std::string> split_words(std::string_view text) {
-  std::vector<std::string> words;
-  for (std::string_view token : tokens_of(text)) words.emplace_back(token);
-  return words;
-}
+std::vector<std::string> split_words(std::string_view text) { return lf::split_lf_tokens(text); }
 
-std::string join_words(const std::vector<std::string>& words) {
-  std::string out;
-  for (const std::string& word : words) {
-    if (!out.empty()) out += ' ';
-    out += word;
-  }
-  return out;
-}
+std::string join_words(const std::vector<std::string>& words) { return lf::join_lf_tokens(words); }
 
 std::optional<Sexpr> parse_sexpr(std::string_view text) {
-  const std::vector<std::string_view> tokens = tokens_of(text);
+  const std::vector<std::string> tokens = lf::split_lf_tokens(text);
   std::size_t pos = 0;
   Sexpr root;
   if (!parse_at(tokens, pos, root, 0) || pos != tokens.size()) return std::nullopt;
@@ -65,13 +43,10 @@ std::optional<Sexpr> parse_sexpr(std::string_view text) {
 }
 
 int placeholder_index(std::string_view token, char prefix) {
-  if (token.size() < 2 || token.front() != prefix) return -1;
-  int value = 0;
-  const char* begin = token.data() + 1;
-  const char* end = token.data() + token.size();
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || value < 0 || (token.size() > 2 && token[1] == '0')) return -1;
-  return value;
+  // The grammar's own reading, so "s01" is placeholder 1 here as in the parser.
+  if (prefix == '$') return lf::parse_lambda_var(token).value_or(-1);
+  if (prefix == 's') return lf::parse_placeholder(token).value_or(-1);
+  return -1;
 }
 
 }  // namespace nlbtc::gen::detail

@@ -26,7 +26,8 @@ std::optional<Sexpr> parse_sexpr(std::string_view text);
 std::vector<std::string> split_words(std::string_view text);
 std::string join_words(const std::vector<std::string>& words);
 
-// "$k" or "sk" with the same k-prefix; returns k or -1.
+// k of "$k" (prefix '$') or "s<k>" (prefix 's') as the grammar reads it
+// (lf_tokens.hpp: "s01" is 1); -1 for anything else.
 int placeholder_index(std::string_view token, char prefix);
 
 }  // namespace nlbtc::gen::detail

@@ -20,6 +20,7 @@
 
 #include "lexer.hpp"
 #include "lexicon.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/text.hpp"
 
 namespace nlbtc::text {
@@ -35,10 +36,7 @@ enum class Mode {
   NormalizeOnly,  // already anonymized text: s<k> stay, nothing is taken out
 };
 
-bool is_placeholder_word(std::string_view word) {
-  if (word.size() < 2 || word[0] != 's') return false;
-  return std::all_of(word.begin() + 1, word.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
+bool is_placeholder_word(std::string_view word) { return classify_lf_token(word) == Terminal::Placeholder; }
 
 bool is_connector_token(std::string_view token) {
   for (const auto& connector : lexicon::connectors())
@@ -330,9 +328,7 @@ class Scanner {
       utterance.tokens.emplace_back("and");
     pending_break_ = false;
     clause_start_ = false;
-    std::string token = "s";
-    token.append(std::to_string(utterance.values.size()));
-    utterance.tokens.push_back(std::move(token));
+    utterance.tokens.push_back(lf::placeholder_token(static_cast<int>(utterance.values.size())));
     utterance.values.push_back(ExtractedValue{std::move(value), source});
   }
 
@@ -341,9 +337,7 @@ class Scanner {
     std::size_t index = 0;
     while (index < routines.size() && routines[index].name != item.text) ++index;
     if (index == routines.size()) routines.push_back(RoutineCall{item.text, item.source});
-    std::string token = "r";
-    token.append(std::to_string(index));
-    emit_token(std::move(token));
+    emit_token(lf::routine_token(static_cast<int>(index)));
   }
 
   void emit_words(std::size_t k, std::size_t count) {

@@ -3,7 +3,9 @@
 // - the file parser and the prefix analysis agree on whether the input's
 //   whitespace tokens form a complete program;
 // - the expected set is exact: appending any expected terminal keeps the
-//   prefix viable, appending any other terminal makes it non-viable.
+//   prefix viable, appending any other terminal makes it non-viable;
+// - the incremental LfPrefixState, fed the tokens one by one, answers as the
+//   full analysis does after every token.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -64,6 +66,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   std::vector<std::string> tokens = split_whitespace(text);
   const nlbtc::PrefixAnalysis analysis = nlbtc::analyze_lf_prefix(tokens);
+
+  {
+    // Every prefix for short inputs (the full analysis is linear in the
+    // prefix), the whole input for long ones.
+    nlbtc::LfPrefixState state;
+    const auto same = [](const nlbtc::PrefixAnalysis& a, const nlbtc::PrefixAnalysis& b) {
+      return a.viable == b.viable && a.expected == b.expected;
+    };
+    for (std::size_t n = 0; n < tokens.size(); ++n) {
+      if (tokens.size() <= 64) check(same(state.analysis(), nlbtc::analyze_lf_prefix(std::span(tokens).first(n))));
+      state.push(tokens[n]);
+    }
+    check(same(state.analysis(), analysis));
+    for (const auto& [terminal, spelling] : kSamples) {
+      (void)spelling;
+      check(state.expects(terminal) == (std::find(analysis.expected.begin(), analysis.expected.end(), terminal) !=
+                                        analysis.expected.end()));
+    }
+  }
   check(std::is_sorted(analysis.expected.begin(), analysis.expected.end()));
   check(analysis.viable || analysis.expected.empty());
 
