@@ -1,6 +1,9 @@
 #include "nlbtc/ast.hpp"
 
 #include <cstddef>
+#include <variant>
+
+#include "nlbtc/overloaded.hpp"
 
 namespace nlbtc::ast {
 namespace {
@@ -28,30 +31,30 @@ bool same_optional_child(const NodePtr& a, const NodePtr& b) {
 
 bool same_structure(const Node& a, const Node& b) {
   if (a.data.index() != b.data.index()) return false;
-  if (const auto* sequence = std::get_if<Sequence>(&a.data)) {
-    return same_children(sequence->children, std::get<Sequence>(b.data).children);
-  }
-  if (const auto* fallback = std::get_if<Fallback>(&a.data)) {
-    return same_children(fallback->children, std::get<Fallback>(b.data).children);
-  }
-  if (const auto* repeat = std::get_if<Repeat>(&a.data)) {
-    const auto& other = std::get<Repeat>(b.data);
-    return repeat->count == other.count && same_optional_child(repeat->child, other.child);
-  }
-  if (const auto* retry = std::get_if<Retry>(&a.data)) {
-    const auto& other = std::get<Retry>(b.data);
-    return retry->count == other.count && same_optional_child(retry->child, other.child);
-  }
-  if (const auto* call = std::get_if<SubTreeCall>(&a.data)) {
-    return call->name == std::get<SubTreeCall>(b.data).name;
-  }
-  const auto& action = std::get<Action>(a.data);
-  const auto& other = std::get<Action>(b.data);
-  if (action.name != other.name || action.params.size() != other.params.size()) return false;
-  for (std::size_t i = 0; i < action.params.size(); ++i) {
-    if (!same_param(action.params[i], other.params[i])) return false;
-  }
-  return true;
+  // Same index, so b holds the alternative being visited.
+  return std::visit(
+      overloaded{
+          [&](const Sequence& x) { return same_children(x.children, std::get<Sequence>(b.data).children); },
+          [&](const Fallback& x) { return same_children(x.children, std::get<Fallback>(b.data).children); },
+          [&](const Repeat& x) {
+            const auto& y = std::get<Repeat>(b.data);
+            return x.count == y.count && same_optional_child(x.child, y.child);
+          },
+          [&](const Retry& x) {
+            const auto& y = std::get<Retry>(b.data);
+            return x.count == y.count && same_optional_child(x.child, y.child);
+          },
+          [&](const SubTreeCall& x) { return x.name == std::get<SubTreeCall>(b.data).name; },
+          [&](const Action& x) {
+            const auto& y = std::get<Action>(b.data);
+            if (x.name != y.name || x.params.size() != y.params.size()) return false;
+            for (std::size_t i = 0; i < x.params.size(); ++i) {
+              if (!same_param(x.params[i], y.params[i])) return false;
+            }
+            return true;
+          },
+      },
+      a.data);
 }
 
 bool same_structure(const Program& a, const Program& b) {
