@@ -14,18 +14,28 @@
     nlbtc_description="..."  on <Action>: what the action does
     nlbtc_lf="..."           on <input_port>: the parameter's LF name (default: the port name)
     nlbtc_required="true"    on <input_port>: the LF must give this parameter (default false)
+    nlbtc_frame="FLU"        on <TreeNodesModel>: the body frame, "FLU" (default; ROS REP-103: +x forward,
+                             +y left, +z up, +yaw turn left, +pitch nose down, +roll right side down) or
+                             "FRD" (marine: +x forward, +y right, +z down, +yaw turn right, +pitch nose up)
+    nlbtc_unit="m"           on a number <input_port>: its unit (m cm mm km ft in yd | deg rad); an LF number
+                             given in another unit of the same kind ("2 ft") is converted to it. No nlbtc_unit:
+                             the number is written as given.
+    nlbtc_axis="x"           on a number <input_port>: the body axis it moves along (x y z roll pitch yaw).
+                             The action then also takes the LF direction parameters of that axis (forward/back
+                             on x, left/right on y, up/down on z, turn_left/turn_right on yaw, pitch_up/
+                             pitch_down on pitch, roll_right/roll_left on roll); the frame decides their sign.
 
   Decision: clean.obj is optional with default "area", so "( clean )" means "clean the area".
 -->
 <root BTCPP_format="4">
-  <TreeNodesModel>
+  <TreeNodesModel nlbtc_frame="FLU">
     <Action ID="Move" nlbtc_lf="move" nlbtc_min_params="1" nlbtc_description="Move or rotate along one or more axes">
-      <input_port name="x" type="double">metres along x</input_port>
-      <input_port name="y" type="double">metres along y</input_port>
-      <input_port name="z" type="double">metres along z (depth)</input_port>
-      <input_port name="roll" type="double">degrees of roll</input_port>
-      <input_port name="pitch" type="double">degrees of pitch</input_port>
-      <input_port name="yaw" type="double">degrees of yaw</input_port>
+      <input_port name="x" type="double" nlbtc_unit="m" nlbtc_axis="x">metres along x</input_port>
+      <input_port name="y" type="double" nlbtc_unit="m" nlbtc_axis="y">metres along y</input_port>
+      <input_port name="z" type="double" nlbtc_unit="m" nlbtc_axis="z">metres along z (depth)</input_port>
+      <input_port name="roll" type="double" nlbtc_unit="deg" nlbtc_axis="roll">degrees of roll</input_port>
+      <input_port name="pitch" type="double" nlbtc_unit="deg" nlbtc_axis="pitch">degrees of pitch</input_port>
+      <input_port name="yaw" type="double" nlbtc_unit="deg" nlbtc_axis="yaw">degrees of yaw</input_port>
     </Action>
     <Action ID="Flatten" nlbtc_lf="flatten" nlbtc_description="Level off at a depth">
       <input_port name="num" type="double" nlbtc_required="true">depth in metres</input_port>

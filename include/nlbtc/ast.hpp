@@ -5,7 +5,7 @@
 //   node      := ( seq node+ ) | ( fallback node+ ) | ( repeat N node )
 //              | ( retry N node ) | ( run NAME ) | ( action param* )
 //   param     := ( pname lambda ( $k ( value ) ) )
-//   value     := placeholder s<k> | number | "string"
+//   value     := placeholder s<k> | number | number UNIT | "string"
 //
 // Every node owns its children (unique_ptr) and carries the source range it
 // was parsed from, so later stages can point at the exact text.
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "nlbtc/source.hpp"
+#include "nlbtc/value.hpp"
 
 namespace nlbtc::ast {
 
@@ -26,29 +27,31 @@ struct Placeholder {
   friend bool operator==(const Placeholder&, const Placeholder&) = default;
 };
 
-struct Number {
-  double value = 0.0;
-  std::string spelling;  // as written ("2.50", "-3"), so output keeps the user's digits
-  friend bool operator==(const Number&, const Number&) = default;
-};
-
-struct String {
-  std::string text;  // unescaped
-  friend bool operator==(const String&, const String&) = default;
-};
+// Number and String live in value.hpp (the text stage shares them).
 
 struct Value {
   std::variant<Placeholder, Number, String> data;
-  SourceRange range;
+  SourceRange range;       // the whole value, unit included
+  SourceRange unit_range = {};  // the unit of "2 ft" as written in the LF; begin == end when none was
+};
+
+// What a parameter said before sema's resolve_motion() rewrote it to a schema
+// port: the LF name as written (a direction such as "down", or a port name)
+// and the value as given (its unit included, e.g. 2 ft). The read-back and
+// emit_lf use it, so both stay what the user said.
+struct ParamOrigin {
+  std::string name;
+  Value value;
 };
 
 struct Param {
-  std::string name;
+  std::string name;   // after resolve_motion: the port's LF name
   SourceRange name_range;
   int lambda_index = 0;  // the $k of "lambda ( $k ( value ) )"
   SourceRange lambda_range;
-  Value value;
+  Value value;        // after resolve_motion: signed and in the port's unit
   SourceRange range;
+  std::optional<ParamOrigin> origin = {};  // set by resolve_motion (it skips a param that has one)
 };
 
 struct Node;

@@ -9,6 +9,7 @@
 #include "nlbtc/ast.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
+#include "nlbtc/value.hpp"
 
 namespace nlbtc {
 
@@ -30,9 +31,6 @@ namespace nlbtc {
 //   "Line<digits>..." (the names given to several main forms).
 // - A program without a main form is an error.
 void validate(const ast::Program& program, const Schema& schema, DiagnosticList& diagnostics);
-
-// One value taken from an utterance: s<k> binds to values[k].
-using BoundValue = std::variant<ast::Number, ast::String>;
 
 // Replaces each placeholder s<k> by values[k]. A placeholder with no value is
 // an error at its location. Run validate() afterwards to type-check the result.

@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "nlbtc/sema.hpp"
 #include "nlbtc/source.hpp"
+#include "nlbtc/value.hpp"
 
 namespace nlbtc::text {
 

@@ -18,6 +18,114 @@ const PortSpec* ActionSpec::find_port_by_lf_name(const std::string& lf) const {
   return nullptr;
 }
 
+const PortSpec* ActionSpec::find_port_on_axis(Axis axis) const {
+  for (const PortSpec& port : ports) {
+    if (port.axis == axis) return &port;
+  }
+  return nullptr;
+}
+
+const Direction* ActionSpec::find_direction_param(std::string_view lf) const {
+  const Direction* direction = find_direction(lf);
+  return direction != nullptr && find_port_on_axis(direction->axis) != nullptr ? direction : nullptr;
+}
+
+std::vector<std::string> ActionSpec::lf_param_names() const {
+  std::vector<std::string> names;
+  for (const PortSpec& port : ports) names.push_back(port.lf_name);
+  for (const Direction& direction : directions()) {
+    if (find_port_on_axis(direction.axis) != nullptr) names.emplace_back(direction.lf_name);
+  }
+  return names;
+}
+
+bool ActionSpec::accepts_param(std::string_view lf) const {
+  return find_port_by_lf_name(std::string(lf)) != nullptr || find_direction_param(lf) != nullptr;
+}
+
+std::optional<Axis> ActionSpec::param_axis(std::string_view lf) const {
+  if (const PortSpec* port = find_port_by_lf_name(std::string(lf))) return port->axis;
+  if (const Direction* direction = find_direction_param(lf)) return direction->axis;
+  return std::nullopt;
+}
+
+std::optional<ResolvedDirection> Schema::resolve_direction(const ActionSpec& action,
+                                                           std::string_view direction_lf) const {
+  const Direction* direction = action.find_direction_param(direction_lf);
+  if (direction == nullptr) return std::nullopt;
+  return ResolvedDirection{direction, action.find_port_on_axis(direction->axis), direction->sign(frame_)};
+}
+
+namespace {
+
+constexpr Unit kUnits[] = {
+    {"m", Dimension::Length, 1.0, "metres"},
+    {"cm", Dimension::Length, 0.01, "centimetres"},
+    {"mm", Dimension::Length, 0.001, "millimetres"},
+    {"km", Dimension::Length, 1000.0, "kilometres"},
+    {"ft", Dimension::Length, 0.3048, "feet"},
+    {"in", Dimension::Length, 0.0254, "inches"},
+    {"yd", Dimension::Length, 0.9144, "yards"},
+    {"deg", Dimension::Angle, 1.0, "degrees"},
+    {"rad", Dimension::Angle, 57.295779513082320876798, "radians"},  // 180 / pi
+};
+
+// Signs from REP-103 (FLU) and the marine body frame (FRD); see schema.hpp.
+constexpr Direction kDirections[] = {
+    {"forward", Axis::X, +1, +1},       {"back", Axis::X, -1, -1},
+    {"left", Axis::Y, +1, -1},          {"right", Axis::Y, -1, +1},
+    {"up", Axis::Z, +1, -1},            {"down", Axis::Z, -1, +1},
+    {"turn_left", Axis::Yaw, +1, -1},   {"turn_right", Axis::Yaw, -1, +1},
+    {"pitch_up", Axis::Pitch, -1, +1},  {"pitch_down", Axis::Pitch, +1, -1},
+    {"roll_right", Axis::Roll, +1, +1}, {"roll_left", Axis::Roll, -1, -1},
+};
+
+constexpr std::string_view kAxisNames[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+
+}  // namespace
+
+std::span<const Unit> units() { return kUnits; }
+
+const Unit* find_unit(std::string_view name) {
+  for (const Unit& unit : kUnits) {
+    if (unit.name == name) return &unit;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> unit_names() {
+  std::vector<std::string> names;
+  for (const Unit& unit : kUnits) names.emplace_back(unit.name);
+  return names;
+}
+
+const char* to_string(Dimension dimension) { return dimension == Dimension::Length ? "length" : "angle"; }
+
+double convert(double value, const Unit& from, const Unit& to) {
+  if (&from == &to || from.factor == to.factor) return value;
+  return value * from.factor / to.factor;
+}
+
+const char* to_string(Frame frame) { return frame == Frame::FLU ? "FLU" : "FRD"; }
+
+const char* to_string(Axis axis) { return kAxisNames[static_cast<int>(axis)].data(); }
+
+std::optional<Axis> parse_axis(std::string_view name) {
+  for (std::size_t i = 0; i < std::size(kAxisNames); ++i) {
+    if (kAxisNames[i] == name) return static_cast<Axis>(i);
+  }
+  return std::nullopt;
+}
+
+std::span<const Direction> directions() { return kDirections; }
+
+const Direction* find_direction(std::string_view lf_name) {
+  for (const Direction& direction : kDirections) {
+    if (direction.lf_name == lf_name) return &direction;
+  }
+  return nullptr;
+}
+
 const ActionSpec* Schema::find_by_lf_name(const std::string& lf) const {
   for (const ActionSpec& action : actions_) {
     if (action.lf_name == lf) return &action;
@@ -184,8 +292,49 @@ struct Loader {
               "port \"" + node_id + "." + port.name + "\" is required and has a default; choose one");
       }
     }
+    if (const char* unit = e.Attribute("nlbtc_unit")) load_unit(e, node_id, unit, port);
+    if (const char* axis = e.Attribute("nlbtc_axis")) load_axis(e, node_id, axis, port);
     if (const char* text = e.GetText()) port.description = text;
     return port;
+  }
+
+  void load_unit(const tinyxml2::XMLElement& e, const std::string& node_id, std::string_view spelling,
+                 PortSpec& port) {
+    const std::string where = "\"" + node_id + "." + port.name + "\"";
+    if (port.type == PortType::String) {
+      error(locate.attribute(e, "nlbtc_unit"), "nlbtc_unit on " + where + ": only a double or int port has a unit");
+      return;
+    }
+    port.unit = find_unit(spelling);
+    if (port.unit != nullptr) return;
+    std::string message = "unknown unit \"" + std::string(spelling) + "\" for " + where;
+    const std::string hint = closest_name(std::string(spelling), unit_names());
+    message += hint.empty() ? "; expected one of m cm mm km ft in yd deg rad" : "; did you mean \"" + hint + "\"?";
+    error(locate.attribute(e, "nlbtc_unit"), message);
+  }
+
+  void load_axis(const tinyxml2::XMLElement& e, const std::string& node_id, std::string_view spelling,
+                 PortSpec& port) {
+    const std::string where = "\"" + node_id + "." + port.name + "\"";
+    if (port.type == PortType::String) {
+      error(locate.attribute(e, "nlbtc_axis"), "nlbtc_axis on " + where + ": only a double or int port has an axis");
+      return;
+    }
+    port.axis = parse_axis(spelling);
+    if (!port.axis) {
+      error(locate.attribute(e, "nlbtc_axis"), "unknown axis \"" + std::string(spelling) + "\" for " + where +
+                                                   "; expected x, y, z, roll, pitch or yaw");
+      return;
+    }
+    const bool angular = *port.axis == Axis::Roll || *port.axis == Axis::Pitch || *port.axis == Axis::Yaw;
+    const Dimension wanted = angular ? Dimension::Angle : Dimension::Length;
+    if (port.unit != nullptr && port.unit->dimension != wanted) {
+      error(locate.attribute(e, "nlbtc_unit"), "port " + where + " is on axis " + std::string(spelling) + " but its unit \"" +
+                                                   std::string(port.unit->name) + "\" is " +
+                                                   to_string(port.unit->dimension) + "; axis " +
+                                                   std::string(spelling) + " needs a" +
+                                                   (angular ? "n angle" : " length") + " unit");
+    }
   }
 
   std::optional<ActionSpec> load_action(const tinyxml2::XMLElement& e) {
@@ -208,6 +357,7 @@ struct Loader {
 
     std::set<std::string> port_names;
     std::set<std::string> port_lf_names;
+    std::vector<const tinyxml2::XMLElement*> port_elements;  // parallel to action.ports
     for (const tinyxml2::XMLElement* child = e.FirstChildElement(); child != nullptr;
          child = child->NextSiblingElement()) {
       const std::string_view kind = child->Name();
@@ -228,7 +378,25 @@ struct Loader {
                                           action.node_id + "\"");
         continue;
       }
+      if (port->axis) {
+        if (const PortSpec* other = action.find_port_on_axis(*port->axis)) {
+          error(locate.attribute(*child, "nlbtc_axis"), "ports \"" + other->name + "\" and \"" + port->name +
+                                                            "\" of \"" + action.node_id + "\" are both on axis " +
+                                                            to_string(*port->axis));
+          continue;
+        }
+      }
+      port_elements.push_back(child);
       action.ports.push_back(std::move(*port));
+    }
+    // A port LF name that is also a direction the action accepts ("left" when
+    // it has a y port) would make the LF ambiguous.
+    for (std::size_t i = 0; i < action.ports.size(); ++i) {
+      if (action.find_direction_param(action.ports[i].lf_name) != nullptr) {
+        error(locate.element(*port_elements[i]), "LF parameter name \"" + action.ports[i].lf_name + "\" of \"" +
+                                                     action.node_id + "." + action.ports[i].name +
+                                                     "\" is also a direction of \"" + action.node_id + "\"");
+      }
     }
 
     if (const char* min_params = e.Attribute("nlbtc_min_params")) {
@@ -271,6 +439,18 @@ struct Loader {
     }
 
     Schema schema;
+    if (const char* frame = model->Attribute("nlbtc_frame")) {
+      const std::string_view text = frame;
+      if (text == "FLU") {
+        schema.set_frame(Frame::FLU);
+      } else if (text == "FRD") {
+        schema.set_frame(Frame::FRD);
+      } else {
+        error(locate.attribute(*model, "nlbtc_frame"),
+              "nlbtc_frame must be \"FLU\" (x forward, y left, z up) or \"FRD\" (x forward, y right, z down), got \"" +
+                  std::string(text) + "\"");
+      }
+    }
     std::map<std::string, int> id_lines;
     std::map<std::string, int> lf_lines;
     for (const tinyxml2::XMLElement* e = model->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
