@@ -44,3 +44,95 @@ TEST(Render, RangeBeyondLineIsClamped) {
 
 }  // namespace
 }  // namespace nlbtc
+
+namespace nlbtc {
+namespace {
+
+TEST(SourceFile, CopiesShareTheTextAndOutliveTheOriginal) {
+  Diagnostic kept;
+  {
+    const SourceFile file("m.lf", "( seq ( mvoe ) )\n");
+    DiagnosticList diags(file);
+    diags.error({{1, 9}, {1, 13}}, "unknown action \"mvoe\"");
+    kept = diags.all().front();
+  }
+  EXPECT_EQ(render(kept), "m.lf:1:9: error: unknown action \"mvoe\"\n( seq ( mvoe ) )\n        ^~~~\n");
+  EXPECT_FALSE(SourceFile().known());
+}
+
+TEST(DiagnosticList, EachDiagnosticKnowsItsFileAndNotesCanPointElsewhere) {
+  const SourceFile commands("mission.txt", "say hi\nroll left then\n");
+  const SourceFile decoded("<logical form of mission.txt:2>", "( seq ( move ( roll lambda ( $0 ( s0 ) ) ) ) )");
+  DiagnosticList diags(commands);
+  diags.error({{2, 1}, {2, 15}}, "could not bind the value of this command");
+  diags.note(decoded, {{1, 35}, {1, 37}}, "s0 has no value in the command");
+  DiagnosticList other;
+  other.warning({{1, 1}, {1, 4}}, "unused");
+  diags.append(other);  // a diagnostic without a file takes the list's
+  EXPECT_EQ(diags.all()[2].file.name(), "mission.txt");
+  EXPECT_EQ(render_all(diags),
+            "mission.txt:2:1: error: could not bind the value of this command\n"
+            "roll left then\n"
+            "^~~~~~~~~~~~~~\n"
+            "<logical form of mission.txt:2>:1:35: note: s0 has no value in the command\n"
+            "( seq ( move ( roll lambda ( $0 ( s0 ) ) ) ) )\n"
+            "                                  ^~\n"
+            "mission.txt:1:1: warning: unused\n"
+            "say hi\n"
+            "^~~\n");
+}
+
+TEST(Render, WholeFileDiagnosticHasNoLocation) {
+  DiagnosticList diags(SourceFile("e.txt", ""));
+  diags.error({{0, 0}, {0, 0}}, "no commands");
+  EXPECT_EQ(render_all(diags), "e.txt: error: no commands\n");
+}
+
+TEST(Render, ControlCharactersAreEscapedAndTheCaretFollows) {
+  const SourceFile file("t.txt", "say \"\x1b[31mred\x07\" \xff ok\n");
+  DiagnosticList diags(file);
+  diags.error({{1, 5}, {1, 16}}, "bad string \"\x1b[31mred\x07\"\tand\nmore");
+  diags.error({{1, 17}, {1, 18}}, "byte");
+  EXPECT_EQ(render_all(diags),
+            "t.txt:1:5: error: bad string \"\\x1b[31mred\\x07\"\\tand\\nmore\n"
+            "say \"\\x1b[31mred\\x07\" \\xff ok\n"
+            "    ^~~~~~~~~~~~~~~~~\n"
+            "t.txt:1:17: error: byte\n"
+            "say \"\\x1b[31mred\\x07\" \\xff ok\n"
+            "                      ^~~~\n");
+  EXPECT_EQ(printable("a\u0085b\u202ec \xc3\xa9"), "a\\u0085b\\u202ec \xc3\xa9");
+  EXPECT_EQ(printable("\xc0\xafx"), "\\xc0\\xafx");  // an overlong '/' is two bad bytes
+}
+
+TEST(Render, CaretCountsCharactersNotBytes) {
+  const SourceFile file("u.txt", "dites \xc3\xa9t\xc3\xa9 ok");
+  Diagnostic d{Severity::Error, {{1, 7}, {1, 12}}, "here", file};
+  EXPECT_EQ(render(d), "u.txt:1:7: error: here\ndites \xc3\xa9t\xc3\xa9 ok\n      ^~~\n");
+}
+
+TEST(Render, ErrorsAreCappedPerFileWithTheirNotes) {
+  const SourceFile a("a.lf", "x\n");
+  const SourceFile b("b.lf", "y\n");
+  DiagnosticList diags;
+  for (int i = 0; i < 23; ++i) {
+    diags.error(a, {{1, 1}, {1, 2}}, "e" + std::to_string(i));
+    diags.note(b, {{1, 1}, {1, 2}}, "n" + std::to_string(i));
+  }
+  diags.warning(a, {{1, 1}, {1, 2}}, "late");
+  diags.error(b, {{1, 1}, {1, 2}}, "other file");
+  const std::string out = render_all(diags, RenderOptions{2});
+  EXPECT_EQ(out,
+            "a.lf:1:1: error: e0\nx\n^\n"
+            "b.lf:1:1: note: n0\ny\n^\n"
+            "a.lf:1:1: error: e1\nx\n^\n"
+            "b.lf:1:1: note: n1\ny\n^\n"
+            "b.lf:1:1: error: other file\ny\n^\n"
+            "\u2026 and 21 more errors and 1 warning in a.lf\n");
+  EXPECT_EQ(render_all(diags).find("e20"), std::string::npos);
+  EXPECT_NE(render_all(diags).find("e19"), std::string::npos);
+  EXPECT_NE(render_all(diags).find("\u2026 and 3 more errors and 1 warning in a.lf\n"), std::string::npos);
+  EXPECT_NE(render_all(diags, RenderOptions{0}).find("e22"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace nlbtc

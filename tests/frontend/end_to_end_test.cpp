@@ -125,7 +125,12 @@ TEST_F(EndToEnd, HundredThousandLinesAreAllProcessed) {
   for (int i = 0; i < 100000; ++i) text += "say \"unterminated\n";
   Compiled c = compile("many.txt", text);
   EXPECT_EQ(c.diagnostics.error_count(), 100000u);
-  EXPECT_NE(c.rendered.find("many.txt:100000:5: error: unterminated quoted string"), std::string::npos);
+  EXPECT_EQ(c.diagnostics.all().back().range.begin, (SourcePosition{100000, 5}));
+  EXPECT_EQ(c.diagnostics.all().back().message, "unterminated quoted string starting at column 5");
+  // The printer shows the first 20 errors of a file and counts the rest.
+  EXPECT_NE(c.rendered.find("many.txt:20:5: error: unterminated quoted string"), std::string::npos);
+  EXPECT_EQ(c.rendered.find("many.txt:21:5:"), std::string::npos);
+  EXPECT_NE(c.rendered.find("\u2026 and 99980 more errors in many.txt\n"), std::string::npos);
 }
 
 }  // namespace

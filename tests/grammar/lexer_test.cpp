@@ -83,26 +83,26 @@ TEST(Lexer, LexicalErrorsQuoteTheCharacterAndItsColumn) {
   const Lexed lexed = lex("( a # { \"x\\n\" 2. 5abc $x \x01 )");
   EXPECT_EQ(lexed.diagnostics,
             "t.lf:1:5: error: stray '#' in input\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
             "    ^\n"
             "t.lf:1:7: error: stray '{' in input\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
             "      ^\n"
             "t.lf:1:11: error: unknown escape sequence '\\n' in string (only \\\" and \\\\ are allowed)\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
             "          ^~\n"
             "t.lf:1:15: error: malformed number \"2.\"\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
             "              ^~\n"
             "t.lf:1:18: error: malformed number \"5abc\"\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
             "                 ^~~~\n"
             "t.lf:1:23: error: malformed lambda variable (expected '$' and digits) \"$x\"\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
             "                      ^~\n"
             "t.lf:1:26: error: stray '\\x01' in input\n"
-            "( a # { \"x\\n\" 2. 5abc $x \x01 )\n"
-            "                         ^\n");
+            "( a # { \"x\\n\" 2. 5abc $x \\x01 )\n"
+            "                         ^~~~\n");
 }
 
 TEST(Lexer, UnterminatedStringStopsAtEndOfLine) {

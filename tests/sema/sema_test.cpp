@@ -198,8 +198,8 @@ TEST(Sema, ControlCharactersInStringsAreRejected) {
   const Schema schema = testing::default_schema();
   EXPECT_EQ(diagnose("( say ( words lambda ( $0 ( \"a\x01z\" ) ) ) )", schema),
             "case.lf:1:29: error: string contains a control character\n"
-            "( say ( words lambda ( $0 ( \"a\x01z\" ) ) ) )\n"
-            "                            ^~~~~\n");
+            "( say ( words lambda ( $0 ( \"a\\x01z\" ) ) ) )\n"
+            "                            ^~~~~~~~\n");
 }
 
 TEST(Sema, StringsMustBeValidUtf8) {
