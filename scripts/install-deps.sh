@@ -6,6 +6,7 @@ packages=(
   cmake ninja-build g++ make pkg-config
   flex bison libfl-dev
   libeigen3-dev libtinyxml2-dev libcli11-dev zlib1g-dev
+  libedit-dev                # line editing and history at the interactive prompt
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes
 )

@@ -22,6 +22,6 @@ trap 'rm -rf "$out"' EXIT
 }
 grep "wrote" "$out/log"
 echo "training: $(cat "$out/time")"
-echo "published test labels: $("$build/nlbtc" eval --model "$out/model.nlbtc" data/seed/test_data.txt 2>/dev/null | head -n 1)"
-echo "audited test labels:   $("$build/nlbtc" eval --model "$out/model.nlbtc" data/seed/test_data.txt \
+echo "published test labels: $("$build/nlbtc" eval --unconstrained --model "$out/model.nlbtc" data/seed/test_data.txt 2>/dev/null | head -n 1)"
+echo "audited test labels:   $("$build/nlbtc" eval --unconstrained --model "$out/model.nlbtc" data/seed/test_data.txt \
   --corrections data/corrections/test.tsv 2>/dev/null | head -n 1)"

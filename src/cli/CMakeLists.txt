@@ -1,17 +1,21 @@
-# The CLI is thin: it parses flags and wires the stage libraries together.
-add_executable(nlbtc main.cpp compile.cpp check.cpp score.cpp resources.cpp utterances.cpp)
-target_link_libraries(nlbtc PRIVATE
-  nlbtc_frontend nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset nlbtc_io nlbtc_diagnostics
-  CLI11::CLI11 nlbtc_warnings)
-# Subcommands that live beside their stage (train/eval with nn, gen with gen).
-if(TARGET nlbtc_cli_train)
-  target_link_libraries(nlbtc PRIVATE nlbtc_cli_train)
-  target_compile_definitions(nlbtc PRIVATE NLBTC_HAS_TRAINER=1)
-endif()
-if(TARGET nlbtc_cli_gen)
-  target_link_libraries(nlbtc PRIVATE nlbtc_cli_gen)
-  target_compile_definitions(nlbtc PRIVATE NLBTC_HAS_GEN=1)
-endif()
-target_compile_definitions(nlbtc PRIVATE NLBTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The CLI is thin: it parses flags (CLI11) and hands them to the stage
+# libraries. Every subcommand is in nlbtc_cli so tests can run one in process;
+# the executable is main.cpp alone.
+# The interactive prompt edits lines and keeps history with libedit (Debian: libedit-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+
+add_library(nlbtc_cli STATIC
+  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp)
+target_include_directories(nlbtc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nlbtc_cli
+  PUBLIC nlbtc_compiler CLI11::CLI11
+  PRIVATE nlbtc_frontend nlbtc_nn nlbtc_text nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset
+          nlbtc_gen nlbtc_io nlbtc_diagnostics PkgConfig::LIBEDIT nlbtc_warnings)
+# train_eval.cpp still finds the shipped model and schema itself (issue 9 item 7 moves that).
+target_compile_definitions(nlbtc_cli PRIVATE NLBTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(nlbtc main.cpp)
+target_link_libraries(nlbtc PRIVATE nlbtc_cli nlbtc_warnings)
 # Put the binary at the top of the build tree so README commands stay short.
 set_target_properties(nlbtc PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "nlbtc/compiler.hpp"
+
 namespace CLI {
 class App;
 }
@@ -15,17 +17,32 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputErrors = 1;  // some input had errors (all were reported)
 inline constexpr int kExitUsage = 2;        // bad flags, unreadable files, I/O failures
 
+// The flags of every subcommand that decodes (the main command, eval, score):
+// one spelling, one range and one default for each.
+struct DecodingFlags {
+  std::string model;   // empty: the default model
+  std::string schema;  // empty: the default schema
+  int beam = 5;
+  bool constrained = true;
+};
+void add_decoding_options(CLI::App& app, DecodingFlags& flags);
+// --schema alone, for subcommands that read no model (check).
+void add_schema_option(CLI::App& app, std::string& schema);
+CompilerOptions compiler_options(const DecodingFlags& flags);
+
+// Loads a Compiler, printing why it cannot be loaded (the schema's located
+// errors, or the file and reason); nullopt then, and the caller exits 2.
+std::optional<Compiler> load_compiler(const CompilerOptions& options);
+
 struct CompileCommand {
-  std::string input = "-";              // utterance file, or LF file with --lf
+  std::optional<std::string> input;     // utterance file (none or "-": stdin)
   std::optional<std::string> lf_input;  // --lf FILE|-
   std::string emit = "xml";             // xml | ast | lf | dot
-  std::string schema;                   // empty: the default schema
-  std::string model;                    // empty: the default model
   std::string format = "v4";            // v4 | v3
   std::string output = "-";
-  int beam = 5;
+  DecodingFlags decoding;
   bool keep_going = false;
-  bool unconstrained = false;
+  bool interactive = false;  // the prompt even when stdin is not a terminal
 };
 
 struct CheckCommand {
@@ -36,10 +53,7 @@ struct CheckCommand {
 
 struct ScoreCommand {
   std::string input;
-  std::string model;
-  std::string schema;
-  int beam = 5;
-  bool unconstrained = false;
+  DecodingFlags decoding;
   bool errors = false;
 };
 
@@ -47,12 +61,17 @@ void add_compile_options(CLI::App& app, CompileCommand& command);
 void add_check_command(CLI::App& app, CheckCommand& command);
 void add_score_command(CLI::App& app, ScoreCommand& command);
 
-int run_compile(const CompileCommand& command, const std::string& argv0);
-int run_check(const CheckCommand& command, const std::string& argv0);
-int run_score(const ScoreCommand& command, const std::string& argv0);
+int run_compile(const CompileCommand& command);
+int run_check(const CheckCommand& command);
+int run_score(const ScoreCommand& command);
 
-// Finds a shipped file ("schema/robot.xml", "model/robot.nlbtc") beside the
-// executable or in the source tree, so nlbtc works from any directory.
-std::string find_resource(const std::string& relative, const std::string& argv0);
+// The interactive prompt on stdin: with line editing and history at a
+// terminal, line by line without them otherwise (scripts, tests).
+int run_prompt(const Compiler& compiler, bool terminal);
+
+// Reads an input file ("-": stdin); prints the I/O error and returns nullopt on failure.
+std::optional<std::string> read_input(const std::string& path);
+// The name diagnostics give a file: "<stdin>" for "-".
+std::string display_name(const std::string& path);
 
 }  // namespace nlbtc::cli

@@ -1,149 +1,111 @@
+// The main job: a file of natural-language commands (or, with --lf, of
+// logical forms) -> one mission, written atomically.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
-#include "nlbtc/codegen.hpp"
 #include "nlbtc/io.hpp"
-#include "nlbtc/parser.hpp"
-#include "nlbtc/schema.hpp"
-#include "nlbtc/sema.hpp"
-#include "program_output.hpp"
 
 namespace nlbtc::cli {
 
 void add_compile_options(CLI::App& app, CompileCommand& command) {
   app.add_option("input", command.input, "utterance file, one command per line ('-' or none: standard input)");
   app.add_option("--lf", command.lf_input, "compile a logical-form file instead of utterances ('-': stdin)");
-  app.add_option("--emit", command.emit, "what to write")->check(CLI::IsMember({"xml", "ast", "lf", "dot"}));
-  app.add_option("--schema", command.schema, "action schema (BehaviorTree.CPP TreeNodesModel XML)");
-  app.add_option("--model", command.model, "neural model file");
-  app.add_option("--format", command.format, "BehaviorTree.CPP XML flavour")->check(CLI::IsMember({"v4", "v3"}));
-  app.add_option("-o,--output", command.output, "output file, written atomically ('-': stdout)");
-  app.add_option("--beam", command.beam, "beam width for decoding")->check(CLI::Range(1, 64));
-  app.add_flag("--keep-going", command.keep_going, "write the forms that compiled even if others failed (exit 1)");
-  app.add_flag("--unconstrained", command.unconstrained, "decode without the grammar constraint (for comparison)");
-}
-
-std::optional<std::string> read_input(const std::string& path) {
-  try {
-    return read_file(path);
-  } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return std::nullopt;
-  }
-}
-
-std::optional<Schema> load_schema_file(const std::string& requested, const std::string& argv0) {
-  const std::string path = requested.empty() ? find_resource("schema/robot.xml", argv0) : requested;
-  std::optional<std::string> text = read_input(path);
-  if (!text) return std::nullopt;
-  SourceFile source(path, std::move(*text));
-  DiagnosticList diagnostics;
-  std::optional<Schema> schema = load_schema(source, diagnostics);
-  std::cerr << render_all(diagnostics, source);
-  if (diagnostics.has_errors()) return std::nullopt;
-  return schema;
-}
-
-std::optional<nn::Model> load_model_file(const std::string& requested, const std::string& argv0) {
-  const std::string path = requested.empty() ? find_resource("model/robot.nlbtc", argv0) : requested;
-  try {
-    return nn::Model::load(path);
-  } catch (const nn::ModelError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return std::nullopt;
-  }
-}
-
-int emit_program(const ast::Program& program, const Schema& schema, const CompileCommand& command) {
-  std::string text;
-  if (command.emit == "xml") {
-    XmlOptions options;
-    options.format = command.format == "v3" ? XmlFormat::V3 : XmlFormat::V4;
-    text = emit_xml(program, schema, options);
-  } else if (command.emit == "ast") {
-    text = emit_ast(program, command.lf_input.value_or(command.input));
-  } else if (command.emit == "lf") {
-    text = emit_lf(program);
-  } else {
-    text = emit_dot(program, schema);
-  }
-  try {
-    write_file_atomically(command.output, text);
-  } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
-  return kExitOk;
+  app.add_option("--emit", command.emit, "what to write")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"xml", "ast", "lf", "dot"}));
+  app.add_option("--format", command.format, "BehaviorTree.CPP XML flavour")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"v4", "v3"}));
+  app.add_option("-o,--output", command.output, "output file, written atomically ('-': stdout)")->capture_default_str();
+  add_decoding_options(app, command.decoding);
+  app.add_flag("--keep-going", command.keep_going, "write the commands/forms that compiled even if others failed (exit 1)");
+  app.add_flag("--interactive", command.interactive,
+               "the interactive prompt even when stdin is not a terminal (no line editing; for scripts)");
 }
 
 namespace {
 
-bool inside(const SourcePosition& p, const SourceRange& r) {
-  const auto before = [](const SourcePosition& a, const SourcePosition& b) {
-    return a.line < b.line || (a.line == b.line && a.column < b.column);
-  };
-  return !before(p, r.begin) && before(p, r.end);
+namespace fs = std::filesystem;
+
+bool same_file(const std::string& a, const std::string& b) {
+  if (a == "-" || b == "-" || a.empty() || b.empty()) return false;
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec)) return true;
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) && !ec;
 }
 
-// Drops the forms that hold an error, then validates again: dropping a
-// subtree can break the forms that call it, which must go too.
-void keep_valid_forms(ast::Program& program, const Schema& schema, DiagnosticList diagnostics) {
-  while (diagnostics.has_errors() && !program.forms.empty()) {
-    const auto erased = std::erase_if(program.forms, [&](const ast::Form& form) {
-      for (const Diagnostic& d : diagnostics.all()) {
-        if (d.severity == Severity::Error && inside(d.range.begin, form.range)) return true;
-      }
-      return false;
-    });
-    // An error outside every form (a whole-file problem) cannot be dropped
-    // with a form: nothing can be kept.
-    if (erased == 0) {
-      program.forms.clear();
-      break;
+// -o must never replace a file this run reads: the mission would be gone.
+bool output_overwrites_an_input(const CompileCommand& command, const std::string& input) {
+  for (const std::string& read : {input, command.decoding.schema, command.decoding.model}) {
+    if (same_file(command.output, read)) {
+      std::cerr << "nlbtc: error: -o " << command.output << " names the input file " << read
+                << "; writing there would destroy it (choose another output)\n";
+      return true;
     }
-    diagnostics.clear();
-    validate(program, schema, diagnostics);
   }
+  return false;
 }
 
-int compile_lf(const CompileCommand& command, const std::string& argv0) {
-  const std::string& path = *command.lf_input;
-  std::optional<std::string> text = read_input(path);
-  if (!text) return kExitUsage;
-  const std::optional<Schema> schema = load_schema_file(command.schema, argv0);
-  if (!schema) return kExitUsage;
-
-  SourceFile source(path == "-" ? "<stdin>" : path, std::move(*text));
-  DiagnosticList diagnostics;
-  ast::Program program = parse_lf(source, diagnostics);
-  validate(program, *schema, diagnostics);
-  return finish_program(program, *schema, diagnostics, source, command);
+const std::string& chosen_output(const CompileResult& result, const std::string& emit) {
+  if (emit == "ast") return result.ast;
+  if (emit == "lf") return result.lf;
+  if (emit == "dot") return result.dot;
+  return result.xml;
 }
 
 }  // namespace
 
-int finish_program(ast::Program& program, const Schema& schema, const DiagnosticList& diagnostics,
-                   const SourceFile& source, const CompileCommand& command) {
-  std::cerr << render_all(diagnostics, source);
-  const bool failed = diagnostics.has_errors();
-  if (failed && !command.keep_going) {
-    std::cerr << "nlbtc: " << diagnostics.error_count() << " error(s); nothing written\n";
+int run_compile(const CompileCommand& command) {
+  if (command.lf_input && command.input) {
+    std::cerr << "nlbtc: error: --lf " << *command.lf_input << " reads logical forms; the utterance file "
+              << *command.input << " cannot be compiled in the same run\n";
+    return kExitUsage;
+  }
+  const bool lf = command.lf_input.has_value();
+  const std::string input = lf ? *command.lf_input : command.input.value_or("-");
+  if (output_overwrites_an_input(command, input)) return kExitUsage;
+
+  CompilerOptions options = compiler_options(command.decoding);
+  options.load_model = !lf;
+  options.keep_going = command.keep_going;
+  options.format = command.format == "v3" ? XmlFormat::V3 : XmlFormat::V4;
+  const bool terminal = ::isatty(STDIN_FILENO) == 1;
+  if (command.interactive && (lf || input != "-")) {
+    std::cerr << "nlbtc: error: --interactive reads commands from stdin; it takes no input file and no --lf\n";
+    return kExitUsage;
+  }
+  const bool prompt = command.interactive || (!lf && input == "-" && terminal);
+  std::optional<std::string> text;
+  if (!prompt) {
+    text = read_input(input);
+    if (!text) return kExitUsage;
+  }
+  const std::optional<Compiler> compiler = load_compiler(options);
+  if (!compiler) return kExitUsage;
+  if (prompt) return run_prompt(*compiler, terminal);
+
+  const CompileResult result =
+      lf ? compiler->compile_lf(*text, display_name(input)) : compiler->compile_text(*text, display_name(input));
+  std::cerr << result.rendered_diagnostics();
+  if (!result.ok() && !command.keep_going) {
+    std::cerr << "nlbtc: " << result.diagnostics.error_count() << " error(s); nothing written\n";
     return kExitInputErrors;
   }
-  if (failed) keep_valid_forms(program, schema, diagnostics);
-  if (program.forms.empty()) {
+  if (!result.has_output()) {
     std::cerr << "nlbtc: nothing compiled; nothing written\n";
     return kExitInputErrors;
   }
-  const int written = emit_program(program, schema, command);
-  if (written != kExitOk) return written;
-  return failed ? kExitInputErrors : kExitOk;
-}
-
-int run_compile(const CompileCommand& command, const std::string& argv0) {
-  if (command.lf_input) return compile_lf(command, argv0);
-  return compile_utterances(command, argv0);
+  try {
+    write_file_atomically(command.output, chosen_output(result, command.emit));
+  } catch (const IoError& e) {
+    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  return result.ok() ? kExitOk : kExitInputErrors;
 }
 
 }  // namespace nlbtc::cli

@@ -5,12 +5,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#ifdef NLBTC_HAS_TRAINER
-#include "train_eval.hpp"
-#endif
-#ifdef NLBTC_HAS_GEN
 #include "gen_command.hpp"
-#endif
+#include "train_eval.hpp"
 
 int main(int argc, char** argv) {
   using namespace nlbtc::cli;
@@ -24,16 +20,12 @@ int main(int argc, char** argv) {
   add_check_command(app, check);
   ScoreCommand score;
   add_score_command(app, score);
-#ifdef NLBTC_HAS_TRAINER
   nlbtc::TrainCommand train;
   nlbtc::add_train_command(app, train);
   nlbtc::EvalCommand eval;
   nlbtc::add_eval_command(app, eval);
-#endif
-#ifdef NLBTC_HAS_GEN
   GenCommand gen;
   add_gen_command(app, gen);
-#endif
 
   try {
     app.parse(argc, argv);
@@ -41,18 +33,13 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
   }
-  const std::string argv0 = argv[0];
   try {
-    if (app.got_subcommand("check")) return run_check(check, argv0);
-    if (app.got_subcommand("score")) return run_score(score, argv0);
-#ifdef NLBTC_HAS_TRAINER
+    if (app.got_subcommand("check")) return run_check(check);
+    if (app.got_subcommand("score")) return run_score(score);
     if (app.got_subcommand("train")) return nlbtc::run_train(train);
     if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);
-#endif
-#ifdef NLBTC_HAS_GEN
     if (app.got_subcommand("gen")) return run_gen(gen);
-#endif
-    return run_compile(compile, argv0);
+    return run_compile(compile);
   } catch (const std::exception& e) {
     // Stages report input problems as diagnostics; reaching here means an
     // environment failure (out of memory, unwritable output), not bad input.

@@ -8,38 +8,29 @@
 #include "commands.hpp"
 #include "nlbtc/codegen.hpp"
 #include "nlbtc/dataset.hpp"
-#include "nlbtc/frontend.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/parser.hpp"
-#include "program_output.hpp"
 
 namespace nlbtc::cli {
 
 void add_score_command(CLI::App& app, ScoreCommand& command) {
   CLI::App* score = app.add_subcommand("score", "score natural-language commands end to end against the LFs they mean");
   score->add_option("file", command.input, "command<TAB>logical form with real values")->required();
-  score->add_option("--model", command.model, "neural model file");
-  score->add_option("--schema", command.schema, "action schema");
-  score->add_option("--beam", command.beam, "beam width")->check(CLI::Range(1, 64));
-  score->add_flag("--unconstrained", command.unconstrained, "decode without the grammar constraint");
+  add_decoding_options(*score, command.decoding);
   score->add_flag("--errors", command.errors, "list every command that came out wrong");
 }
 
-int run_score(const ScoreCommand& command, const std::string& argv0) {
+int run_score(const ScoreCommand& command) {
   std::optional<std::string> text = read_input(command.input);
   if (!text) return kExitUsage;
-  const std::optional<Schema> schema = load_schema_file(command.schema, argv0);
-  if (!schema) return kExitUsage;
-  const std::optional<nn::Model> model = load_model_file(command.model, argv0);
-  if (!model) return kExitUsage;
+  const std::optional<Compiler> compiler = load_compiler(compiler_options(command.decoding));
+  if (!compiler) return kExitUsage;
+  const Schema& schema = compiler->schema();
   SourceFile source(command.input, std::move(*text));
   DiagnosticList load_diagnostics;
   const Corpus corpus = read_corpus(source, load_diagnostics);
   std::cerr << render_all(load_diagnostics, source);
 
-  frontend::Options options;
-  options.beam = command.beam;
-  options.constrained = !command.unconstrained;
   int right = 0;
   for (const Example& example : corpus.examples) {
     SourceFile expected_source(command.input, example.logical_form);
@@ -49,18 +40,14 @@ int run_score(const ScoreCommand& command, const std::string& argv0) {
       std::cerr << command.input << ":" << example.line << ": error: the expected LF does not parse\n";
       continue;
     }
-    SourceFile one_command(command.input, example.utterance);
-    DiagnosticList diagnostics;
-    const ast::Program got = frontend::compile_commands(one_command, *model, *schema, options, diagnostics);
-    const std::string want_xml = emit_xml(expected, *schema);
-    const std::string got_xml = diagnostics.has_errors() ? std::string() : emit_xml(got, *schema);
-    if (got_xml == want_xml) {
+    const CompileResult got = compiler->compile_text(example.utterance, command.input);
+    const std::string want_xml = emit_xml(expected, schema);
+    if (got.ok() && got.xml == want_xml) {
       ++right;
     } else if (command.errors) {
       std::cout << command.input << ":" << example.line << ": " << example.utterance << "\n  want: "
-                << example.logical_form << "\n  got:  " << (got.forms.empty() ? "(nothing)" : emit_lf(got));
-      if (got.forms.empty()) std::cout << "\n";
-      for (const Diagnostic& d : diagnostics.all()) std::cout << "  " << d.message << "\n";
+                << example.logical_form << "\n  got:  " << (got.has_output() ? got.lf : "(nothing)\n");
+      for (const Diagnostic& d : got.diagnostics.all()) std::cout << "  " << d.message << "\n";
     }
   }
   const auto total = corpus.examples.size();

@@ -17,12 +17,10 @@
 #include "nlbtc/io.hpp"
 #include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
-#include "nlbtc/source.hpp"
-#ifdef NLBTC_HAVE_BACKEND
 #include "nlbtc/parser.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/sema.hpp"
-#endif
+#include "nlbtc/source.hpp"
 
 namespace nlbtc {
 
@@ -31,9 +29,6 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 
-// A corpus with its corrections applied; diagnostics (malformed lines with
-// their line numbers, correction mismatches) go to stderr. nullopt when a
-// file cannot be read.
 // The file as a SourceFile, or nullopt (reported) when it cannot be read.
 std::optional<SourceFile> read_source(const std::string& path) {
   try {
@@ -44,6 +39,9 @@ std::optional<SourceFile> read_source(const std::string& path) {
   }
 }
 
+// A corpus with its corrections applied; diagnostics (malformed lines with
+// their line numbers, correction mismatches) go to stderr. nullopt when a
+// file cannot be read.
 std::optional<Corpus> load_corpus(const std::string& path, const std::string& corrections_path) {
   const std::optional<SourceFile> source = read_source(path);
   if (!source) return std::nullopt;
@@ -245,16 +243,13 @@ void add_train_command(CLI::App& app, TrainCommand& c) {
 void add_eval_command(CLI::App& app, EvalCommand& c) {
   CLI::App* sub = app.add_subcommand("eval", "Exact match of a model on an utterance<TAB>LF corpus");
   sub->add_option("input", c.input, "Corpus to evaluate")->required();
-  sub->add_option("--model,-m", c.model, "Model file (default: the shipped model/robot.nlbtc)");
   sub->add_option("--corrections", c.corrections, "Label corrections applied to the corpus");
-  sub->add_option("--schema", c.schema, "Action schema for the compile check (default: data/schema/robot.xml)");
-  sub->add_option("--beam", c.beam, "Beam width (1: greedy)")->capture_default_str()->check(CLI::Range(1, 100));
+  cli::add_decoding_options(*sub, c.decoding);
   sub->add_option("--max-length", c.max_length, "Longest decoded output (0: 10 per source token, 100 to 1000)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--errors", c.errors, "List every miss: utterance, gold, prediction");
   sub->add_option("--predictions", c.predictions, "Write one predicted LF per input line, in order");
-  sub->add_flag("--constrained", c.constrained, "Decode under the LF grammar and schema constraint");
 }
 
 int run_train(const TrainCommand& c) {
@@ -350,7 +345,8 @@ int run_train(const TrainCommand& c) {
 }
 
 int run_eval(const EvalCommand& c) {
-  const std::string model_path = c.model.empty() ? std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc" : c.model;
+  const std::string model_path =
+      c.decoding.model.empty() ? std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc" : c.decoding.model;
   std::optional<nn::Model> model;
   try {
     model.emplace(nn::Model::load(model_path));
@@ -361,19 +357,14 @@ int run_eval(const EvalCommand& c) {
   std::optional<Corpus> corpus = load_corpus(c.input, c.corrections);
   if (!corpus) return kExitUsage;
 
-#ifdef NLBTC_HAVE_BACKEND
-  const std::string schema_path =
-      c.schema.empty() ? std::string(NLBTC_SOURCE_DIR) + "/data/schema/robot.xml" : c.schema;
-  const std::optional<SourceFile> schema_source = read_source(schema_path);
-  if (!schema_source) return kExitUsage;
-  DiagnosticList schema_diagnostics;
-  const std::optional<Schema> schema = load_schema(*schema_source, schema_diagnostics);
-  std::cerr << render_all(schema_diagnostics, *schema_source);
-  if (!schema) return kExitUsage;
-#endif
+  CompilerOptions schema_only = cli::compiler_options(c.decoding);
+  schema_only.load_model = false;
+  const std::optional<Compiler> compiler = cli::load_compiler(schema_only);
+  if (!compiler) return kExitUsage;
+  const Schema* schema = &compiler->schema();
 
   nn::DecodeOptions options;
-  options.beam_size = c.beam;
+  options.beam_size = c.decoding.beam;
   options.max_length = c.max_length;
   std::size_t hits = 0, compiles = 0, gold_compiles = 0;
   std::map<int, std::pair<std::size_t, std::size_t>> by_actions;  // actions -> (hits, total)
@@ -383,14 +374,11 @@ int run_eval(const EvalCommand& c) {
   const bool normalize = model_wants_normalized_text(*model);
   for (const Example& e : corpus->examples) {
     const std::string utterance = normalize ? text::normalize_anonymized(e.utterance) : e.utterance;
-#ifdef NLBTC_HAVE_BACKEND
     const std::string predicted =
-        c.constrained ? frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
-                                                   frontend::Options{c.beam, c.max_length, true})
-                      : model->translate(utterance, options);
-#else
-    const std::string predicted = model->translate(utterance, options);
-#endif
+        c.decoding.constrained
+            ? frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
+                                          frontend::Options{c.decoding.beam, c.max_length, true})
+            : model->translate(utterance, options);
     const std::string gold = normalized(e.logical_form);
     const bool hit = predicted == gold;
     hits += hit;
@@ -401,7 +389,6 @@ int run_eval(const EvalCommand& c) {
     length.first += hit;
     ++length.second;
     predictions[e.line] = predicted;
-#ifdef NLBTC_HAVE_BACKEND
     auto compiles_under_schema = [&](const std::string& lf) {
       if (lf.empty()) return false;
       SourceFile lf_source(c.input + ":" + std::to_string(e.line), lf);
@@ -412,7 +399,6 @@ int run_eval(const EvalCommand& c) {
     };
     compiles += compiles_under_schema(predicted);
     gold_compiles += compiles_under_schema(gold);
-#endif
     if (!hit && c.errors) {
       errors << c.input << ":" << e.line << ": miss\n  utterance: " << e.utterance << "\n  gold:      " << gold
              << "\n  predicted: " << predicted << "\n";
@@ -423,16 +409,11 @@ int run_eval(const EvalCommand& c) {
   std::cout << "exact match: " << percent(hits, total) << "\n";
   // A corpus in another meaning language (GeoQuery, ATIS, ...) has no
   // actions and nothing to compile: its breakdown is by gold length instead.
-  bool robot_corpus = true;
-#ifdef NLBTC_HAVE_BACKEND
-  robot_corpus = gold_compiles > 0;
+  const bool robot_corpus = gold_compiles > 0;
   if (robot_corpus)
     std::cout << "compiles under the schema: " << percent(compiles, total) << "\n";
   else
     std::cout << "compiles under the schema: not applicable (no gold form of this corpus is a robot LF)\n";
-#else
-  std::cout << "compiles under the schema: not checked (built without the LF parser and validator)\n";
-#endif
   if (robot_corpus) {
     std::cout << "by number of actions:\n";
     for (const auto& [actions, counts] : by_actions)

@@ -5,9 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
+#include "commands.hpp"
 
 namespace nlbtc {
 
@@ -44,15 +42,12 @@ struct TrainCommand {
 };
 
 struct EvalCommand {
-  std::string model;        // empty: the shipped model/robot.nlbtc
   std::string input;        // utterance<TAB>LF corpus
   std::string corrections;  // applied to the input
-  std::string schema;       // empty: data/schema/robot.xml
-  int beam = 5;
+  cli::DecodingFlags decoding;
   int max_length = 0;  // 0: automatic
   bool errors = false;
   std::string predictions;  // one predicted LF per input line
-  bool constrained = false; // decode under the grammar + schema constraint
 };
 
 void add_train_command(CLI::App& app, TrainCommand& command);

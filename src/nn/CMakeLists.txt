@@ -21,20 +21,3 @@ target_link_libraries(nlbtc_nn_arch INTERFACE Eigen3::Eigen)
 add_library(nlbtc_nn model.cpp model_file.cpp train.cpp)
 target_include_directories(nlbtc_nn PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(nlbtc_nn PRIVATE nlbtc_nn_arch nlbtc_warnings nlbtc_io ZLIB::ZLIB Threads::Threads)
-
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/../cli/train_eval.cpp")
-  # `nlbtc train` and `nlbtc eval`, linked into the CLI by src/cli.
-  add_library(nlbtc_cli_train ../cli/train_eval.cpp)
-  target_include_directories(nlbtc_cli_train PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-  target_link_libraries(nlbtc_cli_train PUBLIC CLI11::CLI11 PRIVATE nlbtc_nn nlbtc_warnings)
-  if(TARGET nlbtc_dataset)
-    target_link_libraries(nlbtc_cli_train PRIVATE nlbtc_dataset)
-  endif()
-  # The compile check under the default schema needs the back end; eval reports
-  # it only when these stages are part of the build.
-  if(TARGET nlbtc_grammar AND TARGET nlbtc_sema AND TARGET nlbtc_schema)
-    target_link_libraries(nlbtc_cli_train PRIVATE nlbtc_grammar nlbtc_sema nlbtc_schema nlbtc_frontend nlbtc_text)
-    target_compile_definitions(nlbtc_cli_train PRIVATE NLBTC_HAVE_BACKEND=1)
-  endif()
-  target_compile_definitions(nlbtc_cli_train PRIVATE NLBTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()

@@ -1,6 +1,9 @@
 // End-to-end tests of the nlbtc binary: exit codes, stdin, atomic -o, check.
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <pty.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -144,10 +147,160 @@ TEST_F(Cli, CheckFindsEveryBrokenLineOfADataset) {
                                 "do gate ( seq ( gate ) )\n");
   const RunResult r = run("check " + tsv);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.out, tsv + ": 4 example(s); 1 malformed, 1 off-schema, 0 with warnings, 1 without TAB, 0 unusable\n");
+  EXPECT_EQ(r.out, tsv + ": 4 example(s); 1 malformed, 1 off-schema, 0 with warnings, 1 TAB-damaged line(s) recovered, 0 unusable line(s)\n");
   EXPECT_NE(r.err.find(tsv + ":2:40: error: token \"(s0\" is not separated by spaces"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(tsv + ":3:27: error: unknown action \"rotate\""), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(tsv + ":4:9: warning: line has no TAB"), std::string::npos) << r.err;
+}
+
+// Issue 9's rough edges, each tried as a new user would.
+TEST_F(Cli, KeepGoingOnCommandsWritesTheLinesThatCompiled) {
+  const std::string txt = write("m.txt", "say \"one\"\nsay \"\nfind the red buoy\n");
+  const RunResult r = run(txt + " --keep-going --emit lf");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out,
+            "( seq ( say ( words lambda ( $0 ( \"one\" ) ) ) ) )\n"
+            "( seq ( find ( val lambda ( $0 ( \"red buoy\" ) ) ) ) )\n");
+  EXPECT_EQ(r.err, txt + ":2:5: error: unterminated quoted string starting at column 5\nsay \"\n    ^\n");
+}
+
+TEST_F(Cli, OutputNamingTheInputIsRefused) {
+  const std::string txt = write("m.txt", "say \"one\"\n");
+  const RunResult r = run(txt + " -o " + txt);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "nlbtc: error: -o " + txt + " names the input file " + txt +
+                       "; writing there would destroy it (choose another output)\n");
+  EXPECT_EQ(nlbtc::read_file(txt), "say \"one\"\n");
+  const std::string lf = write("m.lf", kGoodLf);
+  EXPECT_EQ(run("--lf " + lf + " -o " + path(".") + "/m.lf").exit_code, 2);
+  EXPECT_EQ(nlbtc::read_file(lf), kGoodLf);
+}
+
+TEST_F(Cli, EmptyOrCommentsOnlyFileSaysSo) {
+  const std::string txt = write("e.txt", "# just a comment\n\n");
+  const RunResult r = run(txt);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, txt + ": error: no commands: the input is empty or holds only blank lines and # comments\n"
+                         "nlbtc: 1 error(s); nothing written\n");
+  const RunResult empty = run("-");
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_EQ(empty.err, "<stdin>: error: no commands: the input is empty or holds only blank lines and # comments\n"
+                       "nlbtc: 1 error(s); nothing written\n");
+}
+
+TEST_F(Cli, LfAndAnUtteranceFileTogetherIsAnError) {
+  const std::string lf = write("a.lf", kGoodLf);
+  const std::string txt = write("b.txt", "say \"one\"\n");
+  const RunResult r = run("--lf " + lf + " " + txt);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "nlbtc: error: --lf " + lf + " reads logical forms; the utterance file " + txt +
+                       " cannot be compiled in the same run\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(Cli, SyntaxErrorIsTheOnlyError) {
+  const std::string lf = write("b.lf", "( seq ( move\n");
+  const RunResult r = run("--lf " + lf);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, lf + ":1:13: error: expected \"(\" or \")\", found end of input\n( seq ( move\n            ^\n"
+                        "nlbtc: 1 error(s); nothing written\n");
+}
+
+TEST_F(Cli, BeamMustBeAnIntegerInOneRangeEverywhere) {
+  for (const std::string sub : {"", "eval x.tsv ", "score x.tsv "}) {
+    RunResult r = run(sub + "--beam abc");
+    EXPECT_EQ(r.exit_code, 2) << sub;
+    EXPECT_EQ(r.err, "--beam: \"abc\" is not an integer (expected 1 to 64)\nRun with --help for more information.\n")
+        << sub;
+    r = run(sub + "--beam 65");
+    EXPECT_EQ(r.exit_code, 2) << sub;
+    EXPECT_EQ(r.err, "--beam: 65 is not in the range 1 to 64\nRun with --help for more information.\n") << sub;
+  }
+}
+
+TEST_F(Cli, DecodingFlagsAreTheSameOnEverySubcommandWithDefaultsInHelp) {
+  for (const std::string sub : {"", "eval ", "score "}) {
+    const RunResult r = run(sub + "--help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    for (const char* flag : {"-m,--model", "--schema", "--beam INT:1..64=5", "--constrained,--unconstrained"}) {
+      EXPECT_NE(r.out.find(flag), std::string::npos) << sub << " lacks " << flag << ":\n" << r.out;
+    }
+  }
+}
+
+// The prompt's conversation without a terminal (--interactive): routines
+// defined on one line are known on the next, help/quit are not compiled, a
+// bad line is explained and the session goes on.
+TEST_F(Cli, InteractiveSessionAnswersEachLineCompactly) {
+  const RunResult r = run("--interactive",
+                          "patrol: yaw 45 units then find the red buoy\n"
+                          "run patrol twice\n"
+                          "say \"\n"
+                          "routines\n"
+                          "say \"hello\" then flatten 2.5\n"
+                          "quit\n"
+                          "say \"never compiled\"\n");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out,
+            "patrol:\n"
+            "  Sequence\n"
+            "    Move yaw=45\n"
+            "    Find val=\"red buoy\"\n"
+            "Repeat 2 times\n"
+            "  run patrol\n"
+            "patrol: yaw 45 units then find the red buoy\n"
+            "Sequence\n"
+            "  Say words=\"hello\"\n"
+            "  Flatten num=2.5\n");
+  EXPECT_EQ(r.err,
+            "nlbtc: type a command, or help (Ctrl-D or quit to leave)\n"
+            "<prompt>:1:5: error: unterminated quoted string starting at column 5\n"
+            "say \"\n"
+            "    ^\n");
+  EXPECT_NE(run("--interactive", "help\n").out.find("quit, exit leave"), std::string::npos);
+  EXPECT_EQ(run("--interactive " + write("m.txt", "say \"x\"\n")).exit_code, 2);
+}
+
+// Reads from `fd` until `needle` has appeared in `seen` (or 20 s pass).
+bool read_until(int fd, const std::string& needle, std::string& seen) {
+  for (int waited = 0; seen.find(needle) == std::string::npos; waited += 100) {
+    if (waited > 20000) return false;
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    char buffer[4096];
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n <= 0) return false;
+    seen.append(buffer, static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+// At a real terminal (a pty): libedit's history brings the last line back
+// with the Up arrow, and it can be edited before it is compiled again.
+TEST_F(Cli, PromptAtATerminalHasLineEditingAndHistory) {
+  int master = -1;
+  const pid_t child = ::forkpty(&master, nullptr, nullptr, nullptr);
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::setenv("TERM", "xterm", 1);
+    const std::string binary = std::string(NLBTC_BINARY_DIR) + "/nlbtc";
+    ::execl(binary.c_str(), binary.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::string seen;
+  ASSERT_TRUE(read_until(master, "nlbtc> ", seen)) << seen;
+  const auto type = [&](const std::string& keys) { ASSERT_EQ(::write(master, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); };
+  type("say \"hello\" then flatten 2.5\r");
+  ASSERT_TRUE(read_until(master, "Flatten num=2.5", seen)) << seen;
+  seen.erase(0, seen.find("Flatten num=2.5"));  // wait for the prompt after the answer
+  ASSERT_TRUE(read_until(master, "nlbtc> ", seen)) << seen;
+  type("\x1b[A\x7f\x7f\x7f" "7\r");  // Up, three Backspaces, "7", Enter
+  ASSERT_TRUE(read_until(master, "Flatten num=7", seen)) << seen;
+  type("quit\r");
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ::close(master);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
 }
 
 }  // namespace
@@ -173,7 +326,7 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   const std::string test = write("test.tsv",
                                  "what is the capital of s0\t( capital:c s0 )\n"
                                  "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
-  const RunResult evaluated = run("eval --model " + path("geo.nlbtc") + " " + test);
+  const RunResult evaluated = run("eval --unconstrained --model " + path("geo.nlbtc") + " " + test);
   ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
   EXPECT_EQ(evaluated.out,
             "exact match: 2/2 = 100.0%\n"

@@ -7,11 +7,9 @@ target_link_libraries(nlbtc_btcpp_rules PUBLIC nlbtc_schema PRIVATE tinyxml2::ti
 nlbtc_add_test(codegen_test SOURCES codegen_test.cpp rules_test.cpp LIBS nlbtc_codegen nlbtc_btcpp_rules)
 
 # Tests that start from LF text need the parser.
-if(TARGET nlbtc_grammar)
-  nlbtc_add_test(codegen_seed_test SOURCES seed_test.cpp
-                 LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
-  nlbtc_add_test(codegen_robustness_test SOURCES robustness_test.cpp
-                 LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
-  nlbtc_add_test(golden_test SOURCES golden_test.cpp
-                 LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
-endif()
+nlbtc_add_test(codegen_seed_test SOURCES seed_test.cpp
+               LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
+nlbtc_add_test(codegen_robustness_test SOURCES robustness_test.cpp
+               LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
+nlbtc_add_test(golden_test SOURCES golden_test.cpp
+               LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)

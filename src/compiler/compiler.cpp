@@ -1,0 +1,172 @@
+#include "nlbtc/compiler.hpp"
+
+#include <optional>
+
+#include "nlbtc/frontend.hpp"
+#include "nlbtc/io.hpp"
+#include "nlbtc/nn.hpp"
+#include "nlbtc/parser.hpp"
+#include "nlbtc/sema.hpp"
+#include "resources.hpp"
+
+namespace nlbtc {
+
+struct Compiler::Loaded {
+  CompilerOptions options;
+  std::string schema_path;
+  std::string model_path;
+  Schema schema;
+  std::optional<nn::Model> model;
+};
+
+namespace {
+
+// A diagnostic on line 0 is about the whole file (render prints "FILE: error: ...").
+constexpr SourceRange kWholeFile{{0, 0}, {0, 0}};
+
+Schema read_schema(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const IoError& e) {
+    throw CompilerError(e.what());
+  }
+  const SourceFile source(path, std::move(text));
+  DiagnosticList diagnostics(source);
+  std::optional<Schema> schema = load_schema(source, diagnostics);
+  if (!schema || diagnostics.has_errors()) {
+    throw CompilerError(path + ": not a usable action schema (" + std::to_string(diagnostics.error_count()) +
+                            " error(s))",
+                        std::move(diagnostics));
+  }
+  return std::move(*schema);
+}
+
+bool before(const SourcePosition& a, const SourcePosition& b) {
+  return a.line < b.line || (a.line == b.line && a.column < b.column);
+}
+
+bool inside(const SourcePosition& p, const SourceRange& r) { return !before(p, r.begin) && before(p, r.end); }
+
+// Drops every form that holds one of the errors; returns how many it dropped.
+std::size_t drop_forms_with_errors(ast::Program& program, const DiagnosticList& diagnostics) {
+  return std::erase_if(program.forms, [&](const ast::Form& form) {
+    for (const Diagnostic& d : diagnostics.all()) {
+      if (d.severity == Severity::Error && inside(d.range.begin, form.range)) return true;
+    }
+    return false;
+  });
+}
+
+// --keep-going: what is left once the failing forms are gone. An error in
+// no form is about a form that never reached the program (a syntax error, a
+// command that could not be read), so it drops nothing. Dropping a form can
+// break the forms that call it, so what is left is validated again until it
+// holds; an error that then lies in no form is about the whole program
+// (nothing can be kept).
+void keep_valid_forms(ast::Program& program, const Schema& schema, const DiagnosticList& reported) {
+  drop_forms_with_errors(program, reported);
+  while (!program.forms.empty()) {
+    DiagnosticList again;
+    validate(program, schema, again);
+    if (!again.has_errors()) return;
+    if (drop_forms_with_errors(program, again) == 0) program.forms.clear();
+  }
+}
+
+}  // namespace
+
+std::string CompileResult::rendered_diagnostics() const { return render_all(diagnostics); }
+
+Compiler Compiler::load(const CompilerOptions& options) {
+  if (options.beam < CompilerOptions::kMinBeam || options.beam > CompilerOptions::kMaxBeam) {
+    throw std::invalid_argument("beam width " + std::to_string(options.beam) + " is not in " +
+                                std::to_string(CompilerOptions::kMinBeam) + ".." +
+                                std::to_string(CompilerOptions::kMaxBeam));
+  }
+  auto loaded = std::make_shared<Loaded>();
+  loaded->options = options;
+  loaded->schema_path =
+      options.schema_path.empty() ? compiler_detail::default_resource("schema/robot.xml") : options.schema_path;
+  loaded->schema = read_schema(loaded->schema_path);
+  if (options.load_model) {
+    loaded->model_path =
+        options.model_path.empty() ? compiler_detail::default_resource("model/robot.nlbtc") : options.model_path;
+    try {
+      loaded->model.emplace(nn::Model::load(loaded->model_path));
+    } catch (const nn::ModelError& e) {
+      throw CompilerError(e.what());
+    }
+  }
+  return Compiler(std::move(loaded));
+}
+
+const Schema& Compiler::schema() const { return loaded_->schema; }
+const CompilerOptions& Compiler::options() const { return loaded_->options; }
+const std::string& Compiler::schema_path() const { return loaded_->schema_path; }
+const std::string& Compiler::model_path() const { return loaded_->model_path; }
+
+namespace {
+
+// Reported diagnostics in, outputs out: nothing when there are errors, unless
+// keep_going, then the forms that hold none.
+void finish(ast::Program& program, const Schema& schema, const CompilerOptions& options,
+            const std::string& source_name, CompileResult& result) {
+  if (result.diagnostics.has_errors()) {
+    if (!options.keep_going) return;
+    keep_valid_forms(program, schema, result.diagnostics);
+  }
+  if (program.forms.empty()) return;
+  result.forms = program.forms.size();
+  XmlOptions xml;
+  xml.format = options.format;
+  result.xml = emit_xml(program, schema, xml);
+  result.lf = emit_lf(program);
+  result.ast = emit_ast(program, source_name);
+  result.dot = emit_dot(program, schema);
+  result.program = std::make_shared<const ast::Program>(std::move(program));
+}
+
+}  // namespace
+
+CompileResult Compiler::compile_text(std::string_view commands, std::string_view source_name) const {
+  if (!loaded_->model) {
+    throw CompilerError("compile_text needs a model, and this compiler was loaded without one (load_model = false)");
+  }
+  const SourceFile source{std::string(source_name), std::string(commands)};
+  CompileResult result;
+  result.diagnostics.set_file(source);
+  frontend::Options decoding;
+  decoding.beam = loaded_->options.beam;
+  decoding.constrained = loaded_->options.constrained;
+  ast::Program program =
+      frontend::compile_commands(source, *loaded_->model, loaded_->schema, decoding, result.diagnostics);
+  if (program.forms.empty() && !result.diagnostics.has_errors()) {
+    result.diagnostics.error(kWholeFile, "no commands: the input is empty or holds only blank lines and # comments");
+  }
+  finish(program, loaded_->schema, loaded_->options, source.name(), result);
+  return result;
+}
+
+CompileResult Compiler::compile_lf(std::string_view lf, std::string_view source_name) const {
+  const SourceFile source{std::string(source_name), std::string(lf)};
+  CompileResult result;
+  result.diagnostics.set_file(source);
+  ast::Program program = parse_lf(source, result.diagnostics);
+  const bool syntax_failed = result.diagnostics.has_errors();
+  // The parser itself reports a file without forms ("the input holds no form").
+  if (!program.forms.empty()) {
+    DiagnosticList findings(source);
+    validate(program, loaded_->schema, findings);
+    for (const Diagnostic& d : findings.all()) {
+      // A form that failed to parse is left out of the program; when it was
+      // the main one, "no main tree" would only repeat the syntax error.
+      if (syntax_failed && d.message.starts_with("no main tree")) continue;
+      result.diagnostics.add(d);
+    }
+  }
+  finish(program, loaded_->schema, loaded_->options, source.name(), result);
+  return result;
+}
+
+}  // namespace nlbtc
