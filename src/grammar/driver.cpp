@@ -1,15 +1,48 @@
 #include "driver.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <span>
+#include <utility>
 
 #include "scanner.hpp"
 
 namespace nlbtc::lf {
 
 using Kind = Parser::symbol_kind;
+
+namespace {
+
+// The keyword a would-be action name stands for: BehaviorTree.CPP's own names
+// for the controls, or a keyword with one letter wrong; nullptr otherwise.
+const char* keyword_resembled_by(std::string_view name) {
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static constexpr std::pair<std::string_view, const char*> kAliases[] = {
+      {"sequence", "seq"}, {"reactivesequence", "seq"}, {"sequencewithmemory", "seq"}, {"selector", "fallback"},
+      {"reactivefallback", "fallback"}, {"retryuntilsuccessful", "retry"}, {"loop", "repeat"}};
+  for (const auto& [alias, keyword] : kAliases) {
+    if (lower == alias) return keyword;
+  }
+  static constexpr const char* kKeywords[] = {"fallback", "repeat", "retry", "subtree"};
+  for (const char* keyword : kKeywords) {
+    const std::string_view k = keyword;
+    if (lower == k) return nullptr;
+    // One letter replaced, added or dropped.
+    std::size_t i = 0;
+    while (i < lower.size() && i < k.size() && lower[i] == k[i]) ++i;
+    const std::string_view a = std::string_view(lower).substr(i), b = k.substr(i);
+    if (a.substr(std::min<std::size_t>(1, a.size())) == b.substr(std::min<std::size_t>(1, b.size())) ||
+        a.substr(std::min<std::size_t>(1, a.size())) == b || a == b.substr(std::min<std::size_t>(1, b.size()))) {
+      return keyword;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 Parser::symbol_type Driver::next_token() {
   if (finished_) return Parser::make_END(SourceRange{});
@@ -48,9 +81,17 @@ Parser::symbol_type Driver::next_token() {
         if (unmatched_close_ && had_syntax_error_ && !skipping_) continue;
         if (!open_lists_.empty() && open_lists_.back() == depth_) open_lists_.pop_back();
         if (depth_ > 0) --depth_;
+        if (lookalike_ && depth_ < lookalike_->depth) lookalike_.reset();
         if (skipping_ && depth_ == skip_to_depth_) {
           skipping_ = false;
           return Parser::make_RESYNC(token.location);
+        }
+        break;
+      case Kind::S_IDENTIFIER:
+        if (diagnostics_ != nullptr && previous == Kind::S_LPAREN && !skipping_) {
+          if (const char* keyword = keyword_resembled_by(tokens_->lexeme())) {
+            lookalike_ = KeywordLookalike{std::string(tokens_->lexeme()), keyword, token.location, depth_};
+          }
         }
         break;
       case Kind::S_YYerror:
@@ -177,6 +218,11 @@ void Driver::syntax_error(const Parser::context& context) {
   message += hint(found, std::span(expected, static_cast<std::size_t>(count)));
   had_syntax_error_ = true;
   error(context.location(), std::move(message));
+  if (lookalike_) {
+    diagnostics_->note(lookalike_->range, quoted(lookalike_->spelling) + " is read as an action name; did you mean \"" +
+                                              lookalike_->keyword + "\"?");
+    lookalike_.reset();
+  }
   begin_recovery();
 }
 

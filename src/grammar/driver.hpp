@@ -102,6 +102,15 @@ class Driver {
   bool had_syntax_error_ = false;
   bool saw_token_ = false;
   bool unmatched_close_ = false;  // the last ')' closed nothing
+  // An action name that looks like a keyword ("( sequence ..."): a syntax
+  // error inside that action gets a note asking whether the keyword was meant.
+  struct KeywordLookalike {
+    std::string spelling;
+    std::string keyword;
+    SourceRange range;
+    int depth = 0;
+  };
+  std::optional<KeywordLookalike> lookalike_;
   std::vector<Terminal> expected_;
 };
 

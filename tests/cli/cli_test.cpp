@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <pty.h>
 #include <sys/wait.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <array>
@@ -206,6 +207,28 @@ TEST_F(Cli, SyntaxErrorIsTheOnlyError) {
                         "nlbtc: 1 error(s); nothing written\n");
 }
 
+TEST_F(Cli, ControlNamedLikeBehaviorTreeCppGetsADidYouMean) {
+  const std::string lf = write("s.lf", "( sequence ( gate ) )\n( seq ( fallbak ( gate ) ) )\n( seq ( move ( x ) ) )\n");
+  const RunResult r = run("--lf " + lf);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, lf + ":1:19: error: expected \"lambda\", found \")\"\n"
+                        "( sequence ( gate ) )\n"
+                        "                  ^\n" +
+                        lf + ":1:3: note: \"sequence\" is read as an action name; did you mean \"seq\"?\n"
+                        "( sequence ( gate ) )\n"
+                        "  ^~~~~~~~\n" +
+                        lf + ":2:24: error: expected \"lambda\", found \")\"\n"
+                        "( seq ( fallbak ( gate ) ) )\n"
+                        "                       ^\n" +
+                        lf + ":2:9: note: \"fallbak\" is read as an action name; did you mean \"fallback\"?\n"
+                        "( seq ( fallbak ( gate ) ) )\n"
+                        "        ^~~~~~~\n" +
+                        lf + ":3:18: error: expected \"lambda\", found \")\"\n"
+                        "( seq ( move ( x ) ) )\n"
+                        "                 ^\n"
+                        "nlbtc: 3 error(s); nothing written\n");
+}
+
 TEST_F(Cli, BeamMustBeAnIntegerInOneRangeEverywhere) {
   for (const std::string sub : {"", "eval x.tsv ", "score x.tsv "}) {
     RunResult r = run(sub + "--beam abc");
@@ -275,6 +298,18 @@ bool read_until(int fd, const std::string& needle, std::string& seen) {
   return true;
 }
 
+// libedit prints its prompt before it puts the terminal in raw mode; keys
+// typed before that are cooked by the tty driver (Backspace erases, arrows
+// echo as ^[[A). Waits until the line editor owns the terminal.
+bool wait_for_line_editor(int master) {
+  for (int waited = 0; waited < 20000; waited += 10) {
+    termios mode{};
+    if (::tcgetattr(master, &mode) == 0 && (mode.c_lflag & ICANON) == 0) return true;
+    ::usleep(10000);
+  }
+  return false;
+}
+
 // At a real terminal (a pty): libedit's history brings the last line back
 // with the Up arrow, and it can be edited before it is compiled again.
 TEST_F(Cli, PromptAtATerminalHasLineEditingAndHistory) {
@@ -289,7 +324,10 @@ TEST_F(Cli, PromptAtATerminalHasLineEditingAndHistory) {
   }
   std::string seen;
   ASSERT_TRUE(read_until(master, "nlbtc> ", seen)) << seen;
-  const auto type = [&](const std::string& keys) { ASSERT_EQ(::write(master, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); };
+  const auto type = [&](const std::string& keys) {
+    ASSERT_TRUE(wait_for_line_editor(master));
+    ASSERT_EQ(::write(master, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
+  };
   type("say \"hello\" then flatten 2.5\r");
   ASSERT_TRUE(read_until(master, "Flatten num=2.5", seen)) << seen;
   seen.erase(0, seen.find("Flatten num=2.5"));  // wait for the prompt after the answer
