@@ -4,17 +4,18 @@
 #
 #   diagnostics                  SourceFile, DiagnosticList, the one printer
 #   io                           files read whole, written atomically
-#   grammar  -> diagnostics      LF scanner/parser, typed AST
+#   grammar  -> diagnostics      LF scanner/parser, typed AST; also nlbtc_lf_tokens (the LF's token spellings)
 #   schema   -> diagnostics
 #   sema     -> schema           validation, placeholder binding
 #   codegen  -> schema           XML, AST dump, canonical LF, dot
 #   dataset  -> diagnostics      utterance<TAB>LF corpora, corrections
-#   gen      -> dataset          the construct generator
-#   text     -> diagnostics      normalisation, value extraction (its header uses sema's BoundValue)
+#   gen      -> dataset, lf_tokens                the construct generator
+#   text     -> diagnostics, lf_tokens            normalisation, value extraction (its header uses sema's BoundValue)
 #   nn       -> io               the seq2seq model
 #   frontend -> nn, text, grammar, sema, schema
 #   compiler -> frontend, grammar, sema, codegen, nn, io   (include/nlbtc/compiler.hpp)
-#   cli      -> compiler and every stage its subcommands drive
-foreach(stage diagnostics io grammar schema sema codegen dataset gen text nn frontend compiler cli)
+#   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
+#   cli      -> compiler, eval and every stage its subcommands drive
+foreach(stage diagnostics io grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
   add_subdirectory(${stage})
 endforeach()

@@ -55,6 +55,7 @@ struct ScoreCommand {
   std::string input;
   DecodingFlags decoding;
   bool errors = false;
+  std::string frame = "FLU";  // FLU | FRD: which expected column (until the schema declares its frame)
 };
 
 void add_compile_options(CLI::App& app, CompileCommand& command);

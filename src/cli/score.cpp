@@ -1,22 +1,23 @@
-// `nlbtc score`: the main job measured end to end. Each line is a command as a
-// person types it and the LF (with real values) it means; a command counts as
-// right only when its XML equals the XML of that LF, action by action and
-// value by value.
+// `nlbtc score`: the main job measured end to end. Flags in, nlbtc_eval does
+// the reading, comparing and reporting; this file only says which compiler is
+// under test (the shipped front end: text stage, model, sema).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "commands.hpp"
 #include "nlbtc/codegen.hpp"
-#include "nlbtc/dataset.hpp"
-#include "nlbtc/io.hpp"
-#include "nlbtc/parser.hpp"
+#include "nlbtc/eval.hpp"
 
 namespace nlbtc::cli {
 
 void add_score_command(CLI::App& app, ScoreCommand& command) {
-  CLI::App* score = app.add_subcommand("score", "score natural-language commands end to end against the LFs they mean");
-  score->add_option("file", command.input, "command<TAB>logical form with real values")->required();
+  CLI::App* score = app.add_subcommand("score", "score natural-language commands end to end against the trees they mean");
+  score->add_option("file", command.input, "[category<TAB>]command<TAB>FLU LF[<TAB>FRD LF], REFUSE: must be refused")
+      ->required();
   add_decoding_options(*score, command.decoding);
+  score->add_option("--frame", command.frame, "score against the FLU or the FRD column")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"FLU", "FRD"}));
   score->add_flag("--errors", command.errors, "list every command that came out wrong");
 }
 
@@ -25,35 +26,28 @@ int run_score(const ScoreCommand& command) {
   if (!text) return kExitUsage;
   const std::optional<Compiler> compiler = load_compiler(compiler_options(command.decoding));
   if (!compiler) return kExitUsage;
-  const Schema& schema = compiler->schema();
-  SourceFile source(command.input, std::move(*text));
-  DiagnosticList load_diagnostics;
-  const Corpus corpus = read_corpus(source, load_diagnostics);
-  std::cerr << render_all(load_diagnostics, source);
 
-  int right = 0;
-  for (const Example& example : corpus.examples) {
-    SourceFile expected_source(command.input, example.logical_form);
-    DiagnosticList expected_diagnostics;
-    const ast::Program expected = parse_lf(expected_source, expected_diagnostics);
-    if (expected_diagnostics.has_errors()) {
-      std::cerr << command.input << ":" << example.line << ": error: the expected LF does not parse\n";
-      continue;
+  const SourceFile source(command.input, std::move(*text));
+  DiagnosticList diagnostics(source);
+  const eval::ScoreSet set = eval::read_score_set(source, compiler->schema(), diagnostics);
+  std::cerr << render_all(diagnostics);
+
+  const eval::CompileFn compile = [&](const std::string& utterance, const std::string& source_name) {
+    const CompileResult result = compiler->compile_text(utterance, source_name);
+    eval::Compiled compiled;
+    compiled.refused = !result.ok() || !result.has_output();
+    for (const Diagnostic& d : result.diagnostics.all()) {
+      if (d.severity == Severity::Error) compiled.errors.push_back(d.message);
     }
-    const CompileResult got = compiler->compile_text(example.utterance, command.input);
-    const std::string want_xml = emit_xml(expected, schema);
-    if (got.ok() && got.xml == want_xml) {
-      ++right;
-    } else if (command.errors) {
-      std::cout << command.input << ":" << example.line << ": " << example.utterance << "\n  want: "
-                << example.logical_form << "\n  got:  " << (got.has_output() ? got.lf : "(nothing)\n");
-      for (const Diagnostic& d : got.diagnostics.all()) std::cout << "  " << d.message << "\n";
-    }
-  }
-  const auto total = corpus.examples.size();
-  std::cout << "fully right: " << right << "/" << total << " = "
-            << (total ? 100.0 * right / static_cast<double>(total) : 0.0) << "%\n";
-  return kExitOk;
+    if (!compiled.refused) compiled.xml = result.xml;
+    return compiled;
+  };
+  // The schema does not declare its body frame yet (helper motion adds
+  // nlbtc_frame); until it does, --frame picks the expected column.
+  const eval::Frame frame = command.frame == "FRD" ? eval::Frame::FRD : eval::Frame::FLU;
+  const eval::Report report = eval::score(set, frame, compile);
+  std::cout << eval::format_report(report, command.errors);
+  return diagnostics.has_errors() ? kExitInputErrors : kExitOk;
 }
 
 }  // namespace nlbtc::cli
