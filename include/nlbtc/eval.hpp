@@ -5,11 +5,15 @@
 // refused is right only when it is refused.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "nlbtc/dataset.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
 
@@ -103,5 +107,72 @@ std::string compact_tree(const std::string& xml);
 // strings or, when both are numbers, to `relative_tolerance` of the larger.
 // <TreeNodesModel> is left out: it only restates which actions the trees use.
 bool same_tree(const std::string& expected_xml, const std::string& got_xml, double relative_tolerance = 1e-3);
+
+// ---------------------------------------------------------------------------
+// Corpora of utterance<TAB>LF pairs: reading them with their corrections,
+// linting them (`nlbtc check`), splitting off a dev set (`nlbtc train`) and
+// measuring a model's exact match on them (`nlbtc eval`).
+
+// Reads `corpus` and, when `corrections` is given, applies its rows. Every
+// problem goes to `diagnostics` against its own file; `applied` (if given)
+// receives the number of corrections applied.
+Corpus read_corrected_corpus(const SourceFile& corpus, const SourceFile* corrections, DiagnosticList& diagnostics,
+                             int* applied = nullptr);
+
+// What `nlbtc check` counts. Each LF is parsed where it stands (a published
+// one in the corpus, a corrected one in its row of the corrections file) and
+// validated against the schema; tokens glued to parentheses ("(s0") are errors
+// because dataset LFs are split on whitespace.
+struct LintReport {
+  std::size_t examples = 0;
+  std::size_t malformed = 0;     // do not parse
+  std::size_t off_schema = 0;    // parse, fail validation
+  std::size_t with_warnings = 0;
+  std::size_t tab_damaged = 0;   // lines whose TAB was missing or inside the LF, recovered
+  std::size_t unusable = 0;      // lines left out
+  bool corrections_failed = false;  // a corrections row did not apply: nothing else was checked
+  int corrections_applied = 0;
+  bool clean() const { return !corrections_failed && malformed + off_schema + unusable == 0; }
+};
+LintReport lint_corpus(const SourceFile& corpus, const SourceFile* corrections, const Schema& schema,
+                       DiagnosticList& diagnostics);
+// "FILE: N example(s); M malformed, O off-schema, W with warnings, T TAB-damaged line(s) recovered, U unusable line(s)\n"
+std::string format_lint_summary(const std::string& corpus_name, const LintReport& report);
+
+// Indices 0..count-1 in a seeded shuffle (reproducible, independent of the
+// trainer's seed), cut into the first round(fraction * count) -- the dev set
+// -- and the rest, each in shuffled order.
+struct Split {
+  std::vector<std::size_t> dev;
+  std::vector<std::size_t> train;
+};
+Split dev_split(std::size_t count, double fraction, std::uint64_t seed);
+
+// A model under test: the predicted LF of one (already anonymised) utterance,
+// tokens separated by single spaces; empty when nothing was decoded.
+using DecodeFn = std::function<std::string(const std::string& utterance)>;
+
+struct ExactMatchReport {
+  struct Hits {
+    std::size_t right = 0;
+    std::size_t total = 0;
+  };
+  Hits overall;
+  Hits compiles;              // predictions that parse and validate under the schema
+  bool robot_corpus = false;  // some gold LF compiles: the corpus is in the robot LF language
+  std::map<int, Hits> by_actions;  // children of the gold's top-level seq
+  std::map<int, Hits> by_length;   // gold tokens / 10, rounded up ("1-10", "11-20", ...)
+  std::map<int, std::string> predictions;  // corpus line -> prediction
+  std::string misses;  // "FILE:LINE: miss" blocks, when asked for
+};
+// Compares each prediction with the gold LF token for token (whitespace
+// normalised). Deterministic when `decode` is.
+ExactMatchReport exact_match(const Corpus& corpus, const Schema& schema, const DecodeFn& decode, bool list_misses);
+// What `nlbtc eval` prints: the misses (if listed), exact match, the compile
+// rate (or why it does not apply) and the breakdown by actions or by length.
+std::string format_exact_match(const ExactMatchReport& report);
+// One prediction per line of a corpus of `line_count` lines, so they line up
+// with it; lines that held no example stay empty.
+std::string predictions_by_line(const ExactMatchReport& report, int line_count);
 
 }  // namespace nlbtc::eval

@@ -7,20 +7,16 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <optional>
-#include <random>
-#include <sstream>
 
 #include "nlbtc/dataset.hpp"
+#include "nlbtc/eval.hpp"
 #include "nlbtc/frontend.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
-#include "nlbtc/parser.hpp"
 #include "nlbtc/schema.hpp"
-#include "nlbtc/sema.hpp"
 #include "nlbtc/source.hpp"
 
 namespace nlbtc {
@@ -46,18 +42,17 @@ std::optional<SourceFile> read_source(const std::string& path) {
 std::optional<Corpus> load_corpus(const std::string& path, const std::string& corrections_path) {
   const std::optional<SourceFile> source = read_source(path);
   if (!source) return std::nullopt;
-  DiagnosticList diagnostics;
-  Corpus corpus = read_corpus(*source, diagnostics);
-  std::cerr << render_all(diagnostics, *source);
+  std::optional<SourceFile> corrections;
   if (!corrections_path.empty()) {
-    const std::optional<SourceFile> corrections_source = read_source(corrections_path);
-    if (!corrections_source) return std::nullopt;
-    DiagnosticList correction_diagnostics;
-    const std::vector<Correction> corrections = read_corrections(*corrections_source, correction_diagnostics);
-    const int applied = apply_corrections(corpus, corrections, *corrections_source, correction_diagnostics);
-    std::cerr << render_all(correction_diagnostics, *corrections_source);
-    std::cerr << "nlbtc: " << corrections_path << ": applied " << applied << " of " << corrections.size()
-              << " corrections to " << path << "\n";
+    corrections = read_source(corrections_path);
+    if (!corrections) return std::nullopt;
+  }
+  DiagnosticList diagnostics;
+  int applied = 0;
+  Corpus corpus = eval::read_corrected_corpus(*source, corrections ? &*corrections : nullptr, diagnostics, &applied);
+  std::cerr << render_all(diagnostics);
+  if (corrections) {
+    std::cerr << "nlbtc: " << corrections_path << ": applied " << applied << " corrections to " << path << "\n";
   }
   return corpus;
 }
@@ -114,13 +109,6 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
-std::string percent(std::size_t hits, std::size_t total) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%zu/%zu = %.1f%%", hits, total,
-                total == 0 ? 0.0 : 100.0 * static_cast<double>(hits) / static_cast<double>(total));
-  return buffer;
-}
-
 // A live bar on a terminal (redrawn in place, at most ~10 times a second),
 // one line per epoch otherwise (logs, CI).
 class ProgressReporter {
@@ -166,32 +154,6 @@ class ProgressReporter {
   bool live_;
   std::chrono::steady_clock::time_point last_draw_{};
 };
-
-// Number of actions of a gold LF: the children of its top-level seq (1 for
-// anything else), for the breakdown; corpus-agnostic.
-int action_count(const std::string& lf) {
-  const std::vector<std::string> tokens = nn::tokenize(lf);
-  if (tokens.size() < 2 || tokens[0] != "(" || tokens[1] != "seq") return 1;
-  int depth = 0, children = 0;
-  for (const std::string& t : tokens) {
-    if (t == "(") {
-      if (depth == 1) ++children;
-      ++depth;
-    } else if (t == ")") {
-      --depth;
-    }
-  }
-  return std::max(1, children);
-}
-
-// Gold length bucket for corpora that are not robot LFs: "1-10", "11-20", ...
-int length_bucket(const std::string& lf) { return static_cast<int>((nn::tokenize(lf).size() + 9) / 10); }
-
-std::string normalized(const std::string& text) {
-  std::string out;
-  for (const std::string& t : nn::tokenize(text)) out += (out.empty() ? "" : " ") + t;
-  return out;
-}
 
 }  // namespace
 
@@ -262,19 +224,10 @@ int run_train(const TrainCommand& c) {
     if (!dev_corpus) return kExitUsage;
     dev = to_pairs(*dev_corpus);
   } else if (c.dev_split > 0) {
-    // A seeded shuffle, then the first fraction is dev: the split is reproducible and independent of --seed.
-    std::mt19937_64 rng(c.split_seed);
-    std::vector<std::size_t> order(train.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    for (std::size_t i = order.size(); i > 1; --i) {
-      const std::uint64_t limit = UINT64_MAX - UINT64_MAX % i;
-      std::uint64_t x;
-      do x = rng(); while (x >= limit);
-      std::swap(order[i - 1], order[x % i]);
-    }
-    const std::size_t dev_size = static_cast<std::size_t>(std::llround(c.dev_split * static_cast<double>(train.size())));
+    const eval::Split split = eval::dev_split(train.size(), c.dev_split, c.split_seed);
     std::vector<nn::TrainingPair> rest;
-    for (std::size_t i = 0; i < order.size(); ++i) (i < dev_size ? dev : rest).push_back(train[order[i]]);
+    for (const std::size_t i : split.dev) dev.push_back(train[i]);
+    for (const std::size_t i : split.train) rest.push_back(train[i]);
     train = std::move(rest);
   }
   for (const std::string& path : c.also) {
@@ -366,65 +319,16 @@ int run_eval(const EvalCommand& c) {
   nn::DecodeOptions options;
   options.beam_size = c.decoding.beam;
   options.max_length = c.max_length;
-  std::size_t hits = 0, compiles = 0, gold_compiles = 0;
-  std::map<int, std::pair<std::size_t, std::size_t>> by_actions;  // actions -> (hits, total)
-  std::map<int, std::pair<std::size_t, std::size_t>> by_length;   // gold length / 10 -> (hits, total)
-  std::map<int, std::string> predictions;                          // file line -> prediction
-  std::ostringstream errors;
   const bool normalize = model_wants_normalized_text(*model);
-  for (const Example& e : corpus->examples) {
-    const std::string utterance = normalize ? text::normalize_anonymized(e.utterance) : e.utterance;
-    const std::string predicted =
-        c.decoding.constrained
-            ? frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
-                                          frontend::Options{c.decoding.beam, c.max_length, true})
-            : model->translate(utterance, options);
-    const std::string gold = normalized(e.logical_form);
-    const bool hit = predicted == gold;
-    hits += hit;
-    auto& bucket = by_actions[action_count(gold)];
-    bucket.first += hit;
-    ++bucket.second;
-    auto& length = by_length[length_bucket(gold)];
-    length.first += hit;
-    ++length.second;
-    predictions[e.line] = predicted;
-    auto compiles_under_schema = [&](const std::string& lf) {
-      if (lf.empty()) return false;
-      SourceFile lf_source(c.input + ":" + std::to_string(e.line), lf);
-      DiagnosticList lf_diagnostics;
-      const ast::Program program = parse_lf(lf_source, lf_diagnostics);
-      if (!lf_diagnostics.has_errors()) validate(program, *schema, lf_diagnostics);
-      return !lf_diagnostics.has_errors();
-    };
-    compiles += compiles_under_schema(predicted);
-    gold_compiles += compiles_under_schema(gold);
-    if (!hit && c.errors) {
-      errors << c.input << ":" << e.line << ": miss\n  utterance: " << e.utterance << "\n  gold:      " << gold
-             << "\n  predicted: " << predicted << "\n";
-    }
-  }
-  const std::size_t total = corpus->examples.size();
-  std::cout << errors.str();
-  std::cout << "exact match: " << percent(hits, total) << "\n";
-  // A corpus in another meaning language (GeoQuery, ATIS, ...) has no
-  // actions and nothing to compile: its breakdown is by gold length instead.
-  const bool robot_corpus = gold_compiles > 0;
-  if (robot_corpus)
-    std::cout << "compiles under the schema: " << percent(compiles, total) << "\n";
-  else
-    std::cout << "compiles under the schema: not applicable (no gold form of this corpus is a robot LF)\n";
-  if (robot_corpus) {
-    std::cout << "by number of actions:\n";
-    for (const auto& [actions, counts] : by_actions)
-      std::cout << "  " << actions << (actions == 1 ? " action:  " : " actions: ")
-                << percent(counts.first, counts.second) << "\n";
-  } else {
-    std::cout << "by gold length:\n";
-    for (const auto& [bucket, counts] : by_length)
-      std::cout << "  " << (bucket == 0 ? 0 : bucket * 10 - 9) << "-" << bucket * 10 << " tokens: "
-                << percent(counts.first, counts.second) << "\n";
-  }
+  const eval::DecodeFn decode = [&](const std::string& text) {
+    const std::string utterance = normalize ? text::normalize_anonymized(text) : text;
+    return c.decoding.constrained
+               ? frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
+                                             frontend::Options{c.decoding.beam, c.max_length, true})
+               : model->translate(utterance, options);
+  };
+  const eval::ExactMatchReport report = eval::exact_match(*corpus, *schema, decode, c.errors);
+  std::cout << eval::format_exact_match(report);
 
   if (!c.predictions.empty()) {
     // One line per line of the input, so predictions line up with it; lines
@@ -436,14 +340,8 @@ int run_eval(const EvalCommand& c) {
       if (!text.empty() && text.back() != '\n') ++lines;
     } catch (const IoError&) {
     }
-    std::string out;
-    for (int line = 1; line <= lines; ++line) {
-      const auto it = predictions.find(line);
-      if (it != predictions.end()) out += it->second;
-      out += '\n';
-    }
     try {
-      write_file_atomically(c.predictions, out);
+      write_file_atomically(c.predictions, eval::predictions_by_line(report, lines));
     } catch (const IoError& e) {
       std::cerr << "nlbtc: error: " << e.what() << "\n";
       return kExitUsage;
