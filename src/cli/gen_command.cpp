@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "nlbtc/dataset.hpp"
+#include "nlbtc/eval.hpp"
 #include "nlbtc/gen.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/source.hpp"
@@ -19,12 +20,6 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kInputErrors = 1;
 constexpr int kFailure = 2;
-
-// Renders and counts; returns whether any diagnostic was an error.
-bool report(const DiagnosticList& diagnostics, const SourceFile& source) {
-  std::cerr << render_all(diagnostics, source);
-  return diagnostics.has_errors();
-}
 
 }  // namespace
 
@@ -56,25 +51,23 @@ int run_gen(const GenCommand& command) {
     return kInputErrors;
   }
   try {
-    SourceFile seed_file(command.seed_data, read_file(command.seed_data));
-    DiagnosticList seed_diagnostics;
-    Corpus seed = read_corpus(seed_file, seed_diagnostics);
-    bool errors = report(seed_diagnostics, seed_file);
-
-    if (!command.corrections.empty()) {
-      SourceFile corrections_file(command.corrections, read_file(command.corrections));
-      DiagnosticList correction_diagnostics;
-      const std::vector<Correction> corrections = read_corrections(corrections_file, correction_diagnostics);
-      const int applied = apply_corrections(seed, corrections, corrections_file, correction_diagnostics);
-      errors = report(correction_diagnostics, corrections_file) || errors;
+    const SourceFile seed_file(command.seed_data, read_file(command.seed_data));
+    std::optional<SourceFile> corrections_file;
+    if (!command.corrections.empty()) corrections_file.emplace(command.corrections, read_file(command.corrections));
+    DiagnosticList diagnostics;
+    int applied = 0;
+    Corpus seed = eval::read_corrected_corpus(seed_file, corrections_file ? &*corrections_file : nullptr, diagnostics,
+                                              &applied);
+    if (corrections_file) {
       std::cerr << "nlbtc gen: applied " << applied << " corrections from " << command.corrections << "\n";
     }
 
-    SourceFile templates_file(command.templates, read_file(command.templates));
-    DiagnosticList template_diagnostics;
+    const SourceFile templates_file(command.templates, read_file(command.templates));
+    DiagnosticList template_diagnostics(templates_file);
     const std::optional<gen::TemplateSet> templates = gen::parse_templates(templates_file, template_diagnostics);
-    errors = report(template_diagnostics, templates_file) || errors;
-    if (errors || !templates) return kInputErrors;
+    diagnostics.append(template_diagnostics);
+    std::cerr << render_all(diagnostics);
+    if (diagnostics.has_errors() || !templates) return kInputErrors;
 
     gen::AlignmentReport alignment;
     const std::vector<gen::SeedClause> clauses = gen::extract_clauses(seed, *templates, alignment);

@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "nlbtc/ast.hpp"
+#include "nlbtc/overloaded.hpp"
 #include "nlbtc/text.hpp"
 
 namespace nlbtc::cli {
@@ -28,15 +29,8 @@ constexpr const char* kHelp =
     "  xml        the BehaviorTree.CPP XML of the last answer\n"
     "  quit, exit leave (so does Ctrl-D)\n";
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
 std::string value_text(const ast::Value& value) {
-  return std::visit(Overloaded{
+  return std::visit(overloaded{
                         [](const ast::Placeholder& p) { return "{s" + std::to_string(p.index) + "}"; },
                         [](const ast::Number& n) { return n.spelling; },
                         [](const ast::String& s) { return "\"" + printable(s.text) + "\""; },
@@ -48,7 +42,7 @@ std::string value_text(const ast::Value& value) {
 // that node. Actions and ports by their BehaviorTree.CPP names, as in the XML.
 void print_tree(const ast::Node& node, const Schema& schema, int depth, std::string& out) {
   const auto line = [&](const std::string& text) { out += std::string(2 * static_cast<std::size_t>(depth), ' ') + text + "\n"; };
-  std::visit(Overloaded{
+  std::visit(overloaded{
                  [&](const ast::Sequence& s) {
                    if (s.children.size() == 1) return print_tree(*s.children.front(), schema, depth, out);
                    line("Sequence");
