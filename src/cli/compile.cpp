@@ -42,8 +42,8 @@ bool same_file(const std::string& a, const std::string& b) {
 bool output_overwrites_an_input(const CompileCommand& command, const std::string& input) {
   for (const std::string& read : {input, command.decoding.schema, command.decoding.model}) {
     if (same_file(command.output, read)) {
-      std::cerr << "nlbtc: error: -o " << command.output << " names the input file " << read
-                << "; writing there would destroy it (choose another output)\n";
+      report_error("-o " + command.output + " names the input file " + read +
+                   "; writing there would destroy it (choose another output)");
       return true;
     }
   }
@@ -61,8 +61,8 @@ const std::string& chosen_output(const CompileResult& result, const std::string&
 
 int run_compile(const CompileCommand& command) {
   if (command.lf_input && command.input) {
-    std::cerr << "nlbtc: error: --lf " << *command.lf_input << " reads logical forms; the utterance file "
-              << *command.input << " cannot be compiled in the same run\n";
+    report_error("--lf " + *command.lf_input + " reads logical forms; the utterance file " + *command.input +
+                 " cannot be compiled in the same run");
     return kExitUsage;
   }
   const bool lf = command.lf_input.has_value();
@@ -75,7 +75,7 @@ int run_compile(const CompileCommand& command) {
   options.format = command.format == "v3" ? XmlFormat::V3 : XmlFormat::V4;
   const bool terminal = ::isatty(STDIN_FILENO) == 1;
   if (command.interactive && (lf || input != "-")) {
-    std::cerr << "nlbtc: error: --interactive reads commands from stdin; it takes no input file and no --lf\n";
+    report_error("--interactive reads commands from stdin; it takes no input file and no --lf");
     return kExitUsage;
   }
   const bool prompt = command.interactive || (!lf && input == "-" && terminal);
@@ -102,7 +102,7 @@ int run_compile(const CompileCommand& command) {
   try {
     write_file_atomically(command.output, chosen_output(result, command.emit));
   } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    report_error(e.what());
     return kExitUsage;
   }
   return result.ok() ? kExitOk : kExitInputErrors;

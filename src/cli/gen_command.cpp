@@ -108,7 +108,7 @@ int run_gen(const GenCommand& command) {
     }
     return kOk;
   } catch (const IoError& error) {
-    std::cerr << "nlbtc gen: error: " << error.what() << "\n";
+    std::cerr << "nlbtc gen: error: " << printable(error.what()) << "\n";
     return kFailure;
   }
 }

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Stages report input problems as diagnostics; reaching here means an
     // environment failure (out of memory, unwritable output), not bad input.
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    report_error(e.what());
     return kExitUsage;
   }
 }

@@ -57,7 +57,8 @@ std::optional<Compiler> load_compiler(const CompilerOptions& options) {
   try {
     return Compiler::load(options);
   } catch (const CompilerError& e) {
-    std::cerr << render_all(e.diagnostics()) << "nlbtc: error: " << e.what() << "\n";
+    std::cerr << render_all(e.diagnostics());
+    report_error(e.what());
     return std::nullopt;
   }
 }
@@ -66,10 +67,12 @@ std::optional<std::string> read_input(const std::string& path) {
   try {
     return read_file(path);
   } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    report_error(e.what());
     return std::nullopt;
   }
 }
+
+void report_error(std::string_view message) { std::cerr << "nlbtc: error: " << printable(message) << "\n"; }
 
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 

@@ -108,7 +108,7 @@ class Session {
       out_ << kHelp;
     } else if (word == "routines") {
       if (routines_.empty()) out_ << "no routines yet (define one with \"name: command\")\n";
-      for (const Routine& routine : routines_) out_ << routine.line << "\n";
+      for (const Routine& routine : routines_) out_ << printable(routine.line) << "\n";
     } else if (word == "xml") {
       out_ << (last_xml_.empty() ? "nothing compiled yet\n" : last_xml_);
     } else {
@@ -138,7 +138,7 @@ class Session {
     if (label) {
       std::erase_if(routines_, [&](const Routine& r) { return r.name == *label; });
       routines_.push_back({*label, line});
-      tree = *label + ":\n" + tree;
+      tree = printable(*label) + ":\n" + tree;
     }
     out_ << tree;
     last_xml_ = result.xml;

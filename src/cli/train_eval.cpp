@@ -31,7 +31,7 @@ std::optional<SourceFile> read_source(const std::string& path) {
   try {
     return SourceFile(path, read_file(path));
   } catch (const IoError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    cli::report_error(e.what());
     return std::nullopt;
   }
 }
@@ -241,7 +241,7 @@ int run_train(const TrainCommand& c) {
     normalize_utterances(dev);
   }
   if (train.empty()) {
-    std::cerr << "nlbtc: error: " << c.train << ": no usable training examples\n";
+    cli::report_error(c.train + ": no usable training examples");
     return kExitUsage;
   }
 
@@ -276,7 +276,7 @@ int run_train(const TrainCommand& c) {
   try {
     model.emplace(nn::train(train, dev, o, [&](const nn::TrainingProgress& p) { reporter(p); }));
   } catch (const std::invalid_argument& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    cli::report_error(e.what());
     return kExitUsage;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -284,7 +284,7 @@ int run_train(const TrainCommand& c) {
   try {
     model->save(c.out);
   } catch (const nn::ModelError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    cli::report_error(e.what());
     return kExitUsage;
   }
   if (!c.quiet) {
@@ -304,7 +304,7 @@ int run_eval(const EvalCommand& c) {
   try {
     model.emplace(nn::Model::load(model_path));
   } catch (const nn::ModelError& e) {
-    std::cerr << "nlbtc: error: " << e.what() << "\n";
+    cli::report_error(e.what());
     return kExitUsage;
   }
   std::optional<Corpus> corpus = load_corpus(c.input, c.corrections);
@@ -343,7 +343,7 @@ int run_eval(const EvalCommand& c) {
     try {
       write_file_atomically(c.predictions, eval::predictions_by_line(report, lines));
     } catch (const IoError& e) {
-      std::cerr << "nlbtc: error: " << e.what() << "\n";
+      cli::report_error(e.what());
       return kExitUsage;
     }
   }

@@ -102,8 +102,8 @@ ExactMatchReport exact_match(const Corpus& corpus, const Schema& schema, const D
     gold_compiles += compiles_under(schema, gold);
     report.predictions[e.line] = predicted;
     if (!hit && list_misses) {
-      misses << corpus.name << ":" << e.line << ": miss\n  utterance: " << e.utterance << "\n  gold:      " << gold
-             << "\n  predicted: " << predicted << "\n";
+      misses << printable(corpus.name) << ":" << e.line << ": miss\n  utterance: " << printable(e.utterance)
+             << "\n  gold:      " << printable(gold) << "\n  predicted: " << printable(predicted) << "\n";
     }
   }
   report.robot_corpus = gold_compiles > 0;

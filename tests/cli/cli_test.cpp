@@ -189,6 +189,22 @@ TEST_F(Cli, EmptyOrCommentsOnlyFileSaysSo) {
                        "nlbtc: 1 error(s); nothing written\n");
 }
 
+TEST_F(Cli, ControlCharactersInInputAndNamesNeverReachTheTerminal) {
+  const std::string txt = write("esc.txt", "say \"\x1b[2Jgone\n");
+  RunResult r = run(txt);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, txt + ":1:6: error: control character 0x1B at column 6\n"
+                         "say \"\\x1b[2Jgone\n"
+                         "     ^~~~\n" +
+                         txt + ":1:5: error: unterminated quoted string starting at column 5\n"
+                         "say \"\\x1b[2Jgone\n"
+                         "    ^\n"
+                         "nlbtc: 2 error(s); nothing written\n");
+  r = run("--lf '" + path("bell\afile.lf") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "nlbtc: error: " + path("bell\\x07file.lf") + ": cannot open: No such file or directory\n");
+}
+
 TEST_F(Cli, LfAndAnUtteranceFileTogetherIsAnError) {
   const std::string lf = write("a.lf", kGoodLf);
   const std::string txt = write("b.txt", "say \"one\"\n");
