@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "nlbtc/ast.hpp"
+#include "nlbtc/overloaded.hpp"
 #include "nlbtc/text.hpp"
 
 namespace nlbtc::cli {
@@ -28,15 +29,8 @@ constexpr const char* kHelp =
     "  xml        the BehaviorTree.CPP XML of the last answer\n"
     "  quit, exit leave (so does Ctrl-D)\n";
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
 std::string value_text(const ast::Value& value) {
-  return std::visit(Overloaded{
+  return std::visit(overloaded{
                         [](const ast::Placeholder& p) { return "{s" + std::to_string(p.index) + "}"; },
                         [](const ast::Number& n) { return n.spelling; },
                         [](const ast::String& s) { return "\"" + printable(s.text) + "\""; },
@@ -48,7 +42,7 @@ std::string value_text(const ast::Value& value) {
 // that node. Actions and ports by their BehaviorTree.CPP names, as in the XML.
 void print_tree(const ast::Node& node, const Schema& schema, int depth, std::string& out) {
   const auto line = [&](const std::string& text) { out += std::string(2 * static_cast<std::size_t>(depth), ' ') + text + "\n"; };
-  std::visit(Overloaded{
+  std::visit(overloaded{
                  [&](const ast::Sequence& s) {
                    if (s.children.size() == 1) return print_tree(*s.children.front(), schema, depth, out);
                    line("Sequence");
@@ -114,7 +108,7 @@ class Session {
       out_ << kHelp;
     } else if (word == "routines") {
       if (routines_.empty()) out_ << "no routines yet (define one with \"name: command\")\n";
-      for (const Routine& routine : routines_) out_ << routine.line << "\n";
+      for (const Routine& routine : routines_) out_ << printable(routine.line) << "\n";
     } else if (word == "xml") {
       out_ << (last_xml_.empty() ? "nothing compiled yet\n" : last_xml_);
     } else {
@@ -144,7 +138,7 @@ class Session {
     if (label) {
       std::erase_if(routines_, [&](const Routine& r) { return r.name == *label; });
       routines_.push_back({*label, line});
-      tree = *label + ":\n" + tree;
+      tree = printable(*label) + ":\n" + tree;
     }
     out_ << tree;
     last_xml_ = result.xml;

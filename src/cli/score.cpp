@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "nlbtc/compiler.hpp"
+#include "nlbtc/codegen.hpp"
 #include "nlbtc/eval.hpp"
 
 namespace nlbtc::cli {
@@ -16,8 +16,8 @@ void add_score_command(CLI::App& app, ScoreCommand& command) {
       ->required();
   add_decoding_options(*score, command.decoding);
   score->add_option("--frame", command.frame, "score against the FLU or the FRD column")
-      ->check(CLI::IsMember({"FLU", "FRD"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"FLU", "FRD"}));
   score->add_flag("--errors", command.errors, "list every command that came out wrong");
 }
 
@@ -28,9 +28,9 @@ int run_score(const ScoreCommand& command) {
   if (!compiler) return kExitUsage;
 
   const SourceFile source(command.input, std::move(*text));
-  DiagnosticList diagnostics;
+  DiagnosticList diagnostics(source);
   const eval::ScoreSet set = eval::read_score_set(source, compiler->schema(), diagnostics);
-  std::cerr << render_all(diagnostics, source);
+  std::cerr << render_all(diagnostics);
 
   const eval::CompileFn compile = [&](const std::string& utterance, const std::string& source_name) {
     const CompileResult result = compiler->compile_text(utterance, source_name);
