@@ -253,6 +253,24 @@ TEST(Clauses, DropsClauseTextsWithConflictingLabels) {
   EXPECT_EQ(clauses[0].action, "say");
 }
 
+// The generator reads placeholders as the grammar does (lf_tokens.hpp): "s01"
+// is placeholder 1, and the clause comes out in canonical spelling.
+TEST(Clauses, ReadPlaceholdersWithLeadingZerosAsTheGrammarDoes) {
+  SourceFile file("seed.tsv",
+                  "say s00 then find the s01\t( seq ( say ( words lambda ( $0 ( s00 ) ) ) ) ( find ( val lambda ( $01 ( "
+                  "s01 ) ) ) ) )\n");
+  DiagnosticList diagnostics;
+  const Corpus corpus = read_corpus(file, diagnostics);
+  AlignmentReport report;
+  const std::vector<SeedClause> clauses = extract_clauses(corpus, parse_ok(kSmallTemplates), report);
+  EXPECT_EQ(report.lf_unusable, 0);
+  ASSERT_EQ(clauses.size(), 2u);
+  EXPECT_EQ(clauses[0].words, (std::vector<std::string>{"say", "s0"}));
+  EXPECT_EQ(clauses[1].words, (std::vector<std::string>{"find", "the", "s0"}));
+  EXPECT_EQ(clauses[1].step_lf,
+            (std::vector<std::string>{"(", "find", "(", "val", "lambda", "(", "$0", "(", "s0", ")", ")", ")", ")"}));
+}
+
 TEST(CombinationKeys, NamesActionsInsideEachConstruct) {
   EXPECT_EQ(combination_keys("( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( fallback ( find ( val lambda ( $1 ( s1 "
                              ") ) ) ) ( gate ) ) ( repeat 3 ( seq ( run r0 ) ( goal ) ) ) ( retry 2 ( run r1 ) ) )"),
