@@ -30,7 +30,8 @@ struct DecodeContext {
 // Builds the beam-search constraint for one utterance: the next token must keep
 // the output a viable prefix of the LF grammar (asked of the Bison automaton,
 // see analyze_lf_prefix) and of the schema — only action names at action
-// positions, only the current action's unused parameters, a lambda variable
+// positions, only the current action's unused parameters (its ports' LF names
+// and the direction names of its axes, one parameter per axis), a lambda variable
 // $k only for an unused value of the port's type and then exactly s<k>, only
 // counts the utterance mentions, and </s> only once every value is used.
 std::shared_ptr<const nn::Constraint> make_constraint(const nn::Vocabulary& target_vocabulary, const Schema& schema,

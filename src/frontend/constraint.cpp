@@ -15,6 +15,16 @@
 namespace nlbtc::frontend {
 namespace {
 
+// The port an LF parameter name sets on `action`: a port's own LF name, or a
+// direction name (forward, down, turn_left, ...) standing for the port on its
+// axis, whose value is that port's number. Both spellings of an axis give the
+// same port, so once "forward" is written "x" counts as used, as sema wants.
+const PortSpec* port_of_param(const ActionSpec& action, const std::string& lf_name) {
+  if (const PortSpec* port = action.find_port_by_lf_name(lf_name)) return port;
+  if (const Direction* direction = action.find_direction_param(lf_name)) return action.find_port_on_axis(direction->axis);
+  return nullptr;
+}
+
 enum class FrameKind { Open, Control, Decorator, Run, SubTree, Action, Param, LambdaBody, Value };
 
 struct Frame {
@@ -70,7 +80,7 @@ struct PrefixContext {
       else if (stack.size() >= 2 && stack[stack.size() - 2].kind == FrameKind::Action) {
         Frame& action = stack[stack.size() - 2];
         top.kind = FrameKind::Param;
-        top.port = action.action ? action.action->find_port_by_lf_name(std::string(token)) : nullptr;
+        top.port = action.action ? port_of_param(*action.action, std::string(token)) : nullptr;
         top.unknown = top.port == nullptr;
         if (top.port) action.used_ports.push_back(top.port);
       } else {
@@ -189,7 +199,7 @@ class GrammarConstraint final : public nn::Constraint {
         }
         if (top->kind != FrameKind::Open) return false;
         if (parent && parent->kind == FrameKind::Action) {
-          const PortSpec* port = parent->action ? parent->action->find_port_by_lf_name(token) : nullptr;
+          const PortSpec* port = parent->action ? port_of_param(*parent->action, token) : nullptr;
           return port && std::find(parent->used_ports.begin(), parent->used_ports.end(), port) == parent->used_ports.end();
         }
         return schema_.find_by_lf_name(token) != nullptr;

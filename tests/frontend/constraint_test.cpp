@@ -28,7 +28,10 @@ class ConstraintTest : public ::testing::Test {
 
   // Allowed tokens after `prefix`, in vocabulary order.
   std::vector<std::string> allowed_after(const std::string& prefix, const DecodeContext& context) const {
-    const nn::Vocabulary vocab = vocabulary();
+    return allowed_after(vocabulary(), prefix, context);
+  }
+  std::vector<std::string> allowed_after(const nn::Vocabulary& vocab, const std::string& prefix,
+                                         const DecodeContext& context) const {
     const auto constraint = make_constraint(vocab, schema_, context);
     const auto state = constraint->start();
     advance(*constraint, *state, vocab, prefix);
@@ -132,6 +135,29 @@ TEST_F(ConstraintTest, RunNamesOnlyRoutinesOfTheUtterance) {
 TEST_F(ConstraintTest, UngrammaticalPrefixAllowsNothing) {
   EXPECT_EQ(allowed_after("( seq ) )", {}), Tokens({}));
   EXPECT_EQ(allowed_after("( seq ( move ( x ( ", {}), Tokens({}));
+}
+
+// The direction parameters of issue 10 (forward, down, turn_left, ...): an
+// action with a port on the direction's axis takes them, one parameter per
+// axis, and the value is a number as the axis port's is.
+TEST_F(ConstraintTest, ParameterSlotOffersTheDirectionNamesOfTheActionsAxes) {
+  const nn::Vocabulary vocab = nn::Vocabulary::from_tokens(
+      {"<pad>", "<unk>", "<s>", "</s>", "(", ")", "seq", "lambda", "move", "say", "x", "z", "yaw", "forward", "back",
+       "down", "turn_left", "pitch_up", "sideways", "words", "$0", "$1", "s0", "s1"});
+  DecodeContext two_numbers;
+  two_numbers.value_is_number = {true, true};
+  EXPECT_EQ(allowed_after(vocab, "( seq ( move (", two_numbers),
+            Tokens({"x", "z", "yaw", "forward", "back", "down", "turn_left", "pitch_up"}));
+  EXPECT_EQ(allowed_after(vocab, "( seq ( say (", two_numbers), Tokens({"words"}));  // say has no axis
+  // forward is the x axis: neither x nor back may follow it in the same action.
+  EXPECT_EQ(allowed_after(vocab, "( seq ( move ( forward lambda ( $0 ( s0 ) ) ) (", two_numbers),
+            Tokens({"z", "yaw", "down", "turn_left", "pitch_up"}));
+  EXPECT_EQ(allowed_after(vocab, "( seq ( move ( z lambda ( $0 ( s0 ) ) ) (", two_numbers),
+            Tokens({"x", "yaw", "forward", "back", "turn_left", "pitch_up"}));
+  DecodeContext mixed;
+  mixed.value_is_number = {false, true};  // s0 "hello", s1 2
+  EXPECT_EQ(allowed_after(vocab, "( seq ( move ( down lambda (", mixed), Tokens({"$1"}));
+  EXPECT_EQ(allowed_after(vocab, "( seq ( move ( down lambda ( $1 (", mixed), Tokens({"s1"}));
 }
 
 // Beam search clones a hypothesis's state when it branches: each clone goes
