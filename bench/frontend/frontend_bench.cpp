@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "nlbtc/codegen.hpp"
 #include "nlbtc/dataset.hpp"
@@ -46,6 +47,29 @@ void BM_TenThousandLineFile(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 10000);
 }
 BENCHMARK(BM_TenThousandLineFile)->Arg(1)->Arg(5)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The latency of one typed command (text stage, beam search, parse, bind,
+// validate), constrained (arg 1) or not (arg 0), beam 5: the typed commands in
+// turn, one per iteration.
+void BM_OneCommand(benchmark::State& state) {
+  static const Fixture fixture;
+  nlbtc::frontend::Options options;
+  options.constrained = state.range(0) != 0;
+  std::vector<std::string> lines;
+  for (std::size_t start = 0, end; (end = fixture.commands.find('\n', start)) != std::string::npos && lines.size() < 50;
+       start = end + 1) {
+    lines.push_back(fixture.commands.substr(start, end - start));
+  }
+  std::size_t next = 0;
+  for (auto _ : state) {
+    nlbtc::SourceFile file("command.txt", lines[next++ % lines.size()]);
+    nlbtc::DiagnosticList diagnostics;
+    const nlbtc::ast::Program program =
+        nlbtc::frontend::compile_commands(file, fixture.model, fixture.schema, options, diagnostics);
+    benchmark::DoNotOptimize(program.forms.data());
+  }
+}
+BENCHMARK(BM_OneCommand)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
