@@ -15,8 +15,9 @@
 
 namespace nlbtc::eval {
 
-// Which expected column a row is scored against: the body frame of the schema.
-enum class Frame { FLU, FRD };
+// Which expected column a row is scored against: the body frame of the schema
+// (Schema::frame(), nlbtc_frame), or the one asked for.
+using nlbtc::Frame;
 
 // Scoring file, one row a line; blank lines and lines starting with '#' are skipped:
 //   [category<TAB>]utterance<TAB>FLU LF[<TAB>FRD LF]

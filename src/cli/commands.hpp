@@ -41,7 +41,7 @@ struct ScoreCommand {
   int beam = 5;
   bool unconstrained = false;
   bool errors = false;
-  std::string frame = "FLU";  // FLU | FRD: which expected column (until the schema declares its frame)
+  std::string frame;  // FLU | FRD: which expected column; empty: the schema's frame
 };
 
 void add_compile_options(CLI::App& app, CompileCommand& command);

@@ -19,7 +19,7 @@ void add_score_command(CLI::App& app, ScoreCommand& command) {
   score->add_option("--model", command.model, "neural model file");
   score->add_option("--schema", command.schema, "action schema");
   score->add_option("--beam", command.beam, "beam width")->check(CLI::Range(1, 64));
-  score->add_option("--frame", command.frame, "score against the FLU or the FRD column")
+  score->add_option("--frame", command.frame, "score against the FLU or the FRD column (default: the schema's nlbtc_frame)")
       ->check(CLI::IsMember({"FLU", "FRD"}));
   score->add_flag("--unconstrained", command.unconstrained, "decode without the grammar constraint");
   score->add_flag("--errors", command.errors, "list every command that came out wrong");
@@ -53,9 +53,7 @@ int run_score(const ScoreCommand& command, const std::string& argv0) {
     if (!compiled.refused) compiled.xml = emit_xml(program, *schema);
     return compiled;
   };
-  // The schema does not declare its body frame yet (helper motion adds
-  // nlbtc_frame); until it does, --frame picks the expected column.
-  const eval::Frame frame = command.frame == "FRD" ? eval::Frame::FRD : eval::Frame::FLU;
+  const Frame frame = command.frame.empty() ? schema->frame() : command.frame == "FRD" ? Frame::FRD : Frame::FLU;
   const eval::Report report = eval::score(set, frame, compile);
   std::cout << eval::format_report(report, command.errors);
   return diagnostics.has_errors() ? kExitInputErrors : kExitOk;

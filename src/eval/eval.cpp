@@ -230,8 +230,6 @@ std::string ratio(const Tally& tally) {
   return std::to_string(tally.right) + "/" + std::to_string(tally.total) + " = " + percent(tally.right, tally.total);
 }
 
-const char* frame_name(Frame frame) { return frame == Frame::FLU ? "FLU" : "FRD"; }
-
 }  // namespace
 
 ScoreSet read_score_set(const SourceFile& source, const Schema& schema, DiagnosticList& diagnostics) {
@@ -343,7 +341,7 @@ std::string format_report(const Report& report, bool list_misses) {
       for (const std::string& reason : result.reasons) out << "  error: " << reason << "\n";
     }
   }
-  out << "fully right: " << ratio(report.overall) << " (" << frame_name(report.frame) << " trees)\n";
+  out << "fully right: " << ratio(report.overall) << " (" << to_string(report.frame) << " trees)\n";
   std::size_t width = 0;
   for (const Tally& tally : report.categories) width = std::max(width, tally.category.size());
   for (const Tally& tally : report.categories) {

@@ -61,6 +61,23 @@ TEST_F(ScoreCli, ShippedModelOnSeedPhrasedCommands) {
   EXPECT_NE(frd.out.find("fully right: 3/4 = 75.0% (FRD trees)\n"), std::string::npos) << frd.out;
 }
 
+// An FRD schema (nlbtc_frame="FRD") scores against the FRD column without a flag;
+// the FRD column of the first row is deliberately another tree to show which is used.
+TEST_F(ScoreCli, FrdSchemaPicksTheFrdColumn) {
+  const std::string tsv = file("frd.tsv",
+                               "seed\troll 360 degrees\t( seq ( move ( roll lambda ( $0 ( 360 ) ) ) ) )\t( seq ( gate ) )\n"
+                               "seed\tsay hi then say bye\t( seq ( say ( words lambda ( $0 ( \"hi\" ) ) ) ) ( say ( words "
+                               "lambda ( $1 ( \"bye\" ) ) ) ) )\t=\n");
+  const std::string frd_schema = std::string(NLBTC_SOURCE_DIR) + "/examples/schemas/auv-frd.xml";
+  const ScoreRun by_schema = score(tsv + " --schema " + frd_schema);
+  EXPECT_EQ(by_schema.exit_code, 0) << by_schema.err;
+  EXPECT_NE(by_schema.out.find("fully right: 1/2 = 50.0% (FRD trees)\n"), std::string::npos) << by_schema.out;
+  const ScoreRun flag_wins = score(tsv + " --schema " + frd_schema + " --frame FLU");
+  EXPECT_NE(flag_wins.out.find("fully right: 2/2 = 100.0% (FLU trees)\n"), std::string::npos) << flag_wins.out;
+  const ScoreRun default_schema = score(tsv);
+  EXPECT_NE(default_schema.out.find("fully right: 2/2 = 100.0% (FLU trees)\n"), std::string::npos) << default_schema.out;
+}
+
 TEST_F(ScoreCli, MissingInputFileFails) {
   const std::string missing = (dir_ / "missing.tsv").string();
   const ScoreRun r = score(missing);
