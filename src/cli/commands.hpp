@@ -56,7 +56,7 @@ struct ScoreCommand {
   std::string input;
   DecodingFlags decoding;
   bool errors = false;
-  std::string frame = "FLU";  // FLU | FRD: which expected column (until the schema declares its frame)
+  std::string frame;  // FLU | FRD: which expected column; empty: the schema's frame
 };
 
 void add_compile_options(CLI::App& app, CompileCommand& command);

@@ -15,8 +15,7 @@ void add_score_command(CLI::App& app, ScoreCommand& command) {
   score->add_option("file", command.input, "[category<TAB>]command<TAB>FLU LF[<TAB>FRD LF], REFUSE: must be refused")
       ->required();
   add_decoding_options(*score, command.decoding);
-  score->add_option("--frame", command.frame, "score against the FLU or the FRD column")
-      ->capture_default_str()
+  score->add_option("--frame", command.frame, "score against the FLU or the FRD column (default: the schema's nlbtc_frame)")
       ->check(CLI::IsMember({"FLU", "FRD"}));
   score->add_flag("--errors", command.errors, "list every command that came out wrong");
 }
@@ -42,7 +41,9 @@ int run_score(const ScoreCommand& command) {
     if (!compiled.refused) compiled.xml = result.xml;
     return compiled;
   };
-  const eval::Frame frame = command.frame == "FRD" ? eval::Frame::FRD : eval::Frame::FLU;
+  const Frame frame = command.frame.empty()         ? compiler->schema().frame()
+                      : command.frame == "FRD" ? Frame::FRD
+                                               : Frame::FLU;
   const eval::Report report = eval::score(set, frame, compile);
   std::cout << eval::format_report(report, command.errors);
   return diagnostics.has_errors() ? kExitInputErrors : kExitOk;
