@@ -38,6 +38,14 @@ namespace nlbtc::lf {
 // The driver sits between scanner and parser: it tracks nesting depth and
 // skips the rest of a broken top-level form during error recovery.
 inline Parser::symbol_type yylex(Driver& driver) { return driver.next_token(); }
+
+inline ast::Value with_unit(ast::Value number, std::string unit, const SourceRange& unit_range,
+                            const SourceRange& range) {
+  std::get<ast::Number>(number.data).unit = std::move(unit);
+  number.unit_range = unit_range;
+  number.range = range;
+  return number;
+}
 }  // namespace nlbtc::lf
 }
 
@@ -136,6 +144,11 @@ value:
     { $$ = driver.number(std::move($1), @1); }
 | DECIMAL
     { $$ = driver.number(std::move($1), @1); }
+// "2 ft": the unit is any identifier here; sema checks it against the unit table.
+| INTEGER IDENTIFIER
+    { $$ = with_unit(driver.number(std::move($1), @1), std::move($2), @2, @$); }
+| DECIMAL IDENTIFIER
+    { $$ = with_unit(driver.number(std::move($1), @1), std::move($2), @2, @$); }
 | STRING
     { $$ = ast::Value{ast::String{std::move($1)}, @1}; }
 ;

@@ -44,8 +44,21 @@ std::vector<std::string> main_tree_ids(const ast::Program& program);
 //           Param x $0 = placeholder s0 @1:16-1:36   (number 2.5 | string "a \"b\"")
 std::string emit_ast(const ast::Program& program, const std::string& source_name);
 // One line per form, tokens separated by single spaces, the seed's layout:
-// "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )"; strings re-escaped (\" \\).
+// "( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )"; strings re-escaped (\" \\);
+// a unit after its number ("2 ft"). Frame-independent: a parameter that
+// resolve_motion rewrote is printed as it was given (Param::origin).
 std::string emit_lf(const ast::Program& program);
+// Plain-English read-back for an operator, after resolve_motion: one numbered
+// line per action (and per routine call), numbered through the main forms,
+// then each routine ("routine NAME:") numbered from 1. Axis parameters say what
+// the robot does under the schema's frame, the amount in the unit it was given
+// in and the port value with its sign: "1. move forward 3 m (x = +3)",
+// "2. turn left 90° (yaw = +90)", "3. dive 2 m (z = -2)"; other actions
+// `find "red buoy"` when all their values are strings, else their schema
+// description with the port values. Structure is spelled out with two spaces
+// of indentation per level: "try in order, first that succeeds wins:",
+// "3 times:", "up to 4 attempts:", "in order:" (a sequence inside a fallback).
+std::string emit_text(const ast::Program& program, const Schema& schema);
 // Graphviz digraph: one doubleoctagon root per BehaviorTree (main forms and
 // subtrees, not the generated MainTree of several forms), controls as boxes,
 // decorators as hexagons, leaves as ellipses labelled "NodeID\nport=value",

@@ -14,7 +14,7 @@ namespace nlbtc::cli {
 void add_compile_options(CLI::App& app, CompileCommand& command) {
   app.add_option("input", command.input, "utterance file, one command per line ('-' or none: standard input)");
   app.add_option("--lf", command.lf_input, "compile a logical-form file instead of utterances ('-': stdin)");
-  app.add_option("--emit", command.emit, "what to write")->check(CLI::IsMember({"xml", "ast", "lf", "dot"}));
+  app.add_option("--emit", command.emit, "what to write")->check(CLI::IsMember({"xml", "ast", "lf", "dot", "text"}));
   app.add_option("--schema", command.schema, "action schema (BehaviorTree.CPP TreeNodesModel XML)");
   app.add_option("--model", command.model, "neural model file");
   app.add_option("--format", command.format, "BehaviorTree.CPP XML flavour")->check(CLI::IsMember({"v4", "v3"}));
@@ -65,6 +65,8 @@ int emit_program(const ast::Program& program, const Schema& schema, const Compil
     text = emit_ast(program, command.lf_input.value_or(command.input));
   } else if (command.emit == "lf") {
     text = emit_lf(program);
+  } else if (command.emit == "text") {
+    text = emit_text(program, schema);
   } else {
     text = emit_dot(program, schema);
   }
@@ -117,7 +119,7 @@ int compile_lf(const CompileCommand& command, const std::string& argv0) {
   SourceFile source(path == "-" ? "<stdin>" : path, std::move(*text));
   DiagnosticList diagnostics;
   ast::Program program = parse_lf(source, diagnostics);
-  validate(program, *schema, diagnostics);
+  validate_and_resolve(program, *schema, diagnostics);
   return finish_program(program, *schema, diagnostics, source, command);
 }
 

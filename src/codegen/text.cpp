@@ -8,6 +8,13 @@ namespace {
 using codegen_detail::prefixed;
 using codegen_detail::number_text;
 
+// "2 ft" in the LF's own syntax; "2" when no unit was given.
+std::string number_with_unit(const ast::Number& number) {
+  std::string out = number_text(number);
+  if (!number.unit.empty()) out += " " + number.unit;
+  return out;
+}
+
 std::string escaped_string(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
@@ -38,11 +45,7 @@ class AstPrinter {
   }
 
  private:
-  void line(int depth, const std::string& text) {
-    out_.append(static_cast<std::size_t>(depth) * 2, ' ');
-    out_ += text;
-    out_ += '\n';
-  }
+  void line(int depth, const std::string& text) { codegen_detail::append_line(out_, depth, text); }
 
   void children(const std::vector<ast::NodePtr>& nodes, int depth) {
     for (const ast::NodePtr& child : nodes) {
@@ -71,15 +74,24 @@ class AstPrinter {
       line(depth, "Action " + action.name + where);
       for (const ast::Param& param : action.params) {
         line(depth + 1, "Param " + param.name + prefixed(" $", param.lambda_index) + " = " +
-                            value(param.value) + range_text(param.range));
+                            value(param.value) + origin(param) + range_text(param.range));
       }
     }
   }
 
   static std::string value(const ast::Value& v) {
     if (const auto* s = std::get_if<ast::String>(&v.data)) return "string " + escaped_string(s->text);
-    if (const auto* n = std::get_if<ast::Number>(&v.data)) return "number " + number_text(*n);
+    if (const auto* n = std::get_if<ast::Number>(&v.data)) return "number " + number_with_unit(*n);
     return prefixed("placeholder s", std::get<ast::Placeholder>(v.data).index);
+  }
+
+  // After resolve_motion, what the parameter said when that differs from what
+  // it became: "Param z $0 = number -2 m (given: down number 2 m)".
+  static std::string origin(const ast::Param& param) {
+    if (!param.origin) return {};
+    const std::string given = value(param.origin->value);
+    if (param.origin->name == param.name && given == value(param.value)) return {};
+    return " (given: " + param.origin->name + " " + given + ")";
   }
 
   std::string out_;
@@ -133,8 +145,10 @@ class LfPrinter {
       const auto& action = std::get<ast::Action>(n.data);
       out_ += "( " + action.name + " ";
       for (const ast::Param& param : action.params) {
-        out_ += "( " + param.name + prefixed(" lambda ( $", param.lambda_index) + " ( " + value(param.value) +
-                " ) ) ) ";
+        // The LF is frame-independent: a resolved parameter prints what it said.
+        const std::string& name = param.origin ? param.origin->name : param.name;
+        const ast::Value& given = param.origin ? param.origin->value : param.value;
+        out_ += "( " + name + prefixed(" lambda ( $", param.lambda_index) + " ( " + value(given) + " ) ) ) ";
       }
       out_ += ") ";
     }
@@ -142,7 +156,7 @@ class LfPrinter {
 
   static std::string value(const ast::Value& v) {
     if (const auto* s = std::get_if<ast::String>(&v.data)) return escaped_string(s->text);
-    if (const auto* n = std::get_if<ast::Number>(&v.data)) return number_text(*n);
+    if (const auto* n = std::get_if<ast::Number>(&v.data)) return number_with_unit(*n);
     return prefixed("s", std::get<ast::Placeholder>(v.data).index);
   }
 

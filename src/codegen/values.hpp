@@ -24,6 +24,13 @@ inline std::string prefixed(std::string_view prefix, std::string_view rest) {
   return out;
 }
 
+// One line of an indented listing: two spaces per depth level.
+inline void append_line(std::string& out, int depth, std::string_view text) {
+  out.append(static_cast<std::size_t>(depth) * 2, ' ');
+  out += text;
+  out += '\n';
+}
+
 // The number as the user wrote it; a hand-built AST without a spelling gets
 // the shortest round-tripping form.
 inline std::string number_text(const ast::Number& number) {

@@ -157,7 +157,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
   // Validation sees the whole mission, so calls between routines are checked;
   // each finding goes back to the line whose LF it is about.
   DiagnosticList findings;
-  if (!program.forms.empty()) validate(program, schema, findings);
+  if (!program.forms.empty()) validate_and_resolve(program, schema, findings);
   for (const Diagnostic& d : findings.all()) {
     DiagnosticList one;
     if (d.severity == Severity::Error) one.error(d.range, d.message);

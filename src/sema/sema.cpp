@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <string_view>
@@ -212,41 +215,99 @@ class Validator {
     std::vector<std::string> port_names;
     for (const PortSpec& port : spec->ports) port_names.push_back(port.lf_name);
 
-    std::map<std::string, const ast::Param*> given;
+    std::map<std::string, const ast::Param*> given;      // by LF name as written
+    std::map<std::string, const ast::Param*> given_ports;  // by the port's LF name
+    std::map<Axis, const ast::Param*> given_axes;
     bool bad_params = false;  // already reported: a "needs at least N" on top would be noise
     for (const ast::Param& param : action.params) {
+      // A resolved parameter (resolve_motion ran) is checked as what it said.
+      const std::string& written = param.origin ? param.origin->name : param.name;
       const PortSpec* port = spec->find_port_by_lf_name(param.name);
       if (port == nullptr) {
+        if (const auto direction = schema_.resolve_direction(*spec, param.name)) port = direction->port;
+      }
+      if (port == nullptr) {
         bad_params = true;
-        std::string message = "unknown parameter " + quoted(param.name) + " for action " + quoted(action.name);
-        if (port_names.empty()) {
-          message += ": it takes no parameters";
-        } else {
-          std::string hint = did_you_mean(param.name, port_names);
-          message += hint.empty() ? "; valid parameters: " + joined(port_names) : hint;
-        }
-        diagnostics_.error(param.name_range, std::move(message));
+        report_unknown_param(action, *spec, param, port_names);
         continue;
       }
-      if (const auto [it, fresh] = given.emplace(param.name, &param); !fresh) {
+      if (const auto [it, fresh] = given.emplace(written, &param); !fresh) {
         diagnostics_.error(param.name_range,
-                           "duplicate parameter " + quoted(param.name) + " for action " + quoted(action.name));
+                           "duplicate parameter " + quoted(written) + " for action " + quoted(action.name));
         diagnostics_.note(it->second->name_range, "first given here");
         continue;
       }
+      if (port->axis) {
+        if (const auto [it, fresh] = given_axes.emplace(*port->axis, &param); !fresh) {
+          const std::string& first = it->second->origin ? it->second->origin->name : it->second->name;
+          diagnostics_.error(param.name_range, "parameters " + quoted(first) + " and " + quoted(written) +
+                                                   " of action " + quoted(action.name) + " are both on axis " +
+                                                   to_string(*port->axis) + "; give one");
+          diagnostics_.note(it->second->name_range, "first given here");
+          continue;
+        }
+      }
+      given_ports.emplace(port->lf_name, &param);
       check_type(action, *port, param);
+      check_unit(*port, param);
       check_lambda_index(param);
     }
     for (const PortSpec& port : spec->ports) {
-      if (port.required && !given.contains(port.lf_name)) {
+      if (port.required && !given_ports.contains(port.lf_name)) {
         diagnostics_.error(action.name_range, "action " + quoted(action.name) + " is missing required parameter " +
                                                   quoted(port.lf_name));
       }
     }
-    if (!bad_params && given.size() < static_cast<std::size_t>(spec->min_params)) {
+    if (!bad_params && given_ports.size() < static_cast<std::size_t>(spec->min_params)) {
       diagnostics_.error(action.name_range, "action " + quoted(action.name) + " needs at least " +
                                                 std::to_string(spec->min_params) + " parameter" +
-                                                (spec->min_params == 1 ? "" : "s") + " of: " + joined(port_names));
+                                                (spec->min_params == 1 ? "" : "s") + " of: " + joined(port_names) +
+                                                direction_list(*spec));
+    }
+  }
+
+  // ", or a direction: forward, back, ..." for an action with axis ports.
+  static std::string direction_list(const ActionSpec& spec) {
+    std::vector<std::string> names;
+    for (const Direction& direction : directions()) {
+      if (spec.find_direction_param(direction.lf_name) != nullptr) names.emplace_back(direction.lf_name);
+    }
+    return names.empty() ? std::string() : ", or a direction: " + joined(names);
+  }
+
+  void report_unknown_param(const ast::Action& action, const ActionSpec& spec, const ast::Param& param,
+                            const std::vector<std::string>& port_names) {
+    std::string message = "unknown parameter " + quoted(param.name) + " for action " + quoted(action.name);
+    if (port_names.empty()) {
+      message += ": it takes no parameters";
+    } else if (const Direction* direction = find_direction(param.name)) {
+      message += ": it has no port on axis " + std::string(to_string(direction->axis)) +
+                 "; valid parameters: " + joined(port_names) + direction_list(spec);
+    } else {
+      std::string hint = did_you_mean(param.name, spec.lf_param_names());
+      message += hint.empty() ? "; valid parameters: " + joined(port_names) + direction_list(spec) : hint;
+    }
+    diagnostics_.error(param.name_range, std::move(message));
+  }
+
+  // A unit must be one of the table's spellings and fit the port's dimension.
+  // A port without nlbtc_unit takes any known unit (the number is kept as given).
+  void check_unit(const PortSpec& port, const ast::Param& param) {
+    const auto* number = std::get_if<ast::Number>(&param.value.data);
+    if (number == nullptr || number->unit.empty()) return;
+    const SourceRange& unit_range = param.value.unit_range;
+    const SourceRange where = unit_range.begin != unit_range.end ? unit_range : param.value.range;
+    const Unit* unit = find_unit(number->unit);
+    if (unit == nullptr) {
+      std::string hint = did_you_mean(number->unit, unit_names());
+      if (hint.empty()) hint = "; known units: " + joined(unit_names());
+      diagnostics_.error(where, "unknown unit " + quoted(number->unit) + hint);
+      return;
+    }
+    if (port.unit != nullptr && port.unit->dimension != unit->dimension) {
+      diagnostics_.error(where, "unit " + quoted(number->unit) + " (" + to_string(unit->dimension) +
+                                    ") does not fit port " + port.name + ", which is in " +
+                                    std::string(port.unit->words));
     }
   }
 
@@ -409,6 +470,131 @@ void bind_node(ast::Node& node, std::span<const BoundValue> values, DiagnosticLi
   }
 }
 
+// ---- Motion resolution -------------------------------------------------------
+
+// At most 6 significant digits, in the shortest fixed-point spelling that
+// reads back as that value: 2 ft -> "0.6096", 1 rad -> "57.2958".
+std::string six_digit_spelling(double value) {
+  char rounded_text[64];
+  std::snprintf(rounded_text, sizeof rounded_text, "%.6g", value);
+  double rounded = std::strtod(rounded_text, nullptr);
+  if (rounded == 0.0) return "0";  // no "-0"
+  char out[400];
+  const auto [end, ec] = std::to_chars(out, out + sizeof out, rounded, std::chars_format::fixed);
+  if (ec != std::errc()) return rounded_text;
+  return std::string(out, end);
+}
+
+ast::Number negated(const ast::Number& number) {
+  ast::Number out = number;
+  if (number.value == 0.0) {  // "0" stays "0"; "-0" becomes "0"
+    out.value = 0.0;
+    if (!out.spelling.empty() && (out.spelling.front() == '-' || out.spelling.front() == '+')) {
+      out.spelling.erase(0, 1);
+    }
+    return out;
+  }
+  out.value = -number.value;
+  if (out.spelling.empty()) {
+    out.spelling = six_digit_spelling(out.value);
+  } else if (out.spelling.front() == '-') {
+    out.spelling.erase(0, 1);
+  } else if (out.spelling.front() == '+') {
+    out.spelling.front() = '-';
+  } else {
+    out.spelling.insert(0, 1, '-');
+  }
+  return out;
+}
+
+class MotionResolver {
+ public:
+  MotionResolver(const Schema& schema, DiagnosticList& diagnostics) : schema_(schema), diagnostics_(diagnostics) {}
+
+  void node(ast::Node& node) {
+    if (auto* seq = std::get_if<ast::Sequence>(&node.data)) {
+      children(seq->children);
+    } else if (auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
+      children(fallback->children);
+    } else if (auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
+      if (repeat->child) this->node(*repeat->child);
+    } else if (auto* retry = std::get_if<ast::Retry>(&node.data)) {
+      if (retry->child) this->node(*retry->child);
+    } else if (auto* action = std::get_if<ast::Action>(&node.data)) {
+      this->action(*action);
+    }
+  }
+
+ private:
+  void children(std::vector<ast::NodePtr>& nodes) {
+    for (ast::NodePtr& child : nodes) {
+      if (child) node(*child);
+    }
+  }
+
+  void action(ast::Action& action) {
+    const ActionSpec* spec = schema_.find_by_lf_name(action.name);
+    if (spec == nullptr) return;  // validate() reported it
+    for (ast::Param& param : action.params) {
+      if (!param.origin) resolve(action, *spec, param);
+    }
+  }
+
+  void resolve(const ast::Action& action, const ActionSpec& spec, ast::Param& param) {
+    const PortSpec* port = spec.find_port_by_lf_name(param.name);
+    int sign = 1;
+    if (port == nullptr) {
+      const auto direction = schema_.resolve_direction(spec, param.name);
+      if (!direction) return;  // validate() reported it
+      port = direction->port;
+      sign = direction->sign;
+    }
+    ast::ParamOrigin origin{param.name, param.value};
+    param.name = port->lf_name;
+    if (auto* number = std::get_if<ast::Number>(&param.value.data)) {
+      ast::Number resolved = in_port_unit(*number, *port);
+      if (sign < 0) resolved = negated(resolved);
+      const bool converted = port->unit != nullptr && resolved.spelling != number->spelling;
+      if (port->type == PortType::Int && converted && !is_integer_spelling(resolved)) {
+        diagnostics_.error(param.value.range, action.name + "." + port->lf_name + " expects an integer, got " +
+                                                  number->spelling + " " + number->unit + " = " +
+                                                  resolved.spelling + " " + std::string(port->unit->name));
+      }
+      if (port->type == PortType::String && !number->unit.empty()) {
+        // A string port keeps what was said, unit included ("say 2 ft").
+        param.value.data = ast::String{number->spelling + " " + number->unit};
+      } else {
+        param.value.data = std::move(resolved);
+      }
+    } else if (sign < 0 && std::holds_alternative<ast::Placeholder>(param.value.data)) {
+      diagnostics_.error(param.value.range, "direction " + quoted(origin.name) + " needs the number now to apply " +
+                                                "its sign (" + action.name + "." + port->lf_name + " = -" +
+                                                describe_value(param.value) + "), but " +
+                                                describe_value(param.value) + " has no value");
+    }
+    param.origin = std::move(origin);
+  }
+
+  // The number in the port's unit. No unit given, the same unit, or a port
+  // without nlbtc_unit: kept as spelled. Sema checked the unit fits.
+  static ast::Number in_port_unit(const ast::Number& number, const PortSpec& port) {
+    const Unit* given = find_unit(number.unit);
+    if (port.unit == nullptr || given == nullptr || given == port.unit || given->dimension != port.unit->dimension) {
+      ast::Number out = number;
+      if (port.unit != nullptr && given != nullptr && given->dimension == port.unit->dimension) {
+        out.unit = std::string(port.unit->name);
+      }
+      return out;
+    }
+    const double value = convert(number.value, *given, *port.unit);
+    std::string spelling = six_digit_spelling(value);
+    return ast::Number{std::strtod(spelling.c_str(), nullptr), spelling, std::string(port.unit->name)};
+  }
+
+  const Schema& schema_;
+  DiagnosticList& diagnostics_;
+};
+
 }  // namespace
 
 void validate(const ast::Program& program, const Schema& schema, DiagnosticList& diagnostics) {
@@ -419,6 +605,22 @@ void bind_placeholders(ast::Program& program, std::span<const BoundValue> values
   for (ast::Form& form : program.forms) {
     if (form.body) bind_node(*form.body, values, diagnostics);
   }
+}
+
+}  // namespace nlbtc
+
+namespace nlbtc {
+
+void resolve_motion(ast::Program& program, const Schema& schema, DiagnosticList& diagnostics) {
+  MotionResolver resolver(schema, diagnostics);
+  for (ast::Form& form : program.forms) {
+    if (form.body) resolver.node(*form.body);
+  }
+}
+
+void validate_and_resolve(ast::Program& program, const Schema& schema, DiagnosticList& diagnostics) {
+  validate(program, schema, diagnostics);
+  resolve_motion(program, schema, diagnostics);
 }
 
 }  // namespace nlbtc

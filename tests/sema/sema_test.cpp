@@ -42,7 +42,7 @@ const SemaCase kCases[] = {
          "               ^~~\n"},
     {"unknown_param_list",
      "( seq ( move ( rotate lambda ( $0 ( s0 ) ) ) ) )",
-     "case.lf:1:16: error: unknown parameter \"rotate\" for action \"move\"; valid parameters: x, y, z, roll, pitch, yaw\n"
+     "case.lf:1:16: error: unknown parameter \"rotate\" for action \"move\"; valid parameters: x, y, z, roll, pitch, yaw, or a direction: forward, back, left, right, up, down, turn_left, turn_right, pitch_up, pitch_down, roll_right, roll_left\n"
          "( seq ( move ( rotate lambda ( $0 ( s0 ) ) ) ) )\n"
          "               ^~~~~~\n"},
     {"param_on_no_param_action",
@@ -78,7 +78,7 @@ const SemaCase kCases[] = {
          "                ^~~~\n"},
     {"move_without_params",
      "( seq ( move ) )",
-     "case.lf:1:9: error: action \"move\" needs at least 1 parameter of: x, y, z, roll, pitch, yaw\n"
+     "case.lf:1:9: error: action \"move\" needs at least 1 parameter of: x, y, z, roll, pitch, yaw, or a direction: forward, back, left, right, up, down, turn_left, turn_right, pitch_up, pitch_down, roll_right, roll_left\n"
          "( seq ( move ) )\n"
          "        ^~~~\n"},
     {"empty_seq",
@@ -167,7 +167,7 @@ const SemaCase kCases[] = {
          "case.lf:1:41: error: move.x expects a number, got \"far\"\n"
          "( seq ( mvoe ) ( move ( x lambda ( $0 ( \"far\" ) ) ) ( q lambda ( $1 ( 1 ) ) ) ) ( say ) ( repeat 0 ( run nowhere ) ) )\n"
          "                                        ^~~~~\n"
-         "case.lf:1:55: error: unknown parameter \"q\" for action \"move\"; valid parameters: x, y, z, roll, pitch, yaw\n"
+         "case.lf:1:55: error: unknown parameter \"q\" for action \"move\"; valid parameters: x, y, z, roll, pitch, yaw, or a direction: forward, back, left, right, up, down, turn_left, turn_right, pitch_up, pitch_down, roll_right, roll_left\n"
          "( seq ( mvoe ) ( move ( x lambda ( $0 ( \"far\" ) ) ) ( q lambda ( $1 ( 1 ) ) ) ) ( say ) ( repeat 0 ( run nowhere ) ) )\n"
          "                                                      ^\n"
          "case.lf:1:83: error: action \"say\" is missing required parameter \"words\"\n"
