@@ -73,7 +73,12 @@ std::string lower_first(std::string text) {
   return text;
 }
 
-std::string quoted(const std::string& text) { return "\"" + text + "\""; }
+// A string value in quotes; a blackboard entry ("{s0}", an unbound placeholder:
+// sema rejects braces in strings) as it is.
+std::string quoted(const std::string& text) {
+  if (text.size() > 2 && text.front() == '{' && text.back() == '}') return text;
+  return "\"" + text + "\"";
+}
 
 class ReadBack {
  public:

@@ -1,6 +1,8 @@
-// Golden files: tests/golden/<case>.lf is compiled to every output format and
-// compared byte for byte with <case>.xml, .v3.xml, .ast, .canon.lf, .dot and
-// .ticks (mock-tick traces). NLBTC_UPDATE_GOLDEN=1 rewrites the expected files.
+// Golden files: tests/golden/<case>.lf is compiled (parse, validate, resolve)
+// to every output format and compared byte for byte with <case>.xml, .v3.xml,
+// .ast, .canon.lf, .dot, .ticks (mock-tick traces) and .txt (read-back);
+// motion_* cases also under the FRD schema (.frd.xml, .frd.txt).
+// NLBTC_UPDATE_GOLDEN=1 rewrites the expected files.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 
 #include "btcpp_rules.hpp"
 #include "nlbtc/codegen.hpp"
@@ -83,17 +86,33 @@ std::string tick_report(const std::string& xml, const std::set<std::string>& ids
   return out;
 }
 
+Schema frd_schema() {
+  const std::string path = std::string(NLBTC_SOURCE_DIR) + "/examples/schemas/auv-frd.xml";
+  SourceFile source(path, read_text(path));
+  DiagnosticList diagnostics;
+  auto schema = load_schema(source, diagnostics);
+  if (!schema) throw std::runtime_error("FRD schema does not load:\n" + render_all(diagnostics, source));
+  return *schema;
+}
+
+// Parsed, validated and resolved as every compile path does it.
+ast::Program compile(const SourceFile& source, const Schema& schema) {
+  DiagnosticList diagnostics;
+  ast::Program program = parse_lf(source, diagnostics);
+  validate_and_resolve(program, schema, diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << render_all(diagnostics, source);
+  return program;
+}
+
 TEST(Golden, EveryCaseMatchesItsExpectedOutputs) {
   const Schema schema = default_schema();
+  const Schema frd = frd_schema();
   const std::vector<std::string> cases = golden_cases();
   EXPECT_GE(cases.size(), 8u);
   for (const std::string& name : cases) {
     SCOPED_TRACE(name);
     SourceFile source(name + ".lf", read_text((kGoldenDir / (name + ".lf")).string()));
-    DiagnosticList diagnostics;
-    const ast::Program program = parse_lf(source, diagnostics);
-    validate(program, schema, diagnostics);
-    ASSERT_FALSE(diagnostics.has_errors()) << render_all(diagnostics, source);
+    const ast::Program program = compile(source, schema);
 
     const std::string xml = emit_xml(program, schema);
     const std::string v3 = emit_xml(program, schema, {.format = XmlFormat::V3});
@@ -105,11 +124,21 @@ TEST(Golden, EveryCaseMatchesItsExpectedOutputs) {
     compare_or_update(name + ".canon.lf", emit_lf(program));
     compare_or_update(name + ".dot", emit_dot(program, schema));
     compare_or_update(name + ".ticks", tick_report(xml, leaf_ids(program, schema)));
+    compare_or_update(name + ".txt", emit_text(program, schema));
 
+    // The canonical LF says what was given, so it compiles to the same tree.
     SourceFile canonical(name + ".canon.lf", emit_lf(program));
-    DiagnosticList reparse_diagnostics;
-    EXPECT_TRUE(ast::same_structure(program, parse_lf(canonical, reparse_diagnostics)));
-    EXPECT_FALSE(reparse_diagnostics.has_errors()) << render_all(reparse_diagnostics, canonical);
+    EXPECT_TRUE(ast::same_structure(program, compile(canonical, schema)));
+
+    // Motion cases are also compiled under the FRD schema; the LF is the same.
+    if (name.starts_with("motion_")) {
+      const ast::Program in_frd = compile(source, frd);
+      const std::string frd_xml = emit_xml(in_frd, frd);
+      EXPECT_EQ(check_btcpp_rules(frd_xml), std::vector<std::string>{});
+      compare_or_update(name + ".frd.xml", frd_xml);
+      compare_or_update(name + ".frd.txt", emit_text(in_frd, frd));
+      EXPECT_EQ(emit_lf(in_frd), emit_lf(program));
+    }
   }
 }
 
