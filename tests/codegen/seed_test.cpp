@@ -141,5 +141,31 @@ TEST(SeedData, CanonicalLfIsTheSeedLayout) {
   EXPECT_GT(checked, 1200);
 }
 
+// The seed names plain axes only (their numbers are used as given), so motion
+// resolution must leave every valid seed LF compiling to the very same XML,
+// AST dump and LF.
+TEST(SeedData, MotionResolutionLeavesEverySeedTreeAsItWas) {
+  const Schema schema = default_schema();
+  int checked = 0;
+  for (const SeedLine& line : seed_lines()) {
+    SourceFile source(line.where, line.lf);
+    DiagnosticList diagnostics;
+    ast::Program program = parse_lf(source, diagnostics);
+    if (diagnostics.has_errors()) continue;
+    validate(program, schema, diagnostics);
+    if (diagnostics.has_errors()) continue;
+    const std::string xml = emit_xml(program, schema);
+    const std::string dump = emit_ast(program, line.where);
+    const std::string lf = emit_lf(program);
+    resolve_motion(program, schema, diagnostics);
+    EXPECT_FALSE(diagnostics.has_errors()) << line.where << "\n" << render_all(diagnostics, source);
+    EXPECT_EQ(emit_xml(program, schema), xml) << line.where;
+    EXPECT_EQ(emit_ast(program, line.where), dump) << line.where;
+    EXPECT_EQ(emit_lf(program), lf) << line.where;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1220);
+}
+
 }  // namespace
 }  // namespace nlbtc

@@ -1,5 +1,5 @@
 # The rule table starts from LF text, so it needs the parser.
 if(TARGET nlbtc_grammar)
-  nlbtc_add_test(sema_test SOURCES sema_test.cpp LIBS nlbtc_grammar nlbtc_sema)
+  nlbtc_add_test(sema_test SOURCES sema_test.cpp motion_test.cpp LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen)
   target_include_directories(sema_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/codegen)
 endif()
