@@ -68,8 +68,8 @@ std::optional<std::string> expected_tree(const std::string& file_name, int line,
                                          const Schema& schema, DiagnosticList& diagnostics) {
   SourceFile lf_source(file_name, std::string(column.text));
   DiagnosticList lf_diagnostics;
-  const ast::Program program = parse_lf(lf_source, lf_diagnostics, ParseOptions{{line, column.column}});
-  if (!lf_diagnostics.has_errors()) validate(program, schema, lf_diagnostics);
+  ast::Program program = parse_lf(lf_source, lf_diagnostics, ParseOptions{{line, column.column}});
+  if (!lf_diagnostics.has_errors()) validate_and_resolve(program, schema, lf_diagnostics);
   for (const Diagnostic& d : lf_diagnostics.all()) {
     if (d.severity == Severity::Error) diagnostics.error(d.range, "in the expected tree: " + d.message);
     else if (d.severity == Severity::Warning) diagnostics.warning(d.range, "in the expected tree: " + d.message);

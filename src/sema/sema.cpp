@@ -261,8 +261,7 @@ class Validator {
     if (!bad_params && given_ports.size() < static_cast<std::size_t>(spec->min_params)) {
       diagnostics_.error(action.name_range, "action " + quoted(action.name) + " needs at least " +
                                                 std::to_string(spec->min_params) + " parameter" +
-                                                (spec->min_params == 1 ? "" : "s") + " of: " + joined(port_names) +
-                                                direction_list(*spec));
+                                                (spec->min_params == 1 ? "" : "s") + " of: " + joined(port_names));
     }
   }
 

@@ -78,7 +78,7 @@ const SemaCase kCases[] = {
          "                ^~~~\n"},
     {"move_without_params",
      "( seq ( move ) )",
-     "case.lf:1:9: error: action \"move\" needs at least 1 parameter of: x, y, z, roll, pitch, yaw, or a direction: forward, back, left, right, up, down, turn_left, turn_right, pitch_up, pitch_down, roll_right, roll_left\n"
+     "case.lf:1:9: error: action \"move\" needs at least 1 parameter of: x, y, z, roll, pitch, yaw\n"
          "( seq ( move ) )\n"
          "        ^~~~\n"},
     {"empty_seq",
