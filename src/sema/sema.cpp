@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -554,7 +555,10 @@ class MotionResolver {
       ast::Number resolved = in_port_unit(*number, *port);
       if (sign < 0) resolved = negated(resolved);
       const bool converted = port->unit != nullptr && resolved.spelling != number->spelling;
-      if (port->type == PortType::Int && converted && !is_integer_spelling(resolved)) {
+      if (!std::isfinite(resolved.value)) {
+        diagnostics_.error(param.value.range, "number " + number->spelling + " " + number->unit +
+                                                  " is out of range in " + std::string(port->unit->words));
+      } else if (port->type == PortType::Int && converted && !is_integer_spelling(resolved)) {
         diagnostics_.error(param.value.range, action.name + "." + port->lf_name + " expects an integer, got " +
                                                   number->spelling + " " + number->unit + " = " +
                                                   resolved.spelling + " " + std::string(port->unit->name));

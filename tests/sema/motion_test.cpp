@@ -155,6 +155,14 @@ TEST(Motion, IntPortNeedsAnIntegerAfterConversion) {
   EXPECT_EQ(diagnose("( dive ( down lambda ( $0 ( 2 m ) ) ) )", schema), "");
 }
 
+TEST(Motion, AConversionThatOverflowsIsAnError) {
+  const std::string huge = "1" + std::string(308, '0');  // 1e308: a double, but not in metres once in km
+  const std::string lf = "( move ( x lambda ( $0 ( " + huge + " km ) ) ) )";
+  const std::string rendered = diagnose(lf, flu());
+  EXPECT_EQ(rendered.substr(0, rendered.find('\n')),
+            "case.lf:1:26: error: number " + huge + " km is out of range in metres");
+}
+
 TEST(Motion, ValidationErrorsAreLocatedAtTheirCause) {
   const Schema schema = flu();
   EXPECT_EQ(diagnose("( move ( turn_left lambda ( $0 ( 3 m ) ) ) )", schema),
