@@ -63,7 +63,7 @@ struct CompileResult {
   std::string lf;         // canonical LF, one form per line
   std::string ast;        // emit_ast dump
   std::string dot;        // Graphviz
-  std::string text;       // plain-English read-back (empty until codegen has one)
+  std::string text;       // plain-English read-back (emit_text)
   std::shared_ptr<const ast::Program> program;  // the program the outputs show; null unless has_output()
   DiagnosticList diagnostics;  // every error, warning and note, each knowing its file
 

@@ -16,7 +16,7 @@ void add_compile_options(CLI::App& app, CompileCommand& command) {
   app.add_option("--lf", command.lf_input, "compile a logical-form file instead of utterances ('-': stdin)");
   app.add_option("--emit", command.emit, "what to write")
       ->capture_default_str()
-      ->check(CLI::IsMember({"xml", "ast", "lf", "dot"}));
+      ->check(CLI::IsMember({"xml", "ast", "lf", "dot", "text"}));
   app.add_option("--format", command.format, "BehaviorTree.CPP XML flavour")
       ->capture_default_str()
       ->check(CLI::IsMember({"v4", "v3"}));
@@ -54,6 +54,7 @@ const std::string& chosen_output(const CompileResult& result, const std::string&
   if (emit == "ast") return result.ast;
   if (emit == "lf") return result.lf;
   if (emit == "dot") return result.dot;
+  if (emit == "text") return result.text;
   return result.xml;
 }
 

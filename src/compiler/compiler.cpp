@@ -124,6 +124,7 @@ void finish(ast::Program& program, const Schema& schema, const CompilerOptions& 
   result.lf = emit_lf(program);
   result.ast = emit_ast(program, source_name);
   result.dot = emit_dot(program, schema);
+  result.text = emit_text(program, schema);
   result.program = std::make_shared<const ast::Program>(std::move(program));
 }
 
@@ -157,7 +158,7 @@ CompileResult Compiler::compile_lf(std::string_view lf, std::string_view source_
   // The parser itself reports a file without forms ("the input holds no form").
   if (!program.forms.empty()) {
     DiagnosticList findings(source);
-    validate(program, loaded_->schema, findings);
+    validate_and_resolve(program, loaded_->schema, findings);
     for (const Diagnostic& d : findings.all()) {
       // A form that failed to parse is left out of the program; when it was
       // the main one, "no main tree" would only repeat the syntax error.
