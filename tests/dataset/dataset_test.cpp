@@ -3,14 +3,17 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "nlbtc/dataset.hpp"
 
 namespace nlbtc {
 namespace {
 
+// A missing input is a failure of the test that needs it, never an empty file.
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
@@ -104,7 +107,8 @@ TEST(Corrections, RejectsMalformedRows) {
   EXPECT_EQ(diags.all()[3].message, "line 4 is corrected twice");
 }
 
-// The copies in data/seed must stay byte-identical to the published release.
+// The copies in data/seed must stay byte-identical to the published release
+// (data/seed/SHA256SUMS pins the same bytes; ctest runs `sha256sum -c` on it).
 TEST(SeedData, CopiesAreThePublishedBytes) {
   const struct {
     const char* name;
@@ -115,10 +119,6 @@ TEST(SeedData, CopiesAreThePublishedBytes) {
     const std::string copy = read_file(std::string(NLBTC_SOURCE_DIR) + "/data/seed/" + f.name);
     EXPECT_EQ(copy.size(), f.size) << f.name;
     EXPECT_EQ(crc32(0L, reinterpret_cast<const Bytef*>(copy.data()), static_cast<uInt>(copy.size())), f.crc) << f.name;
-    const std::string published = read_file(std::string(NLBTC_SOURCE_DIR) + "/../shared/data/seed/" + f.name);
-    if (!published.empty()) {
-      EXPECT_EQ(copy, published) << f.name;
-    }
   }
 }
 

@@ -287,10 +287,8 @@ RealInputs load_real_inputs() {
   DiagnosticList diagnostics;
   Corpus seed = read_corpus(seed_file, diagnostics);
   const std::string corrections_path = kRoot + "/data/corrections/train.tsv";
-  if (std::filesystem::exists(corrections_path)) {
-    SourceFile corrections_file(corrections_path, read_file(corrections_path));
-    apply_corrections(seed, read_corrections(corrections_file, diagnostics), corrections_file, diagnostics);
-  }
+  SourceFile corrections_file(corrections_path, read_file(corrections_path));
+  apply_corrections(seed, read_corrections(corrections_file, diagnostics), corrections_file, diagnostics);
   const std::string templates_path = kRoot + "/data/templates/constructs.txt";
   SourceFile templates_file(templates_path, read_file(templates_path));
   inputs.templates = parse_templates(templates_file, diagnostics).value();

@@ -1,4 +1,4 @@
-// Every LF of the published seed data (../shared/data/seed) either parses
+// Every LF of the published seed data (data/seed) either parses
 // into one seq form or is one of the malformed lines verified by hand.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ std::vector<SeedLine> seed_lines(const SourceFile& file) {
 }
 
 void check_seed_file(const std::string& name, std::size_t expected_lines, const std::vector<int>& malformed_lines) {
-  const SourceFile file(name, test::read_file(std::string(NLBTC_SOURCE_DIR) + "/../shared/data/seed/" + name));
+  const SourceFile file(name, test::read_file(std::string(NLBTC_SOURCE_DIR) + "/data/seed/" + name));
   const std::vector<SeedLine> lines = seed_lines(file);
   ASSERT_EQ(lines.size(), expected_lines);
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ bool is_placeholder(const std::string& word) {
 
 std::vector<std::string> seed_utterances(const std::string& path) {
   std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);  // a missing input fails the test
   std::vector<std::string> out;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
