@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "exact_math.hpp"
 #include "model_impl.hpp"
 
 namespace nlbtc::nn {
@@ -78,31 +79,50 @@ const std::string& Vocabulary::token(int id) const {
 
 // ---------------------------------------------------------------- Model
 
+namespace {
+
+// wx * inputs + bx for every column of `inputs`. Through the packed kernel,
+// not Eigen's GEMM, so that the result is the same on every CPU (exact_math.hpp).
+template <class Inputs>
+Mat<float> input_projection(const detail::PackedMatrix& wx, const detail::ConstMatMap<float>& bx,
+                            const Inputs& inputs) {
+  Mat<float> out(wx.rows(), inputs.cols());
+  wx.multiply(inputs, static_cast<int>(inputs.cols()), out);
+  out.colwise() += bx.col(0);
+  return out;
+}
+
+}  // namespace
+
 void Model::Impl::prepare_inference() {
   const detail::Shapes s = shapes();
   const auto w = weights();
-  enc_fwd_table = w.enc_fwd[0] * w.src_embedding;
-  enc_fwd_table.colwise() += w.enc_fwd[2].col(0);
+  enc_fwd_table = input_projection(detail::PackedMatrix(w.enc_fwd[0]), w.enc_fwd[2], w.src_embedding);
   if (s.bidirectional) {
-    enc_bwd_table = w.enc_bwd[0] * w.src_embedding;
-    enc_bwd_table.colwise() += w.enc_bwd[2].col(0);
+    enc_bwd_table = input_projection(detail::PackedMatrix(w.enc_bwd[0]), w.enc_bwd[2], w.src_embedding);
   } else {
     enc_bwd_table.resize(0, 0);
   }
-  dec_table = w.dec[0] * w.tgt_embedding;
-  dec_table.colwise() += w.dec[2].col(0);
+  dec_table = input_projection(detail::PackedMatrix(w.dec[0]), w.dec[2], w.tgt_embedding);
   enc_fwd_wh = detail::PackedMatrix(w.enc_fwd[1]);
   enc_bwd_wh = s.bidirectional ? detail::PackedMatrix(w.enc_bwd[1]) : detail::PackedMatrix();
   dec_wh = detail::PackedMatrix(w.dec[1]);
   combine_ws = detail::PackedMatrix(w.combine_ws);
+  combine_wc = detail::PackedMatrix(w.combine_wc);
   out_w = detail::PackedMatrix(w.out_w);
   enc_fwd_up_wh.clear();
   enc_bwd_up_wh.clear();
+  enc_fwd_up_wx.clear();
+  enc_bwd_up_wx.clear();
   dec_up_wh.clear();
   dec_up_wx.clear();
   for (int l = 1; l < s.layers; ++l) {
     enc_fwd_up_wh.emplace_back(detail::gru_weights(w.enc_fwd_up, l).wh);
-    if (s.bidirectional) enc_bwd_up_wh.emplace_back(detail::gru_weights(w.enc_bwd_up, l).wh);
+    enc_fwd_up_wx.emplace_back(detail::gru_weights(w.enc_fwd_up, l).wx);
+    if (s.bidirectional) {
+      enc_bwd_up_wh.emplace_back(detail::gru_weights(w.enc_bwd_up, l).wh);
+      enc_bwd_up_wx.emplace_back(detail::gru_weights(w.enc_bwd_up, l).wx);
+    }
     dec_up_wh.emplace_back(detail::gru_weights(w.dec_up, l).wh);
     dec_up_wx.emplace_back(detail::gru_weights(w.dec_up, l).wx);
   }
@@ -163,6 +183,17 @@ int DecodeOptions::length_limit(std::size_t source_tokens) const {
 
 namespace {
 
+// In place, elementwise: the same bits on every CPU (exact_math.hpp). Blocks
+// of column-major matrices: each column is contiguous.
+template <class Block>
+void apply_logistic(Block&& block) {
+  for (Eigen::Index j = 0; j < block.cols(); ++j) detail::exact::logistic_n(&block(0, j), block.rows());
+}
+template <class Block>
+void apply_tanh(Block&& block) {
+  for (Eigen::Index j = 0; j < block.cols(); ++j) detail::exact::tanh_n(&block(0, j), block.rows());
+}
+
 // One GRU step for `cols` states given their input projections (looked up
 // per token), vectorized over the whole block as in training. State k is
 // h.col(parent_of[k]) (identity when parent_of is null): beam hypotheses
@@ -180,8 +211,10 @@ void gru_step(const detail::GruWeights<float>& w, const detail::PackedMatrix& wh
   }
   auto xp = xproj.leftCols(cols);
   auto hp = hproj.leftCols(cols);
-  hp.topRows(2 * H) = (xp.topRows(2 * H) + hp.topRows(2 * H)).array().logistic().matrix();  // r, z
-  xp.bottomRows(H) = (xp.bottomRows(H).array() + hp.topRows(H).array() * hp.bottomRows(H).array()).tanh().matrix();
+  hp.topRows(2 * H) += xp.topRows(2 * H);
+  apply_logistic(hp.topRows(2 * H));  // r, z
+  xp.bottomRows(H).array() += hp.topRows(H).array() * hp.bottomRows(H).array();
+  apply_tanh(xp.bottomRows(H));
   for (int k = 0; k < cols; ++k) {
     h_next.col(k) = ((1.0f - hp.col(k).segment(H, H).array()) * xp.col(k).tail(H).array() +
                      hp.col(k).segment(H, H).array() * h.col(parent(k)).array())
@@ -243,20 +276,20 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     const auto i = static_cast<std::size_t>(l - 1);
     const Mat<float> below = enc;
     const auto fwd = detail::gru_weights(w.enc_fwd_up, l);
-    Mat<float> table = fwd.wx * below;
-    table.colwise() += fwd.bx.col(0);
+    Mat<float> table = input_projection(m.enc_fwd_up_wx[i], fwd.bx, below);
     layer_h0[i + 1].topRows(he) = run_direction(fwd, m.enc_fwd_up_wh[i], table, position.data(), false, 0);
     if (s.bidirectional) {
       const auto bwd = detail::gru_weights(w.enc_bwd_up, l);
-      table = bwd.wx * below;
-      table.colwise() += bwd.bx.col(0);
+      table = input_projection(m.enc_bwd_up_wx[i], bwd.bx, below);
       layer_h0[i + 1].bottomRows(he) = run_direction(bwd, m.enc_bwd_up_wh[i], table, position.data(), true, he);
     }
   }
   // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
   // Both attention products take a handful of columns per step: packed once
   // per utterance they skip Eigen's per-call GEMM packing.
-  const detail::PackedMatrix wc_enc(w.combine_wc * enc);
+  Mat<float> wc_enc_product(H, Tx);
+  m.combine_wc.multiply(enc, Tx, wc_enc_product);
+  const detail::PackedMatrix wc_enc(wc_enc_product);
   const detail::PackedMatrix enc_t(enc.transpose());
 
   // state holds the distinct parent states of the live hypotheses.
@@ -281,6 +314,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   std::vector<int> last_token(K, Vocabulary::kBegin);
   std::vector<Hypothesis> finished;
   std::vector<std::uint8_t> allowed(static_cast<std::size_t>(V));
+  std::vector<float> exp_logits(static_cast<std::size_t>(V));
   std::vector<Candidate> candidates;
   candidates.reserve(static_cast<std::size_t>(K) * V);
   const auto dec = detail::gru_weights(w.dec);
@@ -301,13 +335,15 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     enc_t.multiply(top, n, scores);
     for (int k = 0; k < n; ++k) {
       auto col = scores.col(k);
-      col.array() = (col.array() - col.maxCoeff()).exp();
-      col /= col.sum();
+      detail::exact::exp_n(col.data(), col.maxCoeff(), col.data(), Tx);
+      float sum = 0.0f;
+      for (Eigen::Index i = 0; i < Tx; ++i) sum += col(i);  // in order: the same sum everywhere
+      col /= sum;
     }
     m.combine_ws.multiply(top, n, combined);
     wc_enc.multiply(scores, n, combined, true);
     combined.leftCols(n).colwise() += w.combine_b.col(0);
-    combined.leftCols(n) = combined.leftCols(n).array().tanh().matrix();
+    apply_tanh(combined.leftCols(n));
     m.out_w.multiply(combined, n, logits);
     logits.leftCols(n).colwise() += w.out_b.col(0);
 
@@ -316,7 +352,10 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     for (int k = 0; k < n; ++k) {
       auto col = logits.col(k);
       const float best = col.maxCoeff();
-      const double log_sum = best + std::log(static_cast<double>((col.array() - best).exp().sum()));
+      detail::exact::exp_n(col.data(), best, exp_logits.data(), V);
+      double sum = 0.0;
+      for (int v = 0; v < V; ++v) sum += exp_logits[static_cast<std::size_t>(v)];  // in order, as above
+      const double log_sum = best + detail::exact::log(sum);
       if (options.constraint) {
         std::fill(allowed.begin(), allowed.end(), std::uint8_t{0});
         options.constraint(alive[static_cast<std::size_t>(k)], allowed);

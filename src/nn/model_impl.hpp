@@ -22,10 +22,12 @@ struct Model::Impl {
   // no dropout at inference a token's projection is a lookup, not a GEMV.
   detail::Mat<float> enc_fwd_table, enc_bwd_table, dec_table;
   // The matrices applied at every decoding step, packed for few-vector products.
-  detail::PackedMatrix enc_fwd_wh, enc_bwd_wh, dec_wh, combine_ws, out_w;
-  // Layers 1.. (index l - 1): recurrent weights, and the decoder's input
-  // weights (its input is the layer below, a few vectors per step).
-  std::vector<detail::PackedMatrix> enc_fwd_up_wh, enc_bwd_up_wh, dec_up_wh, dec_up_wx;
+  // (combine_wc multiplies the encoder states once per utterance.)
+  detail::PackedMatrix enc_fwd_wh, enc_bwd_wh, dec_wh, combine_ws, combine_wc, out_w;
+  // Layers 1.. (index l - 1): recurrent and input weights (the encoder's
+  // inputs are the layer below once per utterance, the decoder's a few
+  // vectors per step).
+  std::vector<detail::PackedMatrix> enc_fwd_up_wh, enc_bwd_up_wh, enc_fwd_up_wx, enc_bwd_up_wx, dec_up_wh, dec_up_wx;
 
   detail::Shapes shapes() const {
     return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,

@@ -8,11 +8,17 @@
 // Every kernel computes each output entry as the same chain of fused
 // multiply-adds over the columns in order, so the portable, AVX2 and AVX-512
 // kernels give bit-identical results: a build decodes the same on every CPU
-// it runs on, whichever kernel that CPU supports. Internal header.
+// it runs on, whichever kernel that CPU supports, and the portable kernel
+// (std::fma, which is exact everywhere) gives the same bits on aarch64. The
+// AVX2 and AVX-512 kernels are compiled for their instruction sets whatever
+// the build targets (target attributes) and only called on CPUs that have
+// them, so the default build runs on any x86-64. Internal header.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -27,25 +33,22 @@ namespace nlbtc::nn::detail {
 
 enum class PackedKernel { portable, avx2, avx512 };
 
-// The fastest kernel this CPU runs (the AVX2 one only when the build targets AVX2).
-inline PackedKernel best_packed_kernel() {
-#if defined(NLBTC_NN_X86_KERNELS)
-#if !defined(NLBTC_NN_NO_AVX512)
-  if (__builtin_cpu_supports("avx512f")) return PackedKernel::avx512;
-#endif
-#if defined(__AVX2__) && defined(__FMA__)
-  return PackedKernel::avx2;
-#endif
-#endif
-  return PackedKernel::portable;
+inline const char* packed_kernel_name(PackedKernel kernel) {
+  switch (kernel) {
+    case PackedKernel::portable: return "portable";
+    case PackedKernel::avx2: return "avx2";
+    case PackedKernel::avx512: return "avx512";
+  }
+  return "?";
 }
 
+// Whether this CPU runs `kernel` (whatever the build targets).
 inline bool packed_kernel_available(PackedKernel kernel) {
   switch (kernel) {
     case PackedKernel::portable: return true;
     case PackedKernel::avx2:
-#if defined(__AVX2__) && defined(__FMA__)
-      return true;
+#if defined(NLBTC_NN_X86_KERNELS)
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
       return false;
 #endif
@@ -57,6 +60,24 @@ inline bool packed_kernel_available(PackedKernel kernel) {
 #endif
   }
   return false;
+}
+
+// The fastest kernel this CPU runs, unless the build switched it off or the
+// environment asks for another one the CPU runs (NLBTC_NN_KERNEL=portable,
+// avx2 or avx512: to compare kernels in one binary; they give the same bits).
+inline PackedKernel best_packed_kernel() {
+  if (const char* requested = std::getenv("NLBTC_NN_KERNEL")) {
+    const std::string_view name(requested);
+    for (PackedKernel k : {PackedKernel::portable, PackedKernel::avx2, PackedKernel::avx512})
+      if (name == packed_kernel_name(k) && packed_kernel_available(k)) return k;
+  }
+#if !defined(NLBTC_NN_NO_AVX512)
+  if (packed_kernel_available(PackedKernel::avx512)) return PackedKernel::avx512;
+#endif
+#if !defined(NLBTC_NN_NO_AVX2)
+  if (packed_kernel_available(PackedKernel::avx2)) return PackedKernel::avx2;
+#endif
+  return PackedKernel::portable;
 }
 
 template <class T>
@@ -131,9 +152,7 @@ class BasicPackedMatrix {
     if constexpr (std::is_same_v<T, float>) {
 #if defined(NLBTC_NN_X86_KERNELS)
       if (kernel_ == PackedKernel::avx512) return run_panels<PackedKernel::avx512, K, avx512_panels(K)>(x, y, accumulate);
-#if defined(__AVX2__) && defined(__FMA__)
       if (kernel_ == PackedKernel::avx2) return run_panels<PackedKernel::avx2, K, avx2_panels(K)>(x, y, accumulate);
-#endif
 #endif
     }
     run_panels<PackedKernel::portable, K, 1>(x, y, accumulate);
@@ -161,9 +180,7 @@ class BasicPackedMatrix {
   void kernel(const T* panels, const T* const* x, T (&acc)[P][K][kPanel]) const {
 #if defined(NLBTC_NN_X86_KERNELS)
     if constexpr (F == PackedKernel::avx512 && std::is_same_v<T, float>) return avx512_kernel<K, P>(panels, x, acc);
-#if defined(__AVX2__) && defined(__FMA__)
     if constexpr (F == PackedKernel::avx2 && std::is_same_v<T, float>) return avx2_kernel<K, P>(panels, x, acc);
-#endif
 #endif
     portable_kernel<K, P>(panels, x, acc);
   }
@@ -202,9 +219,12 @@ class BasicPackedMatrix {
     }
   }
 
-#if defined(NLBTC_NN_X86_KERNELS) && defined(__AVX2__) && defined(__FMA__)
+#if defined(NLBTC_NN_X86_KERNELS)
+  // Compiled for AVX2 + FMA whatever the build targets; only called when the
+  // CPU has both (best_packed_kernel).
   template <int K, int P>
-  void avx2_kernel(const T* panels, const T* const* x, T (&acc)[P][K][kPanel]) const {
+  __attribute__((target("avx2,fma"))) void avx2_kernel(const T* panels, const T* const* x,
+                                                        T (&acc)[P][K][kPanel]) const {
     const std::size_t stride = static_cast<std::size_t>(cols_) * kPanel;
     const int cols = cols_;
     __m256 lo[P][K], hi[P][K];

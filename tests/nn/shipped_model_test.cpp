@@ -3,7 +3,9 @@
 // moves them must update them here (and the figures in README).
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <bit>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "nlbtc/dataset.hpp"
@@ -19,12 +21,6 @@ constexpr int kTestExamples = 250;
 constexpr int kExactPublishedBeam5 = 200;  // 80.0% against the published gold
 constexpr int kExactAuditedBeam5 = 243;    // 97.2% against the audited labels
 constexpr int kExactAuditedGreedy = 243;
-
-std::string first_existing(std::initializer_list<std::string> paths) {
-  for (const std::string& p : paths)
-    if (std::filesystem::exists(p)) return p;
-  return {};
-}
 
 int exact_matches(const nn::Model& model, const Corpus& corpus, int beam) {
   nn::DecodeOptions options;
@@ -43,11 +39,9 @@ int exact_matches(const nn::Model& model, const Corpus& corpus, int beam) {
 
 TEST(ShippedModel, ExactMatchOnTheSeedTestSet) {
   const std::string model_path = std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc";
-  const std::string test_path = first_existing({std::string(NLBTC_SOURCE_DIR) + "/data/seed/test_data.txt",
-                                                std::string(NLBTC_SOURCE_DIR) + "/../shared/data/seed/test_data.txt"});
+  const std::string test_path = std::string(NLBTC_SOURCE_DIR) + "/data/seed/test_data.txt";
   const std::string corrections_path = std::string(NLBTC_SOURCE_DIR) + "/data/corrections/test.tsv";
-  if (test_path.empty() || !std::filesystem::exists(model_path) || !std::filesystem::exists(corrections_path))
-    GTEST_SKIP() << "needs model/robot.nlbtc, the seed test set and data/corrections/test.tsv";
+  // All three are in the repository: a missing one throws (the test fails), it does not skip.
 
   const nn::Model model = nn::Model::load(model_path);
   const SourceFile test_source(test_path, read_file(test_path));
@@ -64,6 +58,42 @@ TEST(ShippedModel, ExactMatchOnTheSeedTestSet) {
   ASSERT_EQ(static_cast<int>(audited.examples.size()), kTestExamples);
   EXPECT_EQ(exact_matches(model, audited, 5), kExactAuditedBeam5);
   EXPECT_EQ(exact_matches(model, audited, 1), kExactAuditedGreedy);
+}
+
+// Every product kernel this CPU runs (NLBTC_NN_KERNEL picks one) decodes the
+// shipped model to the same hypotheses with the same log-probabilities, to the
+// bit; and so does every architecture: the fingerprint is the x86-64 result
+// (CI checks it under qemu-aarch64 and on an emulated CPU without AVX2).
+TEST(ShippedModel, EveryKernelAndArchitectureDecodesTheSameBits) {
+  const std::string test_path = std::string(NLBTC_SOURCE_DIR) + "/data/seed/test_data.txt";
+  const SourceFile test_source(test_path, read_file(test_path));
+  DiagnosticList diagnostics;
+  const Corpus corpus = read_corpus(test_source, diagnostics);
+  ASSERT_GE(corpus.examples.size(), 20u);
+  auto decode_all = [&](const char* kernel) {
+    ::setenv("NLBTC_NN_KERNEL", kernel, 1);
+    const nn::Model model = nn::Model::load(std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc");
+    ::unsetenv("NLBTC_NN_KERNEL");
+    std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over tokens and log-probability bits
+    auto mix = [&h](std::uint64_t v) {
+      h ^= v;
+      h *= 1099511628211ULL;
+    };
+    nn::DecodeOptions options;
+    options.beam_size = 5;
+    options.n_best = 5;
+    for (std::size_t i = 0; i < 20; ++i) {
+      for (const nn::Hypothesis& hypothesis : model.decode(nn::tokenize(corpus.examples[i].utterance), options)) {
+        for (int token : hypothesis.tokens) mix(static_cast<std::uint64_t>(token));
+        mix(std::bit_cast<std::uint64_t>(hypothesis.log_prob));
+      }
+    }
+    return h;
+  };
+  const std::uint64_t portable = decode_all("portable");
+  EXPECT_EQ(decode_all("avx2"), portable);    // where the CPU lacks a kernel, the best one it has
+  EXPECT_EQ(decode_all("avx512"), portable);
+  EXPECT_EQ(portable, 0x9f6babbd2f5e9433ULL);
 }
 
 }  // namespace
