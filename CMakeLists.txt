@@ -10,9 +10,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(NLBTC_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
-option(NLBTC_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(NLBTC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(NLBTC_WERROR "Make warnings in nlbtc's own code errors (CI turns this on)" OFF)
+# Tests, benchmarks and fuzz targets are for working on nlbtc itself: a project
+# that adds nlbtc with add_subdirectory/FetchContent does not build them.
+option(NLBTC_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(NLBTC_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(NLBTC_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+if(NOT PROJECT_IS_TOP_LEVEL)
+  set(NLBTC_BUILD_TESTS OFF)
+  set(NLBTC_BUILD_BENCH OFF)
+  set(NLBTC_BUILD_FUZZ OFF)
+endif()
+include(GNUInstallDirs)
 
 # Every dependency is a Debian package; nothing is downloaded at build time.
 find_package(BISON 3.8 REQUIRED)
@@ -28,30 +37,48 @@ if(NLBTC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Warnings are errors on our own code only (generated parser code is included
-# through targets that use nlbtc_generated_warnings instead).
+# Warnings on our own code only (generated parser code turns them off per
+# file). They are build flags, never usage requirements of the installed
+# libraries, hence BUILD_INTERFACE; -Werror only where asked (CI), so a newer
+# compiler's new warning does not break someone else's build.
 add_library(nlbtc_warnings INTERFACE)
-target_compile_options(nlbtc_warnings INTERFACE -Wall -Wextra -Werror)
+target_compile_options(nlbtc_warnings INTERFACE "$<BUILD_INTERFACE:-Wall;-Wextra>")
+if(NLBTC_WERROR)
+  target_compile_options(nlbtc_warnings INTERFACE "$<BUILD_INTERFACE:-Werror>")
+endif()
 # GCC 12 at -O2/-O3 reports -Wrestrict on plain std::string concatenation
 # inside libstdc++ (GCC bug 105329, fixed in 13); it is not about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(nlbtc_warnings INTERFACE -Wno-restrict)
+  target_compile_options(nlbtc_warnings INTERFACE "$<BUILD_INTERFACE:-Wno-restrict>")
 endif()
 # Sanitizer instrumentation defeats GCC's flow analysis: -Wmaybe-uninitialized
 # then fires inside libstdc++ (std::regex, std::function) in code that builds
 # cleanly without it. The sanitizers themselves check what the warning guesses.
 if(NLBTC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(nlbtc_warnings INTERFACE -Wno-maybe-uninitialized)
+  target_compile_options(nlbtc_warnings INTERFACE "$<BUILD_INTERFACE:-Wno-maybe-uninitialized>")
 endif()
-
-# Where the CLI looks for model/ and data/ when run from the build tree.
-set(NLBTC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(src)
 
+# ---------------------------------------------------------------- the package
+# The libraries another project links after find_package(nlbtc), each as
+# nlbtc::<name>; a new stage library is one more name here. nlbtc::nlbtc links
+# all of them.
+set(NLBTC_EXPORTED_LIBRARIES
+  nlbtc_diagnostics nlbtc_io nlbtc_resources nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset nlbtc_gen
+  nlbtc_text nlbtc_nn nlbtc_frontend)
+# Build-only helpers the stage libraries link privately: a static library's
+# private links are part of its exported link interface, so they are exported
+# too (they carry nothing into a consumer: their flags are BUILD_INTERFACE).
+set(NLBTC_EXPORTED_HELPERS nlbtc_warnings nlbtc_nn_arch)
+include(cmake/nlbtcPackage.cmake)
+
 if(NLBTC_BUILD_TESTS)
   enable_testing()
+  # The shipped seed data are the published bytes (tests/dataset checks the same by CRC).
+  add_test(NAME SeedData.Sha256SumsMatch COMMAND sha256sum --check --strict data/seed/SHA256SUMS
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
@@ -62,8 +89,3 @@ if(NLBTC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-if(TARGET nlbtc)
-  install(TARGETS nlbtc RUNTIME DESTINATION bin)
-endif()
-install(FILES data/schema/robot.xml DESTINATION share/nlbtc/schema)
-install(FILES model/robot.nlbtc DESTINATION share/nlbtc/model OPTIONAL)

@@ -17,6 +17,7 @@
 #include "nlbtc/io.hpp"
 #include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
+#include "nlbtc/resources.hpp"
 #include "nlbtc/source.hpp"
 #ifdef NLBTC_HAVE_BACKEND
 #include "nlbtc/parser.hpp"
@@ -350,7 +351,7 @@ int run_train(const TrainCommand& c) {
 }
 
 int run_eval(const EvalCommand& c) {
-  const std::string model_path = c.model.empty() ? std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc" : c.model;
+  const std::string model_path = find_resource(kDefaultModel, c.model);
   std::optional<nn::Model> model;
   try {
     model.emplace(nn::Model::load(model_path));
@@ -362,8 +363,7 @@ int run_eval(const EvalCommand& c) {
   if (!corpus) return kExitUsage;
 
 #ifdef NLBTC_HAVE_BACKEND
-  const std::string schema_path =
-      c.schema.empty() ? std::string(NLBTC_SOURCE_DIR) + "/data/schema/robot.xml" : c.schema;
+  const std::string schema_path = find_resource(kDefaultSchema, c.schema);
   const std::optional<SourceFile> schema_source = read_source(schema_path);
   if (!schema_source) return kExitUsage;
   DiagnosticList schema_diagnostics;

@@ -1,22 +1,36 @@
 # nlbtc_nn: the seq2seq model, its trainer, decoder and model file.
 #
-# Eigen is header-only, so its kernels are compiled with whatever flags our
-# targets use. AVX2 + FMA roughly triples GEMM throughput over the x86-64
-# baseline; every target that instantiates Eigen code of ours (the library,
-# its tests and benches) must use the same flags, hence an interface target.
-option(NLBTC_NN_AVX2 "Compile the neural network code for x86-64-v3 (AVX2, FMA)" ON)
+# The default build runs on any CPU of its architecture (x86-64 baseline, any
+# aarch64): the products that dominate decoding pick an AVX2/FMA or AVX-512
+# kernel at run time (packed_matrix.hpp), and decoding gives the same bits on
+# every kernel and architecture (exact_math.hpp). Every target that
+# instantiates Eigen code of ours (the library, its tests and benches) uses the
+# same flags, hence an interface target.
 add_library(nlbtc_nn_arch INTERFACE)
-if(NLBTC_NN_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(nlbtc_nn_arch INTERFACE -march=x86-64-v3)
+# Contracting a * b + c into one fused multiply-add wherever the target has
+# FMA (GCC does by default, even in ISO mode) would make the same source round
+# differently on x86-64 and aarch64: only explicit std::fma / FMA kernels fuse.
+target_compile_options(nlbtc_nn_arch INTERFACE "$<BUILD_INTERFACE:-ffp-contract=off>")
+# Training runs Eigen's own GEMMs, which are faster when compiled for a newer
+# CPU (x86-64-v3 about triples them). Such a build runs only on that CPU
+# family; decoding still gives the same bits. Empty: the portable default.
+set(NLBTC_NN_MARCH "" CACHE STRING "-march for the neural network code, e.g. x86-64-v3 (empty: runs anywhere)")
+if(NLBTC_NN_MARCH)
+  target_compile_options(nlbtc_nn_arch INTERFACE "$<BUILD_INTERFACE:-march=${NLBTC_NN_MARCH}>")
 endif()
-# The few-vector products used in decoding (and the trainer's recurrent
-# products) also have an AVX-512 kernel, picked at run time when the CPU has
-# it; it gives bit-identical results, so this switch only changes speed.
+# The AVX2 and AVX-512 kernels are compiled whatever the build targets and
+# picked at run time when the CPU has them; they give bit-identical results,
+# so these switches only change speed (and let a benchmark compare kernels).
+option(NLBTC_NN_AVX2 "Use the AVX2/FMA product kernel on CPUs that have it" ON)
 option(NLBTC_NN_AVX512 "Use the AVX-512 product kernel on CPUs that have it" ON)
+if(NOT NLBTC_NN_AVX2)
+  target_compile_definitions(nlbtc_nn_arch INTERFACE NLBTC_NN_NO_AVX2=1)
+endif()
 if(NOT NLBTC_NN_AVX512)
   target_compile_definitions(nlbtc_nn_arch INTERFACE NLBTC_NN_NO_AVX512=1)
 endif()
-target_link_libraries(nlbtc_nn_arch INTERFACE Eigen3::Eigen)
+# Header-only, used only while building: not a dependency of the installed package.
+target_link_libraries(nlbtc_nn_arch INTERFACE "$<BUILD_INTERFACE:Eigen3::Eigen>")
 
 add_library(nlbtc_nn model.cpp model_file.cpp train.cpp)
 target_include_directories(nlbtc_nn PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -26,7 +40,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/../cli/train_eval.cpp")
   # `nlbtc train` and `nlbtc eval`, linked into the CLI by src/cli.
   add_library(nlbtc_cli_train ../cli/train_eval.cpp)
   target_include_directories(nlbtc_cli_train PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-  target_link_libraries(nlbtc_cli_train PUBLIC CLI11::CLI11 PRIVATE nlbtc_nn nlbtc_warnings)
+  target_link_libraries(nlbtc_cli_train PUBLIC CLI11::CLI11 PRIVATE nlbtc_nn nlbtc_resources nlbtc_warnings)
   if(TARGET nlbtc_dataset)
     target_link_libraries(nlbtc_cli_train PRIVATE nlbtc_dataset)
   endif()
@@ -36,5 +50,4 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/../cli/train_eval.cpp")
     target_link_libraries(nlbtc_cli_train PRIVATE nlbtc_grammar nlbtc_sema nlbtc_schema nlbtc_frontend nlbtc_text)
     target_compile_definitions(nlbtc_cli_train PRIVATE NLBTC_HAVE_BACKEND=1)
   endif()
-  target_compile_definitions(nlbtc_cli_train PRIVATE NLBTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

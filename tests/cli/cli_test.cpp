@@ -38,7 +38,7 @@ class Cli : public ::testing::Test {
   // Runs nlbtc with `args` (already shell-quoted), stdin from `stdin_text`.
   RunResult run(const std::string& args, const std::string& stdin_text = "") const {
     const std::string in = write("stdin.txt", stdin_text);
-    const std::string command = std::string(NLBTC_BINARY_DIR) + "/nlbtc " + args + " <" + in + " >" +
+    const std::string command = std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc " + args + " <" + in + " >" +
                                 path("stdout.txt") + " 2>" + path("stderr.txt");
     const int status = std::system(command.c_str());
     RunResult result;
