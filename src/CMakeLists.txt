@@ -4,6 +4,7 @@
 #
 #   diagnostics                  SourceFile, DiagnosticList, the one printer
 #   io                           files read whole, written atomically
+#   resources                    where the shipped schema and model are (include/nlbtc/resources.hpp)
 #   grammar  -> diagnostics      LF scanner/parser, typed AST; also nlbtc_lf_tokens (the LF's token spellings)
 #   schema   -> diagnostics
 #   sema     -> schema           validation, placeholder binding
@@ -13,9 +14,9 @@
 #   text     -> diagnostics, lf_tokens            normalisation, value extraction (values: include/nlbtc/value.hpp)
 #   nn       -> io               the seq2seq model
 #   frontend -> nn, text, grammar, sema, schema
-#   compiler -> frontend, grammar, sema, codegen, nn, io   (include/nlbtc/compiler.hpp)
+#   compiler -> frontend, grammar, sema, codegen, nn, io, resources  (include/nlbtc/compiler.hpp)
 #   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
 #   cli      -> compiler, eval and every stage its subcommands drive
-foreach(stage diagnostics io grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
+foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
   add_subdirectory(${stage})
 endforeach()

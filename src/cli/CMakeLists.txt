@@ -11,9 +11,7 @@ target_include_directories(nlbtc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_cli
   PUBLIC nlbtc_compiler CLI11::CLI11
   PRIVATE nlbtc_eval nlbtc_frontend nlbtc_nn nlbtc_text nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset
-          nlbtc_gen nlbtc_io nlbtc_diagnostics PkgConfig::LIBEDIT nlbtc_warnings)
-# train_eval.cpp still finds the shipped model and schema itself (issue 9 item 7 moves that).
-target_compile_definitions(nlbtc_cli PRIVATE NLBTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+          nlbtc_gen nlbtc_io nlbtc_resources nlbtc_diagnostics PkgConfig::LIBEDIT nlbtc_warnings)
 
 add_executable(nlbtc main.cpp)
 target_link_libraries(nlbtc PRIVATE nlbtc_cli nlbtc_warnings)

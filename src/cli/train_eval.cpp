@@ -16,6 +16,7 @@
 #include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
+#include "nlbtc/resources.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
 
@@ -298,8 +299,7 @@ int run_train(const TrainCommand& c) {
 }
 
 int run_eval(const EvalCommand& c) {
-  const std::string model_path =
-      c.decoding.model.empty() ? std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc" : c.decoding.model;
+  const std::string model_path = find_resource(kDefaultModel, c.decoding.model);
   std::optional<nn::Model> model;
   try {
     model.emplace(nn::Model::load(model_path));
