@@ -72,7 +72,19 @@ std::optional<std::string> read_input(const std::string& path) {
   }
 }
 
-void report_error(std::string_view message) { std::cerr << "nlbtc: error: " << printable(message) << "\n"; }
+// Line by line: a multi-line message (a list of places looked) keeps its
+// layout, while control characters inside a line are still shown escaped.
+void report_error(std::string_view message) {
+  std::string shown;
+  for (std::size_t begin = 0;;) {
+    const std::size_t end = message.find('\n', begin);
+    shown += printable(message.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin));
+    if (end == std::string_view::npos) break;
+    shown += '\n';
+    begin = end + 1;
+  }
+  std::cerr << "nlbtc: error: " << shown << "\n";
+}
 
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
