@@ -2,8 +2,10 @@
 
 #include <map>
 #include <set>
+#include <variant>
 
 #include "nlbtc/codegen.hpp"
+#include "nlbtc/overloaded.hpp"
 #include "values.hpp"
 
 namespace nlbtc {
@@ -98,19 +100,19 @@ class XmlWriter {
   }
 
   void write_node(const ast::Node& node) {
-    if (const auto* seq = std::get_if<ast::Sequence>(&node.data)) {
-      write_children("Sequence", seq->children);
-    } else if (const auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
-      write_children("Fallback", fallback->children);
-    } else if (const auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
-      write_decorator("Repeat", "num_cycles", repeat->count, repeat->child);
-    } else if (const auto* retry = std::get_if<ast::Retry>(&node.data)) {
-      write_decorator("RetryUntilSuccessful", "num_attempts", retry->count, retry->child);
-    } else if (const auto* call = std::get_if<ast::SubTreeCall>(&node.data)) {
-      write_subtree_call(call->name);
-    } else {
-      write_action(std::get<ast::Action>(node.data));
-    }
+    std::visit(overloaded{
+                   [&](const ast::Sequence& seq) { write_children("Sequence", seq.children); },
+                   [&](const ast::Fallback& fallback) { write_children("Fallback", fallback.children); },
+                   [&](const ast::Repeat& repeat) {
+                     write_decorator("Repeat", "num_cycles", repeat.count, repeat.child);
+                   },
+                   [&](const ast::Retry& retry) {
+                     write_decorator("RetryUntilSuccessful", "num_attempts", retry.count, retry.child);
+                   },
+                   [&](const ast::SubTreeCall& call) { write_subtree_call(call.name); },
+                   [&](const ast::Action& action) { write_action(action); },
+               },
+               node.data);
   }
 
   void write_action(const ast::Action& action) {

@@ -9,6 +9,9 @@
 #include <map>
 #include <set>
 #include <string_view>
+#include <variant>
+
+#include "nlbtc/overloaded.hpp"
 
 namespace nlbtc {
 
@@ -180,19 +183,19 @@ class Validator {
   }
 
   void check_node(const ast::Node& node) {
-    if (const auto* seq = std::get_if<ast::Sequence>(&node.data)) {
-      check_children(seq->children, node, "seq");
-    } else if (const auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
-      check_children(fallback->children, node, "fallback");
-    } else if (const auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
-      check_decorator(repeat->count, repeat->count_range, repeat->child, node, "repeat");
-    } else if (const auto* retry = std::get_if<ast::Retry>(&node.data)) {
-      check_decorator(retry->count, retry->count_range, retry->child, node, "retry");
-    } else if (const auto* call = std::get_if<ast::SubTreeCall>(&node.data)) {
-      check_call(*call);
-    } else {
-      check_action(std::get<ast::Action>(node.data));
-    }
+    std::visit(overloaded{
+                   [&](const ast::Sequence& seq) { check_children(seq.children, node, "seq"); },
+                   [&](const ast::Fallback& fallback) { check_children(fallback.children, node, "fallback"); },
+                   [&](const ast::Repeat& repeat) {
+                     check_decorator(repeat.count, repeat.count_range, repeat.child, node, "repeat");
+                   },
+                   [&](const ast::Retry& retry) {
+                     check_decorator(retry.count, retry.count_range, retry.child, node, "retry");
+                   },
+                   [&](const ast::SubTreeCall& call) { check_call(call); },
+                   [&](const ast::Action& action) { check_action(action); },
+               },
+               node.data);
   }
 
   void check_call(const ast::SubTreeCall& call) {
@@ -457,17 +460,19 @@ void bind_children(std::vector<ast::NodePtr>& children, std::span<const BoundVal
 }
 
 void bind_node(ast::Node& node, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
-  if (auto* seq = std::get_if<ast::Sequence>(&node.data)) {
-    bind_children(seq->children, values, diagnostics);
-  } else if (auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
-    bind_children(fallback->children, values, diagnostics);
-  } else if (auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
-    if (repeat->child) bind_node(*repeat->child, values, diagnostics);
-  } else if (auto* retry = std::get_if<ast::Retry>(&node.data)) {
-    if (retry->child) bind_node(*retry->child, values, diagnostics);
-  } else if (auto* action = std::get_if<ast::Action>(&node.data)) {
-    bind_action(*action, values, diagnostics);
-  }
+  std::visit(overloaded{
+                 [&](ast::Sequence& seq) { bind_children(seq.children, values, diagnostics); },
+                 [&](ast::Fallback& fallback) { bind_children(fallback.children, values, diagnostics); },
+                 [&](ast::Repeat& repeat) {
+                   if (repeat.child) bind_node(*repeat.child, values, diagnostics);
+                 },
+                 [&](ast::Retry& retry) {
+                   if (retry.child) bind_node(*retry.child, values, diagnostics);
+                 },
+                 [](ast::SubTreeCall&) {},  // a call holds no values: the routine's own tree is bound
+                 [&](ast::Action& action) { bind_action(action, values, diagnostics); },
+             },
+             node.data);
 }
 
 // ---- Motion resolution -------------------------------------------------------
@@ -512,17 +517,19 @@ class MotionResolver {
   MotionResolver(const Schema& schema, DiagnosticList& diagnostics) : schema_(schema), diagnostics_(diagnostics) {}
 
   void node(ast::Node& node) {
-    if (auto* seq = std::get_if<ast::Sequence>(&node.data)) {
-      children(seq->children);
-    } else if (auto* fallback = std::get_if<ast::Fallback>(&node.data)) {
-      children(fallback->children);
-    } else if (auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
-      if (repeat->child) this->node(*repeat->child);
-    } else if (auto* retry = std::get_if<ast::Retry>(&node.data)) {
-      if (retry->child) this->node(*retry->child);
-    } else if (auto* action = std::get_if<ast::Action>(&node.data)) {
-      this->action(*action);
-    }
+    std::visit(overloaded{
+                   [&](ast::Sequence& seq) { children(seq.children); },
+                   [&](ast::Fallback& fallback) { children(fallback.children); },
+                   [&](ast::Repeat& repeat) {
+                     if (repeat.child) this->node(*repeat.child);
+                   },
+                   [&](ast::Retry& retry) {
+                     if (retry.child) this->node(*retry.child);
+                   },
+                   [](ast::SubTreeCall&) {},  // no parameters: the routine's own tree is resolved
+                   [&](ast::Action& action) { this->action(action); },
+               },
+               node.data);
   }
 
  private:
