@@ -1,4 +1,8 @@
 #include "nlbtc/codegen.hpp"
+
+#include <variant>
+
+#include "nlbtc/overloaded.hpp"
 #include "values.hpp"
 
 namespace nlbtc {
@@ -71,26 +75,31 @@ class DotWriter {
   }
 
   std::string node(const ast::Node& n) {
-    if (const auto* seq = std::get_if<ast::Sequence>(&n.data)) return control("Sequence", seq->children);
-    if (const auto* fallback = std::get_if<ast::Fallback>(&n.data)) return control("Fallback", fallback->children);
-    if (const auto* repeat = std::get_if<ast::Repeat>(&n.data)) {
-      return decorator(prefixed("Repeat\\nnum_cycles=", repeat->count), repeat->child);
-    }
-    if (const auto* retry = std::get_if<ast::Retry>(&n.data)) {
-      return decorator(prefixed("RetryUntilSuccessful\\nnum_attempts=", retry->count), retry->child);
-    }
-    if (const auto* call = std::get_if<ast::SubTreeCall>(&n.data)) {
-      const std::string id = emit("SubTree\\n" + dot_escaped(call->name), "component");
-      calls_.emplace_back(id, call->name);
-      return id;
-    }
-    const auto& action = std::get<ast::Action>(n.data);
-    const ActionSpec* spec = schema_.find_by_lf_name(action.name);
-    std::string label = dot_escaped(node_id_of(action, spec));
-    for (const auto& attribute : leaf_attributes(action, spec)) {
-      label += "\\n" + dot_escaped(attribute.name) + "=" + dot_escaped(attribute.value);
-    }
-    return emit(label, "ellipse");
+    return std::visit(
+        overloaded{
+            [&](const ast::Sequence& seq) { return control("Sequence", seq.children); },
+            [&](const ast::Fallback& fallback) { return control("Fallback", fallback.children); },
+            [&](const ast::Repeat& repeat) {
+              return decorator(prefixed("Repeat\\nnum_cycles=", repeat.count), repeat.child);
+            },
+            [&](const ast::Retry& retry) {
+              return decorator(prefixed("RetryUntilSuccessful\\nnum_attempts=", retry.count), retry.child);
+            },
+            [&](const ast::SubTreeCall& call) {
+              const std::string id = emit("SubTree\\n" + dot_escaped(call.name), "component");
+              calls_.emplace_back(id, call.name);
+              return id;
+            },
+            [&](const ast::Action& action) {
+              const ActionSpec* spec = schema_.find_by_lf_name(action.name);
+              std::string label = dot_escaped(node_id_of(action, spec));
+              for (const auto& attribute : leaf_attributes(action, spec)) {
+                label += "\\n" + dot_escaped(attribute.name) + "=" + dot_escaped(attribute.value);
+              }
+              return emit(label, "ellipse");
+            },
+        },
+        n.data);
   }
 
   const Schema& schema_;
