@@ -33,6 +33,32 @@ struct ByteRange {
 struct ExtractedValue {
   BoundValue value;
   ByteRange source;  // the whole value as written, quotes included
+  // Numbers: the unit written with it, canonical ("m", "cm", "ft", "deg", "rad" ...;
+  // empty: none or "units"), and the motion it was said with: the contract's
+  // direction parameter ("forward", "down", "turn_left" ...; empty: none) and
+  // whether the clause also named the axis ("move back 2 in the x direction").
+  std::string unit;
+  std::string direction;
+  bool axis_named = false;
+  // A pronoun ("grab it") read as a copy of the object named before it.
+  bool from_pronoun = false;
+};
+
+// A run of tokens the model reads on its own: one step of a sequence, or the
+// steps a construct binds together ("A otherwise B", "keep trying to A up to
+// 3 times"). [begin, end) indexes Utterance::tokens; connectors between groups
+// are in no group.
+struct ClauseGroup {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+
+// "repeat 3 times: A, B, C" -- the count applies to every group from
+// first_group to the end (the trailing body takes the rest of the command).
+struct RepeatTail {
+  long long count = 0;
+  std::size_t first_group = 0;
+  ByteRange source;
 };
 
 // "3 times", "twice": the count of a repeat/retry. How it reaches the model is
@@ -78,6 +104,10 @@ struct Utterance {
   std::vector<RoutineCall> routines;    // routines[k] is r<k>
   std::optional<std::string> label;     // "patrol: ..." defines routine "patrol"
   ByteRange label_source;
+  std::vector<ByteRange> token_sources;  // token_sources[i]: the text tokens[i] was read from
+  // The clause groups in the order they run ("before you X, Y" runs Y first).
+  std::vector<ClauseGroup> groups;
+  std::optional<RepeatTail> repeat_tail;
 
   std::string joined() const;                  // tokens separated by single spaces
   std::vector<BoundValue> bound_values() const;  // for nlbtc::bind_placeholders
@@ -86,6 +116,8 @@ struct Utterance {
 struct AnonymizeResult {
   Utterance utterance;  // best effort even when there are errors
   std::vector<TextError> errors;
+  // Warnings: what a misspelt word was read as ("read \"mvoe\" as \"move\"").
+  std::vector<TextError> notes;
   bool ok() const { return errors.empty(); }
 };
 

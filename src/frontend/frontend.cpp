@@ -38,14 +38,102 @@ struct Command {
   text::Utterance utterance;
 };
 
-DecodeContext context_of(const Command& command) {
-  DecodeContext context;
-  for (const text::ExtractedValue& value : command.utterance.values) {
-    context.value_is_number.push_back(std::holds_alternative<ast::Number>(value.value));
+std::optional<int> indexed_token(std::string_view token, char prefix) {
+  if (token.size() < 2 || token[0] != prefix) return std::nullopt;
+  int value = 0;
+  for (char c : token.substr(1)) {
+    if (c < '0' || c > '9' || value > 100000) return std::nullopt;
+    value = value * 10 + (c - '0');
   }
-  for (const text::RepeatCount& count : command.utterance.counts) context.counts.push_back(count.count);
-  context.routines = static_cast<int>(command.utterance.routines.size());
-  return context;
+  return value;
+}
+
+bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
+  return k + 1 < tokens.size() && !tokens[k].empty() &&
+         tokens[k].find_first_not_of("0123456789") == std::string::npos && tokens[k + 1] == "times";
+}
+
+// One clause group as the model reads it: its own placeholders s0, s1 ... and
+// routines r0 ... in order of appearance, mapped back to the utterance's.
+struct LocalGroup {
+  std::vector<std::string> tokens;
+  std::vector<int> value_of_local;    // local s<j> -> utterance value index
+  std::vector<int> routine_of_local;  // local r<j> -> utterance routine index
+  DecodeContext context;
+};
+
+LocalGroup localize(const text::Utterance& utterance, const text::ClauseGroup& group) {
+  LocalGroup local;
+  for (std::size_t k = group.begin; k < group.end; ++k) {
+    std::string token = utterance.tokens[k];
+    if (auto value = indexed_token(token, 's'); value && *value < static_cast<int>(utterance.values.size())) {
+      auto found = std::find(local.value_of_local.begin(), local.value_of_local.end(), *value);
+      if (found == local.value_of_local.end()) {
+        local.value_of_local.push_back(*value);
+        local.context.value_is_number.push_back(std::holds_alternative<ast::Number>(utterance.values[*value].value));
+        found = local.value_of_local.end() - 1;
+      }
+      token = "s" + std::to_string(found - local.value_of_local.begin());
+    } else if (auto routine = indexed_token(token, 'r');
+               routine && *routine < static_cast<int>(utterance.routines.size())) {
+      auto found = std::find(local.routine_of_local.begin(), local.routine_of_local.end(), *routine);
+      if (found == local.routine_of_local.end()) {
+        local.routine_of_local.push_back(*routine);
+        found = local.routine_of_local.end() - 1;
+      }
+      token = routine_token(static_cast<int>(found - local.routine_of_local.begin()));
+    }
+    local.tokens.push_back(std::move(token));
+  }
+  for (std::size_t k = 0; k < local.tokens.size(); ++k)
+    if (is_count_token(local.tokens, k)) local.context.counts.push_back(std::stoll(local.tokens[k]));
+  local.context.routines = static_cast<int>(local.routine_of_local.size());
+  return local;
+}
+
+// The axis a direction parameter of the motion contract moves along.
+std::string_view axis_of_direction(std::string_view direction) {
+  if (direction == "forward" || direction == "back") return "x";
+  if (direction == "left" || direction == "right") return "y";
+  if (direction == "up" || direction == "down") return "z";
+  if (direction == "turn_left" || direction == "turn_right") return "yaw";
+  if (direction == "pitch_up" || direction == "pitch_down") return "pitch";
+  if (direction == "roll_left" || direction == "roll_right") return "roll";
+  return {};
+}
+
+bool is_axis_name(std::string_view name) {
+  return name == "x" || name == "y" || name == "z" || name == "roll" || name == "pitch" || name == "yaw";
+}
+
+// The text stage read the direction of each number from the words ("dive 2"
+// is down); the model only placed the number. So a Move parameter whose value
+// came with a direction word becomes that direction parameter; when the
+// command also named an axis, the axis stays unless it is the direction's own.
+void apply_directions(std::vector<std::string>& lf, const text::Utterance& utterance) {
+  for (std::size_t p = 1; p + 4 < lf.size(); ++p) {
+    if (lf[p] != "lambda" || lf[p + 1] != "(") continue;
+    const auto value = indexed_token(lf[p + 4], 's');
+    if (!value || *value >= static_cast<int>(utterance.values.size())) continue;
+    const text::ExtractedValue& extracted = utterance.values[*value];
+    if (extracted.direction.empty() || !is_axis_name(lf[p - 1])) continue;
+    if (!extracted.axis_named || lf[p - 1] == axis_of_direction(extracted.direction)) lf[p - 1] = extracted.direction;
+  }
+}
+
+// "( seq A B )" -> "A B": the steps of one group, to be joined with the others.
+std::vector<std::string> steps_of(const std::vector<std::string>& lf) {
+  if (lf.size() >= 4 && lf[0] == "(" && lf[1] == "seq" && lf.back() == ")") {
+    int depth = 0;
+    for (std::size_t k = 0; k < lf.size(); ++k) {
+      if (lf[k] == "(") ++depth;
+      if (lf[k] == ")" && --depth == 0) {
+        if (k + 1 == lf.size()) return std::vector<std::string>(lf.begin() + 2, lf.end() - 1);
+        break;
+      }
+    }
+  }
+  return lf;
 }
 
 // Diagnostics about a decoded LF point into text the user never wrote, so they
@@ -61,6 +149,132 @@ void report_on_line(const DiagnosticList& from, const SourceFile& file, int line
       case Severity::Note: to.note(whole_line(file, line), std::move(message)); break;
     }
   }
+}
+
+SourceRange range_of(int line, text::ByteRange bytes) {
+  const int begin = static_cast<int>(bytes.begin) + 1;
+  const int end = std::max(static_cast<int>(bytes.end) + 1, begin + 1);
+  return {{line, begin}, {line, end}};
+}
+
+text::ByteRange group_bytes(const text::Utterance& utterance, const text::ClauseGroup& group) {
+  return {utterance.token_sources[group.begin].begin, utterance.token_sources[group.end - 1].end};
+}
+
+// Words that name something the schema does (after the text stage's
+// canonical pass). A clause without one of them is not a command.
+constexpr std::string_view kActionWords[] = {
+    "move",    "go",       "advance",  "walk",     "stroll",   "proceed",   "prance",   "zigzag",    "weave",
+    "swerve",  "veer",     "maneuver", "roll",     "pitch",    "yaw",       "pivot",    "turn",      "rotate",
+    "spin",    "tip",      "flatten",  "say",      "speak",    "tell",      "utter",    "vocalize",  "communicate",
+    "ay",      "saying",   "mention",  "announce", "shout",    "bring",     "give",     "deliver",   "escort",
+    "guide",   "carry",    "find",     "detect",   "locate",   "look",      "aquire",   "search",    "seek",
+    "spot",    "grab",     "pick",     "get",      "fetch",    "retrieve",  "collect",  "clean",     "wash",
+    "scrub",   "declutter", "tidy",    "do",       "perform",  "execute",   "complete", "conclude",  "gate",
+    "goal",    "run",      "repeat",   "retry",    "try",      "keep",      "swim",     "descend",   "ascend",
+    "dive",    "rise",     "talk",     "greet",    "stroll",   "skidaddle", "level",
+};
+
+bool is_value_token(std::string_view token) {
+  return indexed_token(token, 's') || indexed_token(token, 'r') ||
+         (!token.empty() && token.find_first_not_of("0123456789") == std::string::npos);
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string quoted_list(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t k = 0; k < words.size(); ++k) {
+    if (k > 0) out += k + 1 == words.size() ? " and " : ", ";
+    out += '"' + words[k] + '"';
+  }
+  return out;
+}
+
+std::string action_list(const Schema& schema) {
+  std::string out;
+  for (const ActionSpec& action : schema.actions()) out += (out.empty() ? "" : ", ") + action.lf_name;
+  return out;
+}
+
+// Every word of a clause must be one the model was trained on (or a value)
+// and some word must name an action (a verb of the seed's, or an action's LF
+// name): otherwise the clause is refused instead of guessed. The model's
+// vocabulary is the test because a word it never saw reaches it as <unk> and
+// it answers with the nearest thing it knows ("make me a sandwich" -> gate).
+bool check_group(const text::Utterance& utterance, const text::ClauseGroup& group, std::string_view line_text,
+                 int line, const nn::Vocabulary& vocabulary, const Schema& schema, DiagnosticList& diagnostics) {
+  const text::ByteRange bytes = group_bytes(utterance, group);
+  const std::string clause(line_text.substr(bytes.begin, bytes.end - bytes.begin));
+  std::vector<std::string> unplaced;
+  std::size_t first_unplaced = group.end;
+  bool has_action = false;
+  for (std::size_t k = group.begin; k < group.end; ++k) {
+    const std::string& token = utterance.tokens[k];
+    if (is_value_token(token)) {
+      if (indexed_token(token, 'r')) has_action = true;
+      continue;
+    }
+    if (std::find(std::begin(kActionWords), std::end(kActionWords), token) != std::end(kActionWords) ||
+        schema.find_by_lf_name(token) != nullptr)
+      has_action = true;
+    if (!vocabulary.contains(token)) {
+      const text::ByteRange source = utterance.token_sources[k];
+      const std::string written(line_text.substr(source.begin, source.end - source.begin));
+      if (std::find(unplaced.begin(), unplaced.end(), written) == unplaced.end()) unplaced.push_back(written);
+      if (first_unplaced == group.end) first_unplaced = k;
+    }
+  }
+  if (unplaced.empty() && has_action) return true;
+  // "run patrol twice" with no line "patrol: ...".
+  if (first_unplaced < group.end && first_unplaced > group.begin) {
+    const std::string& verb = utterance.tokens[first_unplaced - 1];
+    if (verb == "run" || verb == "do" || verb == "execute" || verb == "perform" || verb == "call") {
+      const std::string& name = utterance.tokens[first_unplaced];
+      diagnostics.error(range_of(line, utterance.token_sources[first_unplaced]),
+                        "no routine named \"" + name + "\" is defined (define it on a line of its own: \"" + name +
+                            ": ...\")");
+      return false;
+    }
+  }
+  std::string message = "cannot understand \"" + clause + "\": ";
+  if (!unplaced.empty()) {
+    message += "could not place " + quoted_list(unplaced);
+    std::vector<std::string> candidates(std::begin(kActionWords), std::end(kActionWords));
+    std::vector<std::string> suggestions;
+    for (const std::string& word : unplaced) {
+      std::string lower = word;
+      for (char& c : lower)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+      const std::string close = closest_name(lower, candidates);
+      if (!close.empty() && close != lower && edit_distance(lower, close) <= (lower.size() >= 6 ? 2u : 1u))
+        suggestions.push_back("\"" + word + "\" -> \"" + close + "\"");
+    }
+    if (!suggestions.empty()) {
+      message += " (did you mean ";
+      for (std::size_t k = 0; k < suggestions.size(); ++k) message += (k ? ", " : "") + suggestions[k];
+      message += "?)";
+    }
+  } else {
+    message += "no word of it names an action";
+  }
+  message += "; the actions this robot has are: " + action_list(schema);
+  const text::ByteRange where = first_unplaced < group.end ? utterance.token_sources[first_unplaced] : bytes;
+  diagnostics.error(range_of(line, where), std::move(message));
+  return false;
 }
 
 }  // namespace
@@ -93,6 +307,8 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
     const auto first = text.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || text[first] == '#') continue;
     text::AnonymizeResult result = text::anonymize(text);
+    for (const text::TextError& note : result.notes)
+      diagnostics.warning(range_of(line, {note.offset, note.offset + 1}), note.message);
     if (!result.ok()) {
       text::report(result.errors, line, diagnostics);
       continue;
@@ -118,36 +334,73 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
     command.utterance.label = std::move(label);
   }
 
-  // Pass 2: decode, parse, bind each command; one failing line never stops the others.
+  // Pass 2: each clause group decoded on its own (short inputs, re-anonymised),
+  // the groups' steps joined into one sequence, then parsed and bound; one
+  // failing line never stops the others.
   ast::Program program;
   std::map<int, std::string> lf_of_line;
   for (Command& command : commands) {
-    const std::string lf = decode_anonymized(join_tokens(command.utterance.tokens), context_of(command), model, schema, options);
-    if (lf.empty()) {
-      diagnostics.error(whole_line(file, command.line),
-                        "could not read this command: no logical form fits the grammar, the schema and its values");
-      continue;
-    }
-    std::vector<std::string> lf_tokens = split_tokens(lf);
-    for (std::string& token : lf_tokens) {
-      for (std::size_t k = 0; k < command.utterance.routines.size(); ++k) {
-        if (token == routine_token(static_cast<int>(k))) token = command.utterance.routines[k].name;
+    const text::Utterance& utterance = command.utterance;
+    const std::string_view line_text = file.line(command.line);
+    bool ok = !utterance.groups.empty();
+    if (!ok) diagnostics.error(whole_line(file, command.line), "nothing to do in this command");
+    for (const text::ClauseGroup& group : utterance.groups)
+      ok = check_group(utterance, group, line_text, command.line, model.source_vocabulary(), schema, diagnostics) && ok;
+    if (!ok) continue;
+    std::vector<std::vector<std::string>> steps;
+    for (const text::ClauseGroup& group : utterance.groups) {
+      const LocalGroup local = localize(utterance, group);
+      const std::string lf = decode_anonymized(join_tokens(local.tokens), local.context, model, schema, options);
+      if (lf.empty()) {
+        const text::ByteRange bytes = group_bytes(utterance, group);
+        diagnostics.error(range_of(command.line, bytes),
+                          "could not read \"" + std::string(line_text.substr(bytes.begin, bytes.end - bytes.begin)) +
+                              "\": no logical form fits the grammar, the schema and its values");
+        ok = false;
+        continue;
       }
+      std::vector<std::string> lf_tokens = split_tokens(lf);
+      for (std::string& token : lf_tokens) {
+        if (auto value = indexed_token(token, 's'); value && *value < static_cast<int>(local.value_of_local.size())) {
+          token = "s" + std::to_string(local.value_of_local[*value]);
+        } else if (auto lambda = indexed_token(token, '$');
+                   lambda && *lambda < static_cast<int>(local.value_of_local.size())) {
+          token = "$" + std::to_string(local.value_of_local[*lambda]);
+        } else if (auto routine = indexed_token(token, 'r');
+                   routine && *routine < static_cast<int>(local.routine_of_local.size())) {
+          token = utterance.routines[local.routine_of_local[*routine]].name;
+        }
+      }
+      apply_directions(lf_tokens, utterance);
+      steps.push_back(steps_of(lf_tokens));
     }
-    const std::string named_lf = join_tokens(lf_tokens);
+    if (!ok) continue;
+    std::vector<std::string> joined{"(", "seq"};
+    const std::size_t tail_from = utterance.repeat_tail ? utterance.repeat_tail->first_group : steps.size();
+    for (std::size_t g = 0; g < steps.size() && g < tail_from; ++g) joined.insert(joined.end(), steps[g].begin(), steps[g].end());
+    if (tail_from < steps.size()) {
+      for (const char* word : {"(", "repeat"}) joined.emplace_back(word);
+      joined.push_back(std::to_string(utterance.repeat_tail->count));
+      for (const char* word : {"(", "seq"}) joined.emplace_back(word);
+      for (std::size_t g = tail_from; g < steps.size(); ++g) joined.insert(joined.end(), steps[g].begin(), steps[g].end());
+      joined.emplace_back(")");
+      joined.emplace_back(")");
+    }
+    joined.emplace_back(")");
+    const std::string named_lf = join_tokens(joined);
     DiagnosticList local;
     SourceFile lf_source(file.name(), named_lf);
     ast::Program parsed = parse_lf(lf_source, local, ParseOptions{SourcePosition{command.line, 1}});
-    if (!local.has_errors()) bind_placeholders(parsed, command.utterance.bound_values(), local);
+    if (!local.has_errors()) bind_placeholders(parsed, utterance.bound_values(), local);
     if (local.has_errors() || parsed.forms.size() != 1) {
       if (!local.has_errors()) local.error(whole_line(file, command.line), "expected exactly one logical form");
       report_on_line(local, file, command.line, named_lf, diagnostics);
       continue;
     }
     ast::Form form = std::move(parsed.forms.front());
-    form.subtree_name = command.utterance.label;
+    form.subtree_name = utterance.label;
     if (form.subtree_name) {
-      const auto& label = command.utterance.label_source;
+      const auto& label = utterance.label_source;
       form.name_range = {{command.line, static_cast<int>(label.begin) + 1}, {command.line, static_cast<int>(label.end) + 1}};
     }
     program.forms.push_back(std::move(form));

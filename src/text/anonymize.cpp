@@ -18,6 +18,7 @@
 #include <charconv>
 #include <span>
 
+#include "canonical.hpp"
 #include "lexer.hpp"
 #include "lexicon.hpp"
 #include "nlbtc/text.hpp"
@@ -80,8 +81,14 @@ class Scanner {
     items_ = std::move(lexed.items);
     respell_words();
     if (mode_ == Mode::Anonymize) merge_number_words();
+    detail::fix_typos(items_, result_.notes);
+    detail::canonicalize(items_, mode_ == Mode::NormalizeOnly);
     std::size_t i = take_label();
-    while (i < items_.size()) i = step(i);
+    while (i < items_.size()) {
+      current_source_ = items_[i].source;
+      i = step(i);
+    }
+    segment();
     return std::move(result_);
   }
 
@@ -162,8 +169,12 @@ class Scanner {
     for (std::size_t i = 0; i < items_.size();) {
       if (auto number = number_words_at(i)) {
         const std::size_t last = i + number->consumed - 1;
-        merged.push_back(Item{ItemKind::Number, number->spelling, number->value,
-                              ByteRange{items_[i].source.begin, items_[last].source.end}});
+        Item merged_number;
+        merged_number.kind = ItemKind::Number;
+        merged_number.text = number->spelling;
+        merged_number.number = number->value;
+        merged_number.source = ByteRange{items_[i].source.begin, items_[last].source.end};
+        merged.push_back(std::move(merged_number));
         i += number->consumed;
       } else {
         merged.push_back(std::move(items_[i++]));
@@ -312,28 +323,48 @@ class Scanner {
 
   // ---- emission ----------------------------------------------------------
 
+  void push_token(std::string token) {
+    result_.utterance.tokens.push_back(std::move(token));
+    result_.utterance.token_sources.push_back(current_source_);
+  }
+
+  void pop_token() {
+    result_.utterance.tokens.pop_back();
+    result_.utterance.token_sources.pop_back();
+  }
+
   void emit_token(std::string token) {
     auto& tokens = result_.utterance.tokens;
     if (pending_break_ && !tokens.empty() && !is_connector_token(tokens.back()) &&
         lexicon::is_command_verb(token))
-      tokens.emplace_back(next_step_connector());
+      push_token(std::string(next_step_connector()));
     pending_break_ = false;
     clause_start_ = false;
-    tokens.push_back(std::move(token));
+    push_token(std::move(token));
   }
 
-  void emit_value(BoundValue value, ByteRange source) {
+  void emit_value(BoundValue value, ByteRange source, const Item* number = nullptr, bool from_pronoun = false) {
     auto& utterance = result_.utterance;
     // "move 1 in the x direction, 2 in the y direction": the seed says "... and s1 in the y direction".
     if (pending_break_ && std::holds_alternative<ast::Number>(value) && !utterance.tokens.empty() &&
         !is_connector_token(utterance.tokens.back()))
-      utterance.tokens.emplace_back("and");
+      push_token("and");
     pending_break_ = false;
     clause_start_ = false;
     std::string token = "s";
     token.append(std::to_string(utterance.values.size()));
-    utterance.tokens.push_back(std::move(token));
-    utterance.values.push_back(ExtractedValue{std::move(value), source});
+    current_source_ = source;
+    push_token(std::move(token));
+    ExtractedValue extracted;
+    extracted.value = std::move(value);
+    extracted.source = source;
+    if (number != nullptr) {
+      extracted.unit = number->unit;
+      extracted.direction = number->direction;
+      extracted.axis_named = number->axis_named;
+    }
+    extracted.from_pronoun = from_pronoun;
+    utterance.values.push_back(std::move(extracted));
   }
 
   void emit_routine(const Item& item) {
@@ -347,7 +378,10 @@ class Scanner {
   }
 
   void emit_words(std::size_t k, std::size_t count) {
-    for (std::size_t n = 0; n < count; ++n) emit_token(items_[k + n].text);
+    for (std::size_t n = 0; n < count; ++n) {
+      current_source_ = items_[k + n].source;
+      emit_token(items_[k + n].text);
+    }
   }
 
   std::size_t emit_count(std::size_t k, const Count& count) {
@@ -383,7 +417,7 @@ class Scanner {
         if (mode_ == Mode::NormalizeOnly) {
           emit_token(item.text);
         } else {
-          emit_value(ast::Number{item.number, item.text}, item.source);
+          emit_value(ast::Number{item.number, item.text}, item.source, &item);
         }
         return i + 1;
       case ItemKind::Word:
@@ -430,7 +464,10 @@ class Scanner {
     if (auto count = count_at(i)) return emit_count(i, *count);
     if (const auto* trigger = trigger_at(i, length)) {
       emit_words(i, length);
-      return value_after(trigger->kind, i + length);
+      // "pick the sample up" reads as the seed's "pick up the sample".
+      const bool pick = trigger->words == "pick";
+      if (pick) emit_token("up");
+      return value_after(trigger->kind, i + length, pick);
     }
     emit_token(item.text);
     return i + 1;
@@ -455,11 +492,11 @@ class Scanner {
       return;
     }
     if (words == "otherwise" && after_connector && (tokens.back() == "and" || tokens.back() == "then"))
-      tokens.pop_back();
+      pop_token();
     std::string_view rest = words;
     while (!rest.empty()) {
       const std::size_t space = rest.find(' ');
-      result_.utterance.tokens.emplace_back(rest.substr(0, space));
+      push_token(std::string(rest.substr(0, space)));
       rest = space == std::string_view::npos ? std::string_view{} : rest.substr(space + 1);
     }
     pending_break_ = false;
@@ -492,7 +529,28 @@ class Scanner {
     return k > phrase_begin && longest_match(k, lexicon::object_final_words()) > 0 && boundary_at(k + 1);
   }
 
-  std::size_t value_after(ValueKind kind, std::size_t j) {
+  bool particle_at(std::size_t k, bool pick) const {
+    for (std::string_view word : {"back", "off", "out", "away"})
+      if (word_is(k, word)) return true;
+    return pick && word_is(k, "up");
+  }
+
+  // After the object: "bring the sample back", "pick it up".
+  std::size_t skip_final_particle(std::size_t k, bool pick) const {
+    if (particle_at(k, pick) && boundary_at(k + 1)) return k + 1;
+    return k;
+  }
+
+  std::size_t value_after(ValueKind kind, std::size_t j, bool pick = false) {
+    // "bring back the sample", "clean off the lens": the particle belongs to the verb.
+    if (kind != ValueKind::Words && particle_at(j, false) && !boundary_at(j + 1)) ++j;
+    if (kind != ValueKind::Words && mode_ == Mode::Anonymize && j < items_.size() &&
+        items_[j].kind == ItemKind::Word && lexicon::is_pronoun(items_[j].text) && last_object_ &&
+        (phrase_stop(j + 1, kind, j + 1) || particle_at(j + 1, pick))) {
+      // "find the red buoy then grab it": "it" is a copy of the last object named.
+      emit_value(last_object_->value, items_[j].source, nullptr, true);
+      return skip_final_particle(j + 1, pick);
+    }
     for (int round = 0; round < 3; ++round) {
       const std::size_t n = longest_match(j, lexicon::qualifiers(kind));
       if (n == 0) break;
@@ -515,12 +573,134 @@ class Scanner {
     if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_pronoun(items_[j].text))
       return j;  // "bring it back": no value, the words stay
     std::size_t k = j;
-    while (!phrase_stop(k, kind, j)) ++k;
+    while (!phrase_stop(k, kind, j) && !(kind != ValueKind::Words && k > j && particle_at(k, pick) && boundary_at(k + 1)))
+      ++k;
     std::size_t last = k - 1;
     while (last > j && items_[last].kind == ItemKind::Punct) --last;
     const ByteRange source{items_[j].source.begin, items_[last].source.end};
     emit_value(ast::String{detail::collapse_spaces(text_, unusable_, source.begin, source.end)}, source);
+    if (kind != ValueKind::Words) {
+      last_object_ = result_.utterance.values.back();
+      k = skip_final_particle(k, pick);
+    }
     return k;
+  }
+
+  // ---- segmentation -------------------------------------------------------
+
+  static bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
+    return k + 1 < tokens.size() && !tokens[k].empty() &&
+           tokens[k].find_first_not_of("0123456789") == std::string::npos && tokens[k + 1] == "times";
+  }
+
+  static bool starts_step(const std::vector<std::string>& tokens, std::size_t k) {
+    if (k >= tokens.size()) return false;
+    const std::string& word = tokens[k];
+    if (word.size() >= 2 && word[0] == 'r' && word.find_first_not_of("0123456789", 1) == std::string::npos) return true;
+    return lexicon::is_command_verb(word) || word == "before" || word == "once" || word == "when";
+  }
+
+  // Splits the tokens into clause groups at the sequence connectors; see
+  // ClauseGroup. "A otherwise B" and "keep trying to A ... up to N times" stay
+  // one group; "before you X, Y" runs Y first; "repeat N times A, B" repeats
+  // every group after it.
+  void segment() {
+    Utterance& u = result_.utterance;
+    const std::vector<std::string>& t = u.tokens;
+    enum class Order { Natural, RunsAfterNext, RunsBeforePrevious };
+    struct Raw {
+      std::size_t begin, end;
+      Order order;
+    };
+    std::vector<Raw> raw;
+    std::size_t start = 0;
+    Order order = Order::Natural;
+    bool after_connector = true;
+    std::size_t suppress_until = 0;
+    auto close = [&](std::size_t end) {
+      if (end > start) raw.push_back(Raw{start, end, order});
+      order = Order::Natural;
+    };
+    for (std::size_t p = 0; p < t.size(); ++p) {
+      if (p == start && (t[p] == "keep" || t[p] == "try" || t[p] == "retry")) {
+        for (std::size_t c = p + 1; c < t.size(); ++c)
+          if (is_count_token(t, c)) {
+            suppress_until = c + 2;
+            break;
+          }
+      }
+      const bool subordinate = (t[p] == "before" || t[p] == "after" || t[p] == "once" || t[p] == "when") &&
+                               p + 1 < t.size() && t[p + 1] == "you";
+      if (subordinate && p >= suppress_until) {
+        const bool leading = after_connector;
+        close(p);
+        start = p + 2;
+        if (t[p] == "before" && leading) order = Order::RunsAfterNext;
+        if (t[p] == "after" && !leading) order = Order::RunsBeforePrevious;
+        after_connector = false;
+        ++p;
+        continue;
+      }
+      std::size_t width = 0;
+      if (t[p] == "then" || t[p] == "afterwards" || t[p] == "subsequently" || t[p] == "next" || t[p] == "after")
+        width = 1;
+      else if (t[p] == "and" && starts_step(t, p + 1))
+        width = 1;
+      else if (t[p] == "in" && p + 1 < t.size() && t[p + 1] == "addition")
+        width = 2;
+      if (width > 0 && p >= suppress_until) {
+        close(p);
+        start = p + width;
+        p += width - 1;
+        after_connector = true;
+        continue;
+      }
+      after_connector = false;
+    }
+    close(t.size());
+
+    std::vector<ClauseGroup> groups;
+    for (std::size_t g = 0; g < raw.size(); ++g) {
+      const ClauseGroup group{raw[g].begin, raw[g].end};
+      if (raw[g].order == Order::RunsAfterNext && g + 1 < raw.size()) {
+        groups.push_back(ClauseGroup{raw[g + 1].begin, raw[g + 1].end});
+        groups.push_back(group);
+        ++g;
+      } else if (raw[g].order == Order::RunsBeforePrevious && !groups.empty()) {
+        groups.insert(groups.end() - 1, group);
+      } else {
+        groups.push_back(group);
+      }
+    }
+    // "repeat 3 times: A, B" / "repeat the following 3 times A then B": the body is the rest.
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      std::size_t k = groups[g].begin;
+      if (!(t[k] == "repeat" || (t[k] == "do" && k + 2 < t.size() && t[k + 1] == "the" && t[k + 2] == "following")))
+        continue;
+      ++k;
+      while (k < groups[g].end && (t[k] == "the" || t[k] == "following" || t[k] == "this" || t[k] == "these" ||
+                                   t[k] == "steps" || t[k] == "sequence"))
+        ++k;
+      if (k >= groups[g].end || !is_count_token(t, k)) continue;
+      const std::size_t body = k + 2;
+      const bool body_here = body < groups[g].end;
+      if (!body_here && g + 1 >= groups.size()) continue;
+      std::size_t count_index = 0;
+      for (std::size_t c = 0; c < groups[g].begin; ++c) count_index += is_count_token(t, c) ? 1 : 0;
+      RepeatTail tail;
+      tail.count = std::stoll(t[k]);
+      tail.source = count_index < u.counts.size() ? u.counts[count_index].source : u.token_sources[k];
+      if (body_here) {
+        groups[g].begin = body;
+        tail.first_group = g;
+      } else {
+        groups.erase(groups.begin() + static_cast<std::ptrdiff_t>(g));
+        tail.first_group = g;
+      }
+      u.repeat_tail = tail;
+      break;
+    }
+    u.groups = std::move(groups);
   }
 
   std::string_view text_;
@@ -529,6 +709,8 @@ class Scanner {
   std::vector<Item> items_;
   std::vector<bool> unusable_;
   AnonymizeResult result_;
+  ByteRange current_source_;
+  std::optional<ExtractedValue> last_object_;  // what "it" / "them" stands for
   bool pending_break_ = false;
   bool clause_start_ = true;
   bool failure_condition_ = false;

@@ -151,7 +151,12 @@ class Lexer {
   }
 
   void push(ItemKind kind, std::string text, std::size_t begin, std::size_t end, double number = 0.0) {
-    result_.items.push_back(Item{kind, std::move(text), number, ByteRange{begin, end}});
+    Item item;
+    item.kind = kind;
+    item.text = std::move(text);
+    item.number = number;
+    item.source = ByteRange{begin, end};
+    result_.items.push_back(std::move(item));
   }
 
   void lex_quoted(std::size_t quote_length, bool single) {

@@ -20,6 +20,14 @@ struct Item {
   std::string text;
   double number = 0.0;
   ByteRange source;
+  // Set on Number items by the canonical pass (canonical.cpp): the unit written
+  // after the number (canonical spelling "m", "ft", "deg" ...; has_unit with an
+  // empty unit is "units"), the direction word's LF parameter ("forward",
+  // "turn_left" ...) and whether the clause also named an axis ("in the x direction").
+  bool has_unit = false;
+  std::string unit;
+  std::string direction;
+  bool axis_named = false;
 };
 
 // Collects errors into a bounded list: a megabyte of garbage gives a readable

@@ -65,6 +65,12 @@ constexpr std::string_view command_verbs[] = {
 // fallback words come from issue 5 and all read as "otherwise".
 constexpr std::array connector_table = {
     Connector{"and if that fails", "otherwise", ConnectorStrength::Strong, true},
+    // "before you X, Y" / "X after you Y": clause order, decided by the segmentation.
+    Connector{"as soon as you", "once you", ConnectorStrength::Strong, false},
+    Connector{"before you", "before you", ConnectorStrength::Strong, false},
+    Connector{"after you", "after you", ConnectorStrength::Strong, false},
+    Connector{"once you", "once you", ConnectorStrength::Strong, false},
+    Connector{"when you", "when you", ConnectorStrength::Strong, false},
     Connector{"if that doesn't work", "otherwise", ConnectorStrength::Strong, true},
     Connector{"if that does not work", "otherwise", ConnectorStrength::Strong, true},
     Connector{"and after that", "afterwards", ConnectorStrength::Strong, false},
@@ -120,7 +126,10 @@ constexpr std::string_view failure_conditions[] = {
 // "bring it back": a pronoun is no value.
 constexpr std::string_view pronoun_words[] = {"it", "them", "that", "those", "these", "this", "one"};
 
-constexpr std::string_view fillers[] = {"please", "kindly", "thanks", "thank you"};
+// Adverbs that change nothing the robot is told: dropped like "please".
+constexpr std::string_view fillers[] = {"please",   "kindly",     "thanks",     "thank you", "quickly", "slowly",
+                                        "carefully", "gently",    "immediately", "right away", "asap",  "safely",
+                                        "smoothly", "also",       "right now",  "now",        "real quick"};
 
 // Longest first. "carry" is no trigger: the seed says "carry out the gate task" (5).
 // Seed counts: say 739, speak 85, detect 106, locate 32, utter 13,
@@ -145,6 +154,7 @@ constexpr std::array trigger_table = {
     Trigger{"collect", ValueKind::Object},   Trigger{"clean", ValueKind::Clean},
     Trigger{"wash", ValueKind::Clean},       Trigger{"scrub", ValueKind::Clean},
     Trigger{"declutter", ValueKind::Clean},  Trigger{"tidy", ValueKind::Clean},
+    Trigger{"pick", ValueKind::Object},
 };
 
 // "tell me s0", "utter this statement s0", "by saying the phrase s0".
@@ -193,7 +203,8 @@ std::string_view lookup(const Table& table, std::string_view word) {
 
 std::string_view unit_suffix(std::string_view suffix) {
   if (auto unit = lookup(units_after_number, suffix); !unit.empty()) return unit;
-  for (std::string_view full : {"feet", "meters", "degrees", "units", "inches"})
+  for (std::string_view full : {"feet", "meters", "degrees", "units", "inches", "cm", "mm", "km", "yd", "in", "rad",
+                                "yards", "radians", "centimeters", "millimeters", "kilometers"})
     if (suffix == full) return full;
   if (auto unit = lookup(spelling, suffix); unit == "meters" || unit == "degrees" || unit == "units") return unit;
   return {};

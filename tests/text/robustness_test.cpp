@@ -48,7 +48,7 @@ TEST(Robustness, UnterminatedDoubleQuote) {
   const std::string text = "move 2 then say \"gate passed";
   const AnonymizeResult result = anonymize(text);
   EXPECT_EQ(messages(result), std::vector<std::string>{"16: unterminated quoted string starting at column 17"});
-  EXPECT_EQ(result.utterance.joined(), "move s0 then say s1");  // best effort: the rest is the string
+  EXPECT_EQ(result.utterance.joined(), "move s0 in the x direction then say s1");  // best effort: the rest is the string
   ASSERT_EQ(result.utterance.values.size(), 2u);
   EXPECT_EQ(result.utterance.values[1].value, BoundValue(ast::String{"gate passed"}));
   expect_consistent(text, result);

@@ -193,8 +193,13 @@ TEST(SeedCoverage, NormalizationIsIdempotentOnTheSeed) {
   std::cout << "seed train utterances changed by normalize_anonymized: " << changed << " / " << seeds.size() << "\n";
   // 3 x "move s0 x, move s1 z, and s2 y" (comma before a command reads "then"),
   // "degreess", "taks", "witth", "ara" (spelling), "robot pelase give" (polite),
-  // "then then" (one connector).
-  EXPECT_EQ(changed, 9u);
+  // "then then" (one connector): 9. The canonical pass (issue 10) adds 25, each
+  // of these kinds: "foward" -> "forward" (typo fix); task phrases ("do gate",
+  // "perform goal", "execute the goal duty" -> "do the gate/goal task"); "move s0
+  // feet" -> "move s0 in the x direction"; "flatten at a depth of s2" -> "flatten
+  // s2"; "please rotate" -> "yaw"; "radians" -> "degrees" (the unit stays on the
+  // number); value-less clean -> "clean up"; fillers ("right now", "slowly").
+  EXPECT_EQ(changed, 34u);
 }
 
 }  // namespace

@@ -1,0 +1,166 @@
+// The canonical pass and clause segmentation (issue 10): operator wording ->
+// the seed's tokens, with each number's unit and direction, pronouns resolved,
+// particles dropped, typos fixed with a note, and the clause groups the front
+// end decodes one at a time.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "nlbtc/text.hpp"
+
+namespace nlbtc::text {
+namespace {
+
+struct MotionRow {
+  std::string typed;
+  std::string tokens;
+  double value;
+  std::string unit;
+  std::string direction;
+  bool axis_named = false;
+};
+
+TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
+  const std::vector<MotionRow> rows = {
+      {"go forward 3 meters", "move s0 in the x direction", 3, "m", "forward"},
+      {"dive 2 m", "move s0 in the z direction", 2, "m", "down"},
+      {"go up one meter", "move s0 in the z direction", 1, "m", "up"},
+      {"descend 30cm", "move s0 in the z direction", 30, "cm", "down"},
+      {"move 2 feet to the left", "move s0 in the y direction", 2, "ft", "left"},
+      {"strafe right 1.5 m", "move s0 in the y direction", 1.5, "m", "right"},
+      {"back up 2 yards", "move s0 in the x direction", 2, "yd", "back"},
+      {"go 3 meters", "move s0 in the x direction", 3, "m", ""},
+      {"go fwd like 2 meters", "move s0 in the x direction", 2, "m", "forward"},
+      {"turn left 90 degrees", "yaw s0 degrees", 90, "deg", "turn_left"},
+      {"rotate 45° clockwise", "yaw s0 degrees", 45, "deg", "turn_right"},
+      {"turn to the right by 1 radian", "yaw s0 degrees", 1, "rad", "turn_right"},
+      {"pitch up 10 degrees", "pitch s0 degrees", 10, "deg", "pitch_up"},
+      {"nose down 5 deg", "pitch s0 degrees", 5, "deg", "pitch_down"},
+      {"roll left 20 degrees", "roll s0 degrees", 20, "deg", "roll_left"},
+      {"yaw 45 units", "yaw s0 units", 45, "", ""},
+      {"roll 30 degrees", "roll s0 degrees", 30, "deg", ""},
+      {"turn around", "yaw s0 degrees", 180, "deg", ""},
+      {"make a quarter turn to the left", "yaw s0 degrees", 90, "deg", "turn_left"},
+      {"half turn right", "yaw s0 degrees", 180, "deg", "turn_right"},
+      {"turn right", "yaw s0 degrees", 90, "deg", "turn_right"},
+      {"move backwards 2 in the x direction", "move backwards s0 in the x direction", 2, "", "back", true},
+      {"move 2 feet in the x direction", "move s0 feet in the x direction", 2, "ft", "", true},
+      {"level off at 2 meters", "flatten s0", 2, "m", ""},
+  };
+  for (const MotionRow& row : rows) {
+    SCOPED_TRACE("typed: " + row.typed);
+    const AnonymizeResult result = anonymize(row.typed);
+    EXPECT_TRUE(result.ok());
+    EXPECT_EQ(result.utterance.joined(), row.tokens);
+    ASSERT_EQ(result.utterance.values.size(), 1u);
+    const ExtractedValue& value = result.utterance.values[0];
+    ASSERT_TRUE(std::holds_alternative<ast::Number>(value.value));
+    EXPECT_DOUBLE_EQ(std::get<ast::Number>(value.value).value, row.value);
+    EXPECT_EQ(value.unit, row.unit);
+    EXPECT_EQ(value.direction, row.direction);
+    EXPECT_EQ(value.axis_named, row.axis_named);
+  }
+}
+
+struct WordingRow {
+  std::string typed;
+  std::string tokens;
+  std::vector<std::string> strings;  // the String values in order
+};
+
+TEST(Canonical, PronounsParticlesAndOnePhraseOneAction) {
+  const std::vector<WordingRow> rows = {
+      {"find the red buoy then grab it", "find the s0 then grab s1", {"red buoy", "red buoy"}},
+      {"find the sample then pick it up", "find the s0 then pick up s1", {"sample", "sample"}},
+      {"pick the sample up", "pick up the s0", {"sample"}},
+      {"bring back the red sample", "bring the s0", {"red sample"}},
+      {"bring the sample back", "bring the s0", {"sample"}},
+      {"grab the net and bring it back", "grab the s0 and bring s1", {"net", "net"}},
+      {"clean off the lens", "clean the s0", {"lens"}},
+      {"pass through the gate", "do the gate task", {}},
+      {"go to the gate", "do the gate task", {}},
+      {"head to the goal", "do the goal task", {}},
+      {"do the gate", "do the gate task", {}},
+      {"tidy up", "clean up", {}},
+      {"clean the area", "clean up", {}},
+  };
+  for (const WordingRow& row : rows) {
+    SCOPED_TRACE("typed: " + row.typed);
+    const AnonymizeResult result = anonymize(row.typed);
+    EXPECT_TRUE(result.ok());
+    EXPECT_EQ(result.utterance.joined(), row.tokens);
+    std::vector<std::string> strings;
+    for (const ExtractedValue& value : result.utterance.values)
+      if (const auto* text = std::get_if<ast::String>(&value.value)) strings.push_back(text->text);
+    EXPECT_EQ(strings, row.strings);
+  }
+  EXPECT_TRUE(anonymize("find the red buoy then grab it").utterance.values[1].from_pronoun);
+}
+
+TEST(Canonical, TyposAreFixedWithANote) {
+  const AnonymizeResult result = anonymize("mvoe fwd 2 m then trun right 45 degres");
+  EXPECT_EQ(result.utterance.joined(), "move s0 in the x direction then yaw s1 degrees");
+  ASSERT_EQ(result.notes.size(), 2u);
+  EXPECT_EQ(result.notes[0].offset, 0u);
+  EXPECT_EQ(result.notes[0].message, "read \"mvoe\" as \"move\"");
+  EXPECT_EQ(result.notes[1].offset, 18u);
+  EXPECT_EQ(result.notes[1].message, "read \"trun\" as \"turn\"");
+  // A name is no typo: after an article (or an unknown word) nothing is "fixed".
+  const AnonymizeResult name = anonymize("find the lift bag");
+  EXPECT_TRUE(name.notes.empty());
+  EXPECT_EQ(std::get<ast::String>(name.utterance.values[0].value).text, "lift bag");
+  EXPECT_EQ(anonymize("fidn the buoy").utterance.joined(), "find the s0");
+}
+
+std::vector<std::string> groups_of(const Utterance& utterance) {
+  std::vector<std::string> out;
+  for (const ClauseGroup& group : utterance.groups) {
+    std::string text;
+    for (std::size_t k = group.begin; k < group.end; ++k) text += (text.empty() ? "" : " ") + utterance.tokens[k];
+    out.push_back(text);
+  }
+  return out;
+}
+
+TEST(Canonical, ClauseGroups) {
+  using Groups = std::vector<std::string>;
+  EXPECT_EQ(groups_of(anonymize("say hi then move 2 in the x direction and then roll 30 degrees").utterance),
+            (Groups{"say s0", "move s1 in the x direction", "roll s2 degrees"}));
+  EXPECT_EQ(groups_of(anonymize("find the buoy, grab it and bring it back").utterance),
+            (Groups{"find the s0", "grab s1", "bring s2"}));
+  // A fallback binds its neighbours; a retry body runs to its count.
+  EXPECT_EQ(groups_of(anonymize("say go then find the gate otherwise say lost").utterance),
+            (Groups{"say s0", "find the s1 otherwise say s2"}));
+  EXPECT_EQ(groups_of(anonymize("keep trying to find the buoy and grab it up to 3 times then say done").utterance),
+            (Groups{"keep trying to find the s0 and grab s1 up to 3 times", "say s2"}));
+  // "move 1 in the x direction, 2 in the y direction" stays one clause.
+  EXPECT_EQ(groups_of(anonymize("move 1 in the x direction, 2 in the y direction").utterance),
+            (Groups{"move s0 in the x direction and s1 in the y direction"}));
+  // "before you X, Y" runs Y first; "X after you Y" runs Y first.
+  EXPECT_EQ(groups_of(anonymize("before you dive 2 m, say \"going down\"").utterance),
+            (Groups{"say s1", "move s0 in the z direction"}));
+  EXPECT_EQ(groups_of(anonymize("say done after you surface 1 m").utterance),
+            (Groups{"move s1 in the z direction", "say s0"}));
+  EXPECT_EQ(groups_of(anonymize("after you find the buoy, grab it").utterance), (Groups{"find the s0", "grab s1"}));
+}
+
+TEST(Canonical, TrailingRepeatTakesTheRest) {
+  const Utterance u = anonymize("say go, then repeat 3 times: move forward 1 m, turn left 90 degrees").utterance;
+  EXPECT_EQ(groups_of(u), (std::vector<std::string>{"say s0", "move s1 in the x direction", "yaw s2 degrees"}));
+  ASSERT_TRUE(u.repeat_tail.has_value());
+  EXPECT_EQ(u.repeat_tail->count, 3);
+  EXPECT_EQ(u.repeat_tail->first_group, 1u);
+  EXPECT_FALSE(anonymize("move 2 in the x direction 3 times").utterance.repeat_tail.has_value());
+}
+
+TEST(Canonical, TokenSourcesPointAtTheWords) {
+  const std::string typed = "please take a photo";
+  const Utterance u = anonymize(typed).utterance;
+  ASSERT_EQ(u.tokens.size(), u.token_sources.size());
+  ASSERT_EQ(u.tokens, (std::vector<std::string>{"take", "a", "photo"}));
+  EXPECT_EQ(typed.substr(u.token_sources[2].begin, u.token_sources[2].end - u.token_sources[2].begin), "photo");
+}
+
+}  // namespace
+}  // namespace nlbtc::text
