@@ -39,19 +39,7 @@ struct PhraseTemplate {
   bool ends_utterance = false;
 };
 
-struct TemplateSet {
-  std::vector<PhraseTemplate> phrases;
-  std::vector<std::vector<std::string>> separators;  // split seed utterances into clauses
-  std::vector<std::vector<std::string>> joins;       // join steps of generated utterances
-  std::vector<std::string> verbs;                    // bare verbs a usable clause starts with
-  std::vector<std::string> train_combinations;       // never held out, e.g. "retry(find)"
-  std::vector<std::string> heldout_combinations;     // always held out
-};
-
-// Every malformed line is reported (FILE:LINE:COL); nullopt when any error.
-std::optional<TemplateSet> parse_templates(const SourceFile& source, DiagnosticList& diagnostics);
-
-// One seed clause aligned with its step. Placeholders are numbered locally
+// One seed clause aligned with its step (or a `clause:` template line). Placeholders are numbered locally
 // (s0.. in order of appearance in the clause, the same $k/sk in the step).
 struct SeedClause {
   std::vector<std::string> words;
@@ -60,6 +48,21 @@ struct SeedClause {
   std::string action;  // LF action name
   int seed_line = 0;
 };
+
+struct TemplateSet {
+  std::vector<PhraseTemplate> phrases;
+  std::vector<std::vector<std::string>> separators;  // split seed utterances into clauses
+  std::vector<std::vector<std::string>> joins;       // join steps of generated utterances
+  std::vector<std::string> verbs;                    // bare verbs a usable clause starts with
+  std::vector<std::string> train_combinations;       // never held out, e.g. "retry(find)"
+  std::vector<std::string> heldout_combinations;     // always held out
+  // `clause: WORDS => STEP`: steps written in the template file, drawn like
+  // seed clauses, so a verb the seed never uses still produces pairs.
+  std::vector<SeedClause> clauses;
+};
+
+// Every malformed line is reported (FILE:LINE:COL); nullopt when any error.
+std::optional<TemplateSet> parse_templates(const SourceFile& source, DiagnosticList& diagnostics);
 
 struct AlignmentReport {
   int examples = 0;

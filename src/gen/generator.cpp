@@ -355,6 +355,9 @@ Generated generate(const TemplateSet& templates, std::span<const SeedClause> cla
                                     templates.train_combinations.end());
   options.heldout_combinations.insert(options.heldout_combinations.end(), templates.heldout_combinations.begin(),
                                       templates.heldout_combinations.end());
+  // Seed clauses and the template file's own clauses are drawn alike.
+  std::vector<SeedClause> all_clauses(clauses.begin(), clauses.end());
+  all_clauses.insert(all_clauses.end(), templates.clauses.begin(), templates.clauses.end());
   Generated result;
   std::unordered_set<std::string> taken(seed_utterances.begin(), seed_utterances.end());
   std::unordered_set<std::string> seed_vocabulary;
@@ -373,7 +376,7 @@ Generated generate(const TemplateSet& templates, std::span<const SeedClause> cla
     std::vector<Pair>& out = heldout ? result.heldout : result.train;
     const std::size_t wanted = heldout ? options.heldout_count : options.train_count;
     // Separate streams: the held-out file does not change with --count.
-    Composer composer(templates, clauses, split, options, splitmix64(options.seed * 2 + (heldout ? 1 : 0)));
+    Composer composer(templates, all_clauses, split, options, splitmix64(options.seed * 2 + (heldout ? 1 : 0)));
     if (!composer.usable()) continue;
     const std::size_t max_attempts = 1000 * wanted + 10000;
     for (std::size_t attempt = 0; attempt < max_attempts && out.size() < wanted; ++attempt) {

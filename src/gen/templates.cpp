@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nlbtc/gen.hpp"
+#include "sexpr.hpp"
 
 namespace nlbtc::gen {
 namespace {
@@ -127,6 +128,14 @@ class TemplateReader {
       read_list(line_number, line, colon + 1, keyword);
       return;
     }
+    if (keyword == "clause") {
+      if (head.size() > 1) {
+        diagnostics_.error(range(line_number, head[1]), cat({"expected ':' after 'clause', found ", quoted(head[1].text)}));
+        return;
+      }
+      read_clause(line_number, line, colon + 1);
+      return;
+    }
     ConstructKind kind{};
     if (keyword == "fallback") {
       kind = ConstructKind::Fallback;
@@ -139,8 +148,8 @@ class TemplateReader {
     } else {
       diagnostics_.error(range(line_number, head.front()),
                          cat({"unknown keyword ", quoted(keyword),
-                              "; expected fallback, repeat, retry, run, separators, joins, verbs, train-combinations or "
-                              "heldout-combinations"}));
+                              "; expected fallback, repeat, retry, run, clause, separators, joins, verbs, "
+                              "train-combinations or heldout-combinations"}));
       return;
     }
     if (head.size() < 2) {
@@ -163,6 +172,63 @@ class TemplateReader {
       return;
     }
     read_phrase(line_number, line, colon + 1, kind, split);
+  }
+
+  // clause: move s0 in the x direction => ( move ( x lambda ( $0 ( s0 ) ) ) )
+  // The words are lower-case words and placeholders s0, s1 ... numbered in
+  // order; the step is one action whose placeholders are exactly those.
+  void read_clause(int line_number, std::string_view line, std::size_t begin) {
+    const std::size_t arrow = line.find("=>", begin);
+    if (arrow == std::string_view::npos) {
+      diagnostics_.error(range(line_number, begin, 1), "expected 'clause: WORDS => STEP', found no '=>'");
+      return;
+    }
+    const std::vector<Token> words = split_words(line, begin, arrow);
+    const std::vector<Token> step = split_words(line, arrow + 2, line.size());
+    if (words.empty()) {
+      diagnostics_.error(range(line_number, arrow, 2), "expected the clause's words before '=>'");
+      return;
+    }
+    SeedClause clause;
+    clause.seed_line = line_number;
+    for (const Token& word : words) {
+      const int k = detail::placeholder_index(word.text, 's');
+      if (k >= 0 && k != clause.placeholder_count) {
+        diagnostics_.error(range(line_number, word),
+                           cat({"expected placeholder s", std::to_string(clause.placeholder_count), ", found ",
+                                quoted(word.text), " (number them in order)"}));
+        return;
+      }
+      if (k < 0 && !is_lower_word(word.text)) {
+        diagnostics_.error(range(line_number, word), cat({"expected a lower-case word or s<k>, found ", quoted(word.text)}));
+        return;
+      }
+      if (k >= 0) ++clause.placeholder_count;
+      clause.words.emplace_back(word.text);
+    }
+    std::string lf;
+    for (const Token& token : step) {
+      if (!lf.empty()) lf.push_back(' ');
+      lf.append(token.text);
+      clause.step_lf.emplace_back(token.text);
+    }
+    const std::optional<detail::Sexpr> root = detail::parse_sexpr(lf);
+    if (!root || !root->is_list || root->items.empty() || root->items[0].is_list || !is_lower_word(root->items[0].atom)) {
+      diagnostics_.error(range(line_number, arrow + 2, line.size() - arrow - 2),
+                         "expected one action step such as '( move ( x lambda ( $0 ( s0 ) ) ) )'");
+      return;
+    }
+    clause.action = root->items[0].atom;
+    int used = 0;
+    for (const std::string& token : clause.step_lf)
+      if (detail::placeholder_index(token, 's') >= 0) ++used;
+    if (used != clause.placeholder_count) {
+      diagnostics_.error(range(line_number, arrow + 2, line.size() - arrow - 2),
+                         cat({"the step uses ", std::to_string(used), " placeholders, the words have ",
+                              std::to_string(clause.placeholder_count)}));
+      return;
+    }
+    set_.clauses.push_back(std::move(clause));
   }
 
   void read_list(int line_number, std::string_view line, std::size_t begin, std::string_view keyword) {

@@ -472,8 +472,9 @@ class Canonicalizer {
     if (k >= items_.size()) return true;
     if (items_[k].kind == ItemKind::Punct) return true;
     if (items_[k].kind != ItemKind::Word) return false;
-    for (std::string_view word : {"then", "and", "next", "afterwards", "after", "subsequently", "finally", "otherwise",
-                                  "or", "if", "before", "once", "when", "please", "thanks"})
+    for (const lexicon::Connector& connector : lexicon::connectors())
+      if (match(k, connector.words) > 0) return true;
+    for (std::string_view word : {"if", "before", "once", "when", "please", "thanks", "failing"})
       if (items_[k].text == word) return true;
     return false;
   }

@@ -114,8 +114,8 @@ TEST(Templates, ReportsEveryMalformedLineWithItsColumn) {
             "bad.txt:5:10: error: expected 'train' or 'heldout' after 'fallback', found 'trian'\n"
             "fallback trian: {A} otherwise {B}\n"
             "         ^~~~~\n"
-            "bad.txt:6:1: error: unknown keyword 'loop'; expected fallback, repeat, retry, run, separators, joins, verbs, "
-            "train-combinations or heldout-combinations\n"
+            "bad.txt:6:1: error: unknown keyword 'loop'; expected fallback, repeat, retry, run, clause, separators, joins, "
+            "verbs, train-combinations or heldout-combinations\n"
             "loop train: {A} again\n"
             "^~~~\n"
             "bad.txt:7:15: error: a repeat phrase needs a count {N}\n"
@@ -199,6 +199,57 @@ TEST(Templates, ShippedFileParses) {
       EXPECT_TRUE(any) << "kind " << static_cast<int>(kind) << " split " << static_cast<int>(split);
     }
   }
+}
+
+// A verb no seed clause has, written as a clause template, produces pairs.
+TEST(Templates, ClauseLinesProducePairsForANewVerb) {
+  const TemplateSet set = parse_ok(std::string(kSmallTemplates) +
+                                   "fallback heldout: {A} failing that {B}\n"
+                                   "clause: zoom s0 ahead => ( move ( forward lambda ( $0 ( s0 ) ) ) )\n"
+                                   "clause: blink twice => ( gate )\n");
+  ASSERT_EQ(set.clauses.size(), 2u);
+  EXPECT_EQ(set.clauses[0].action, "move");
+  EXPECT_EQ(set.clauses[0].placeholder_count, 1);
+  EXPECT_EQ(set.clauses[0].words, (std::vector<std::string>{"zoom", "s0", "ahead"}));
+  EXPECT_EQ(set.clauses[1].placeholder_count, 0);
+  GenOptions options;
+  options.train_count = 20;
+  options.heldout_count = 4;
+  const Generated generated = generate(set, {}, {}, options);
+  ASSERT_EQ(generated.train.size(), 20u);
+  std::size_t with_zoom = 0;
+  for (const Pair& pair : generated.train) {
+    const bool zoom = pair.utterance.find("zoom s") != std::string::npos;
+    with_zoom += zoom ? 1 : 0;
+    if (zoom) {
+      EXPECT_NE(pair.logical_form.find("( move ( forward lambda"), std::string::npos) << pair.logical_form;
+    }
+  }
+  EXPECT_GT(with_zoom, 0u);
+}
+
+TEST(Templates, MalformedClauseLinesAreLocatedErrors) {
+  const std::string text = std::string(kSmallTemplates) + "fallback heldout: {A} failing that {B}\n" +
+                           "clause: zoom s1 => ( move ( x lambda ( $0 ( s0 ) ) ) )\n"
+                           "clause: zoom s0\n"
+                           "clause: zoom s0 => ( move ( x lambda ( $0 ( s0 ) ) )\n"
+                           "clause: zoom => ( move ( x lambda ( $0 ( s0 ) ) ) )\n";
+  SourceFile file("bad.txt", text);
+  DiagnosticList diagnostics;
+  EXPECT_FALSE(parse_templates(file, diagnostics).has_value());
+  EXPECT_EQ(render_all(diagnostics, file),
+            "bad.txt:12:14: error: expected placeholder s0, found 's1' (number them in order)\n"
+            "clause: zoom s1 => ( move ( x lambda ( $0 ( s0 ) ) ) )\n"
+            "             ^~\n"
+            "bad.txt:13:8: error: expected 'clause: WORDS => STEP', found no '=>'\n"
+            "clause: zoom s0\n"
+            "       ^\n"
+            "bad.txt:14:19: error: expected one action step such as '( move ( x lambda ( $0 ( s0 ) ) ) )'\n"
+            "clause: zoom s0 => ( move ( x lambda ( $0 ( s0 ) ) )\n"
+            "                  ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n"
+            "bad.txt:15:16: error: the step uses 1 placeholders, the words have 0\n"
+            "clause: zoom => ( move ( x lambda ( $0 ( s0 ) ) ) )\n"
+            "               ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n");
 }
 
 TEST(Clauses, AlignsOnlyUnambiguousPairsAndRenumbersLocally) {
