@@ -108,6 +108,50 @@ TEST_F(EndToEnd, UnknownRoutineIsADiagnosticNamingTheLine) {
       << bad.rendered;
 }
 
+// Issue 10: what no schema action does is refused, naming the words, and the
+// whole line fails when any clause of it does.
+TEST_F(EndToEnd, OutOfScopeCommandsAreRefusedNamingTheWords) {
+  Compiled c = compile("r.txt", "make me a sandwich\nfind the buoy then take a photo\n12345\nrun patrol twice\n");
+  EXPECT_TRUE(c.program.forms.empty());
+  EXPECT_EQ(c.rendered,
+            "r.txt:1:1: error: cannot understand \"make me a sandwich\": could not place \"make\" and \"sandwich\"; the "
+            "actions this robot has are: move, flatten, say, clean, bring, find, grab, goal, gate\n"
+            "make me a sandwich\n"
+            "^~~~\n"
+            "r.txt:2:20: error: cannot understand \"take a photo\": could not place \"take\" and \"photo\"; the actions "
+            "this robot has are: move, flatten, say, clean, bring, find, grab, goal, gate\n"
+            "find the buoy then take a photo\n"
+            "                   ^~~~\n"
+            "r.txt:3:1: error: cannot understand \"12345\": no word of it names an action; the actions this robot has "
+            "are: move, flatten, say, clean, bring, find, grab, goal, gate\n"
+            "12345\n"
+            "^~~~~\n"
+            "r.txt:4:5: error: no routine named \"patrol\" is defined (define it on a line of its own: \"patrol: ...\")\n"
+            "run patrol twice\n"
+            "    ^~~~~~\n");
+}
+
+// Each clause group is decoded on its own, so twelve steps read like one.
+TEST_F(EndToEnd, TwelveStepsComeOutStepByStep) {
+  Compiled c = compile("long.txt",
+                       "say start, find the red buoy, grab it, bring it back, flatten 2, roll 30 degrees, "
+                       "pitch 10 units, yaw 20 units, do the gate task, say halfway, clean the lens, do the goal task\n");
+  ASSERT_FALSE(c.diagnostics.has_errors()) << c.rendered;
+  EXPECT_EQ(emit_lf(c.program),
+            "( seq ( say ( words lambda ( $0 ( \"start\" ) ) ) ) ( find ( val lambda ( $1 ( \"red buoy\" ) ) ) ) "
+            "( grab ( val lambda ( $2 ( \"red buoy\" ) ) ) ) ( bring ( val lambda ( $3 ( \"red buoy\" ) ) ) ) "
+            "( flatten ( num lambda ( $4 ( 2 ) ) ) ) ( move ( roll lambda ( $5 ( 30 ) ) ) ) "
+            "( move ( pitch lambda ( $6 ( 10 ) ) ) ) ( move ( yaw lambda ( $7 ( 20 ) ) ) ) ( gate ) "
+            "( say ( words lambda ( $8 ( \"halfway\" ) ) ) ) ( clean ( obj lambda ( $9 ( \"lens\" ) ) ) ) ( goal ) )\n");
+}
+
+TEST_F(EndToEnd, TrailingRepeatTakesTheRestAndOneActionPerPhrase) {
+  Compiled c = compile("rep.txt", "pass through the gate, then repeat 3 times: say ping, tidy up\n");
+  ASSERT_FALSE(c.diagnostics.has_errors()) << c.rendered;
+  EXPECT_EQ(emit_lf(c.program),
+            "( seq ( gate ) ( repeat 3 ( seq ( say ( words lambda ( $0 ( \"ping\" ) ) ) ) ( clean ) ) ) )\n");
+}
+
 TEST_F(EndToEnd, MegabyteLineBecomesOneValue) {
   std::string line = "say \"";
   line.append(1 << 20, 'a');
