@@ -110,14 +110,31 @@ bool is_axis_name(std::string_view name) {
 // is down); the model only placed the number. So a Move parameter whose value
 // came with a direction word becomes that direction parameter; when the
 // command also named an axis, the axis stays unless it is the direction's own.
-void apply_directions(std::vector<std::string>& lf, const text::Utterance& utterance) {
+// A direction word whose sense is negative on any axis (the contract's FLU
+// sign, which is also the plain reading of "back", "down", "right").
+bool negative_sense(std::string_view direction) {
+  return direction == "back" || direction == "down" || direction == "right" || direction == "turn_right";
+}
+
+void apply_directions(std::vector<std::string>& lf, text::Utterance& utterance) {
   for (std::size_t p = 1; p + 4 < lf.size(); ++p) {
     if (lf[p] != "lambda" || lf[p + 1] != "(") continue;
     const auto value = indexed_token(lf[p + 4], 's');
     if (!value || *value >= static_cast<int>(utterance.values.size())) continue;
-    const text::ExtractedValue& extracted = utterance.values[*value];
+    text::ExtractedValue& extracted = utterance.values[*value];
     if (extracted.direction.empty() || !is_axis_name(lf[p - 1])) continue;
-    if (!extracted.axis_named || lf[p - 1] == axis_of_direction(extracted.direction)) lf[p - 1] = extracted.direction;
+    if (!extracted.axis_named || lf[p - 1] == axis_of_direction(extracted.direction)) {
+      lf[p - 1] = extracted.direction;
+    } else if (auto* number = std::get_if<ast::Number>(&extracted.value); number && negative_sense(extracted.direction)) {
+      // "move backwards 3 in the y direction": the named axis, the word's sign.
+      number->value = -number->value;
+      if (!number->spelling.empty() && number->spelling.front() == '-') {
+        number->spelling.erase(0, 1);
+      } else {
+        number->spelling.insert(number->spelling.begin(), '-');
+      }
+    }
+    extracted.direction.clear();  // applied once
   }
 }
 
@@ -340,7 +357,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
   ast::Program program;
   std::map<int, std::string> lf_of_line;
   for (Command& command : commands) {
-    const text::Utterance& utterance = command.utterance;
+    text::Utterance& utterance = command.utterance;
     const std::string_view line_text = file.line(command.line);
     bool ok = !utterance.groups.empty();
     if (!ok) diagnostics.error(whole_line(file, command.line), "nothing to do in this command");

@@ -193,7 +193,7 @@ class Canonicalizer {
       if (std::optional<std::size_t> next = rewrite_at(i, out)) {
         i = *next;
       } else {
-        out.push_back(std::move(items_[i++]));
+        out.push_back(items_[i++]);  // a copy: clause_start() looks back at items_
       }
     }
     items_ = std::move(out);
@@ -361,12 +361,11 @@ class Canonicalizer {
   // reading goes on, or nullopt to keep items_[i] as it is.
   std::optional<std::size_t> rewrite_at(std::size_t i, std::vector<Item>& out) {
     if (auto next = turn_phrase_at(i, out)) return next;  // may start at the number "half"
-    if (items_[i].kind != ItemKind::Word) return std::nullopt;
+    if (auto next = bare_motion_at(i, out)) return next;  // may start at a number
     if (auto next = task_phrase_at(i, out)) return next;
     if (auto next = area_clean_at(i, out)) return next;
     if (auto next = level_off_at(i, out)) return next;
     if (auto next = motion_at(i, out)) return next;
-    if (auto next = bare_motion_at(i, out)) return next;
     return std::nullopt;
   }
 
@@ -485,7 +484,7 @@ class Canonicalizer {
     static constexpr std::string_view cleaners[] = {"clean", "tidy", "declutter", "wash", "scrub", "neaten"};
     static constexpr std::string_view area_words[] = {"up", "the", "this", "area", "place", "everything", "all",
                                                       "room", "space", "around", "here", "pool", "surroundings"};
-    if (!in(items_[i].text, cleaners)) return std::nullopt;
+    if (items_[i].kind != ItemKind::Word || !in(items_[i].text, cleaners)) return std::nullopt;
     for (std::string_view seed_words : {"this area", "this thing", "this space", "this room", "this object", "area"})
       if (match(i + 1, seed_words) > 0 && clause_end(i + 1 + match(i + 1, seed_words))) return std::nullopt;
     std::size_t k = i + 1;
@@ -544,6 +543,7 @@ class Canonicalizer {
       return n;
     };
     k += take_direction(k);
+    if (!verb->implied.empty() && word_is(k, "to") && is_number(k + 1)) ++k;  // "dive to 3 meters"
     std::size_t axis_length = 0;
     std::optional<char> axis = axis_at(k, axis_length);  // "move in the x direction 3 meters"
     if (axis) k += axis_length;
@@ -577,9 +577,9 @@ class Canonicalizer {
       if (axis) {
         // The seed's own wording ("move backwards s2 in the x direction"): the
         // tokens stay, the direction only gives the sign.
-        for (std::size_t j = i; j < number; ++j) out.push_back(std::move(items_[j]));
+        for (std::size_t j = i; j < number; ++j) out.push_back(items_[j]);
         out.push_back(std::move(value));
-        for (std::size_t j = number + 1; j < k; ++j) out.push_back(std::move(items_[j]));
+        for (std::size_t j = number + 1; j < k; ++j) out.push_back(items_[j]);
         return k;
       }
       emit_translation(out, translation.empty() ? "x" : axis_of(translation), std::move(value), source);
@@ -588,9 +588,9 @@ class Canonicalizer {
     value.direction = rotation_direction(verb->motion, sense);
     if (!said_direction && verb->words == rotation_verb(verb->motion)) {
       // "roll 30 degrees", "yaw s2": already the seed's wording.
-      for (std::size_t j = i; j < number; ++j) out.push_back(std::move(items_[j]));
+      for (std::size_t j = i; j < number; ++j) out.push_back(items_[j]);
       out.push_back(std::move(value));
-      for (std::size_t j = number + 1; j < k; ++j) out.push_back(std::move(items_[j]));
+      for (std::size_t j = number + 1; j < k; ++j) out.push_back(items_[j]);
       return k;
     }
     emit_rotation(out, verb->motion, std::move(value), source);
@@ -608,7 +608,17 @@ class Canonicalizer {
       translation = before->translation;
       k += length;
     }
-    if (translation.empty()) return std::nullopt;
+    if (translation.empty()) {
+      // "..., and 2 meters to the left": number, unit, direction.
+      if (!is_number(i) || !items_[i].has_unit || items_[i].unit.empty()) return std::nullopt;
+      const Direction* after = direction_at(i + 2, length);
+      if (after == nullptr || after->translation.empty()) return std::nullopt;
+      Item value = std::move(items_[i]);
+      value.direction = std::string(after->translation);
+      const ByteRange source = span(i, i + 2 + length);
+      emit_translation(out, axis_of(after->translation), std::move(value), source);
+      return i + 2 + length;
+    }
     while (std::size_t n = approximation_at(k)) k += n;
     if (!is_number(k)) return std::nullopt;
     const std::size_t number = k++;

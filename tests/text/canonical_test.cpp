@@ -47,6 +47,8 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       {"move backwards 2 in the x direction", "move backwards s0 in the x direction", 2, "", "back", true},
       {"move 2 feet in the x direction", "move s0 feet in the x direction", 2, "ft", "", true},
       {"level off at 2 meters", "flatten s0", 2, "m", ""},
+      {"dive to 3 meters", "move s0 in the z direction", 3, "m", "down"},
+      {"then 2 meters to the left", "then move s0 in the y direction", 2, "m", "left"},
   };
   for (const MotionRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
