@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
 #include "nlbtc/text.hpp"
@@ -11,13 +12,6 @@ namespace nlbtc::frontend {
 namespace {
 
 std::vector<std::string> split_tokens(std::string_view text) { return nn::tokenize(text); }
-
-// The stand-in "r<k>" the model reads instead of the k-th routine name.
-std::string routine_token(int k) {
-  std::string token(1, 'r');
-  token += std::to_string(k);
-  return token;
-}
 
 std::string join_tokens(const std::vector<std::string>& tokens) {
   std::string out;
@@ -38,16 +32,6 @@ struct Command {
   text::Utterance utterance;
 };
 
-std::optional<int> indexed_token(std::string_view token, char prefix) {
-  if (token.size() < 2 || token[0] != prefix) return std::nullopt;
-  int value = 0;
-  for (char c : token.substr(1)) {
-    if (c < '0' || c > '9' || value > 100000) return std::nullopt;
-    value = value * 10 + (c - '0');
-  }
-  return value;
-}
-
 bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
   return k + 1 < tokens.size() && !tokens[k].empty() &&
          tokens[k].find_first_not_of("0123456789") == std::string::npos && tokens[k + 1] == "times";
@@ -66,22 +50,22 @@ LocalGroup localize(const text::Utterance& utterance, const text::ClauseGroup& g
   LocalGroup local;
   for (std::size_t k = group.begin; k < group.end; ++k) {
     std::string token = utterance.tokens[k];
-    if (auto value = indexed_token(token, 's'); value && *value < static_cast<int>(utterance.values.size())) {
+    if (auto value = lf::parse_placeholder(token); value && *value < static_cast<int>(utterance.values.size())) {
       auto found = std::find(local.value_of_local.begin(), local.value_of_local.end(), *value);
       if (found == local.value_of_local.end()) {
         local.value_of_local.push_back(*value);
         local.context.value_is_number.push_back(std::holds_alternative<ast::Number>(utterance.values[*value].value));
         found = local.value_of_local.end() - 1;
       }
-      token = "s" + std::to_string(found - local.value_of_local.begin());
-    } else if (auto routine = indexed_token(token, 'r');
+      token = lf::placeholder_token(static_cast<int>(found - local.value_of_local.begin()));
+    } else if (auto routine = lf::parse_routine(token);
                routine && *routine < static_cast<int>(utterance.routines.size())) {
       auto found = std::find(local.routine_of_local.begin(), local.routine_of_local.end(), *routine);
       if (found == local.routine_of_local.end()) {
         local.routine_of_local.push_back(*routine);
         found = local.routine_of_local.end() - 1;
       }
-      token = routine_token(static_cast<int>(found - local.routine_of_local.begin()));
+      token = lf::routine_token(static_cast<int>(found - local.routine_of_local.begin()));
     }
     local.tokens.push_back(std::move(token));
   }
@@ -119,7 +103,7 @@ bool negative_sense(std::string_view direction) {
 void apply_directions(std::vector<std::string>& lf, text::Utterance& utterance) {
   for (std::size_t p = 1; p + 4 < lf.size(); ++p) {
     if (lf[p] != "lambda" || lf[p + 1] != "(") continue;
-    const auto value = indexed_token(lf[p + 4], 's');
+    const auto value = lf::parse_placeholder(lf[p + 4]);
     if (!value || *value >= static_cast<int>(utterance.values.size())) continue;
     text::ExtractedValue& extracted = utterance.values[*value];
     if (extracted.direction.empty() || !is_axis_name(lf[p - 1])) continue;
@@ -193,7 +177,7 @@ constexpr std::string_view kActionWords[] = {
 };
 
 bool is_value_token(std::string_view token) {
-  return indexed_token(token, 's') || indexed_token(token, 'r') ||
+  return lf::parse_placeholder(token) || lf::parse_routine(token) ||
          (!token.empty() && token.find_first_not_of("0123456789") == std::string::npos);
 }
 
@@ -242,7 +226,7 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
   for (std::size_t k = group.begin; k < group.end; ++k) {
     const std::string& token = utterance.tokens[k];
     if (is_value_token(token)) {
-      if (indexed_token(token, 'r')) has_action = true;
+      if (lf::parse_routine(token)) has_action = true;
       continue;
     }
     if (std::find(std::begin(kActionWords), std::end(kActionWords), token) != std::end(kActionWords) ||
@@ -378,12 +362,12 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       }
       std::vector<std::string> lf_tokens = split_tokens(lf);
       for (std::string& token : lf_tokens) {
-        if (auto value = indexed_token(token, 's'); value && *value < static_cast<int>(local.value_of_local.size())) {
-          token = "s" + std::to_string(local.value_of_local[*value]);
-        } else if (auto lambda = indexed_token(token, '$');
+        if (auto value = lf::parse_placeholder(token); value && *value < static_cast<int>(local.value_of_local.size())) {
+          token = lf::placeholder_token(local.value_of_local[*value]);
+        } else if (auto lambda = lf::parse_lambda_var(token);
                    lambda && *lambda < static_cast<int>(local.value_of_local.size())) {
-          token = "$" + std::to_string(local.value_of_local[*lambda]);
-        } else if (auto routine = indexed_token(token, 'r');
+          token = lf::lambda_var_token(local.value_of_local[*lambda]);
+        } else if (auto routine = lf::parse_routine(token);
                    routine && *routine < static_cast<int>(local.routine_of_local.size())) {
           token = utterance.routines[local.routine_of_local[*routine]].name;
         }

@@ -21,6 +21,7 @@
 #include "canonical.hpp"
 #include "lexer.hpp"
 #include "lexicon.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/text.hpp"
 
 namespace nlbtc::text {
@@ -36,10 +37,7 @@ enum class Mode {
   NormalizeOnly,  // already anonymized text: s<k> stay, nothing is taken out
 };
 
-bool is_placeholder_word(std::string_view word) {
-  if (word.size() < 2 || word[0] != 's') return false;
-  return std::all_of(word.begin() + 1, word.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
+bool is_placeholder_word(std::string_view word) { return classify_lf_token(word) == Terminal::Placeholder; }
 
 bool is_connector_token(std::string_view token) {
   for (const auto& connector : lexicon::connectors())
@@ -351,10 +349,8 @@ class Scanner {
       push_token("and");
     pending_break_ = false;
     clause_start_ = false;
-    std::string token = "s";
-    token.append(std::to_string(utterance.values.size()));
     current_source_ = source;
-    push_token(std::move(token));
+    push_token(lf::placeholder_token(static_cast<int>(utterance.values.size())));
     ExtractedValue extracted;
     extracted.value = std::move(value);
     extracted.source = source;
@@ -372,9 +368,7 @@ class Scanner {
     std::size_t index = 0;
     while (index < routines.size() && routines[index].name != item.text) ++index;
     if (index == routines.size()) routines.push_back(RoutineCall{item.text, item.source});
-    std::string token = "r";
-    token.append(std::to_string(index));
-    emit_token(std::move(token));
+    emit_token(lf::routine_token(static_cast<int>(index)));
   }
 
   void emit_words(std::size_t k, std::size_t count) {
@@ -596,7 +590,7 @@ class Scanner {
   static bool starts_step(const std::vector<std::string>& tokens, std::size_t k) {
     if (k >= tokens.size()) return false;
     const std::string& word = tokens[k];
-    if (word.size() >= 2 && word[0] == 'r' && word.find_first_not_of("0123456789", 1) == std::string::npos) return true;
+    if (lf::parse_routine(word)) return true;
     return lexicon::is_command_verb(word) || word == "before" || word == "once" || word == "when";
   }
 
