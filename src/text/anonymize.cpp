@@ -355,6 +355,7 @@ class Scanner {
     extracted.value = std::move(value);
     extracted.source = source;
     if (number != nullptr) {
+      if (auto* bound = std::get_if<ast::Number>(&extracted.value)) bound->unit = number->unit;
       extracted.unit = number->unit;
       extracted.direction = number->direction;
       extracted.axis_named = number->axis_named;

@@ -17,8 +17,8 @@ namespace {
 // Measured with model/robot.nlbtc as trained by scripts/train-model.sh.
 constexpr int kTestExamples = 250;
 constexpr int kExactPublishedBeam5 = 200;  // 80.0% against the published gold
-constexpr int kExactAuditedBeam5 = 243;    // 97.2% against the audited labels
-constexpr int kExactAuditedGreedy = 243;
+constexpr int kExactAuditedBeam5 = 246;    // 98.4% against the audited labels
+constexpr int kExactAuditedGreedy = 246;
 
 std::string first_existing(std::initializer_list<std::string> paths) {
   for (const std::string& p : paths)
