@@ -59,6 +59,7 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
     const ExtractedValue& value = result.utterance.values[0];
     ASSERT_TRUE(std::holds_alternative<ast::Number>(value.value));
     EXPECT_DOUBLE_EQ(std::get<ast::Number>(value.value).value, row.value);
+    EXPECT_EQ(std::get<ast::Number>(value.value).unit, row.unit);  // what sema converts
     EXPECT_EQ(value.unit, row.unit);
     EXPECT_EQ(value.direction, row.direction);
     EXPECT_EQ(value.axis_named, row.axis_named);

@@ -36,6 +36,13 @@ std::string describe(const BoundValue& value) {
   return "String{\"" + std::get<ast::String>(value).text + "\"}";
 }
 
+// These tables are about which values are taken out; the unit each number
+// carries is checked in canonical_test.cpp.
+BoundValue without_unit(BoundValue value) {
+  if (auto* number = std::get_if<ast::Number>(&value)) number->unit.clear();
+  return value;
+}
+
 void check_rows(const std::vector<Row>& rows, const AnonymizeOptions& options = {}) {
   for (const Row& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
@@ -45,7 +52,7 @@ void check_rows(const std::vector<Row>& rows, const AnonymizeOptions& options = 
     ASSERT_EQ(result.utterance.values.size(), row.values.size());
     for (std::size_t k = 0; k < row.values.size(); ++k) {
       const ExtractedValue& got = result.utterance.values[k];
-      EXPECT_EQ(got.value, row.values[k].value) << "s" << k << ": got " << describe(got.value);
+      EXPECT_EQ(without_unit(got.value), row.values[k].value) << "s" << k << ": got " << describe(got.value);
       ASSERT_LE(got.source.end, row.typed.size());
       EXPECT_EQ(row.typed.substr(got.source.begin, got.source.end - got.source.begin), row.values[k].written)
           << "s" << k;
@@ -358,7 +365,7 @@ TEST(Extraction, OptionsForFallbackAndArticles) {
 
 TEST(Extraction, BoundValuesFeedBindPlaceholders) {
   const AnonymizeResult result = anonymize("move 2.5 feet in the x direction then say \"gate passed\"");
-  const std::vector<BoundValue> expected = {ast::Number{2.5, "2.5"}, ast::String{"gate passed"}};
+  const std::vector<BoundValue> expected = {ast::Number{2.5, "2.5", "ft"}, ast::String{"gate passed"}};
   EXPECT_EQ(result.utterance.bound_values(), expected);
 }
 
