@@ -451,6 +451,13 @@ class Canonicalizer {
     std::string_view task;
     if (word_is(k, "gate")) task = "gate";
     if (word_is(k, "goal")) task = "goal";
+    if (mover && k > i + n && word_is(k, "it")) {
+      // "find the gate and then pass through it": the task named last.
+      for (std::size_t j = i; j-- > 0 && task.empty();) {
+        if (word_is(j, "gate")) task = "gate";
+        if (word_is(j, "goal")) task = "goal";
+      }
+    }
     if (task.empty()) return std::nullopt;
     ++k;
     bool named_task = false;

@@ -84,6 +84,7 @@ TEST(Canonical, PronounsParticlesAndOnePhraseOneAction) {
       {"pass through the gate", "do the gate task", {}},
       {"go to the gate", "do the gate task", {}},
       {"head to the goal", "do the goal task", {}},
+      {"find the gate and then pass through it", "find the s0 then do the gate task", {"gate"}},
       {"do the gate", "do the gate task", {}},
       {"tidy up", "clean up", {}},
       {"clean the area", "clean up", {}},
