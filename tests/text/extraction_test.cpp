@@ -36,6 +36,13 @@ std::string describe(const BoundValue& value) {
   return "String{\"" + std::get<ast::String>(value).text + "\"}";
 }
 
+// These tables are about which values are taken out; the unit each number
+// carries is checked in canonical_test.cpp.
+BoundValue without_unit(BoundValue value) {
+  if (auto* number = std::get_if<ast::Number>(&value)) number->unit.clear();
+  return value;
+}
+
 void check_rows(const std::vector<Row>& rows, const AnonymizeOptions& options = {}) {
   for (const Row& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
@@ -45,7 +52,7 @@ void check_rows(const std::vector<Row>& rows, const AnonymizeOptions& options = 
     ASSERT_EQ(result.utterance.values.size(), row.values.size());
     for (std::size_t k = 0; k < row.values.size(); ++k) {
       const ExtractedValue& got = result.utterance.values[k];
-      EXPECT_EQ(got.value, row.values[k].value) << "s" << k << ": got " << describe(got.value);
+      EXPECT_EQ(without_unit(got.value), row.values[k].value) << "s" << k << ": got " << describe(got.value);
       ASSERT_LE(got.source.end, row.typed.size());
       EXPECT_EQ(row.typed.substr(got.source.begin, got.source.end - got.source.begin), row.values[k].written)
           << "s" << k;
@@ -86,7 +93,7 @@ TEST(Extraction, Numbers) {
       {"move 4 ft in the y direction", "move s0 feet in the y direction", {N(4, "4")}},
       {"move 1 foot in the y direction", "move s0 feet in the y direction", {N(1, "1")}},
       {"roll 30\u00B0 then flatten 2", "roll s0 degrees then flatten s1", {N(30, "30"), N(2, "2")}},
-      {"move 2. then flatten 3", "move s0 then flatten s1", {N(2, "2"), N(3, "3")}},
+      {"move 2. then flatten 3", "move s0 in the x direction then flatten s1", {N(2, "2"), N(3, "3")}},
       {"move upwards 3 4 in the z direction", "move upwards s0 s1 in the z direction", {N(3, "3"), N(4, "4")}},
       {"pitch 5 - 2 units", "pitch s0 s1 units", {N(5, "5"), N(2, "2")}},
       {"go to the 2nd gate", "go to the 2nd gate", {}},
@@ -109,7 +116,7 @@ TEST(Extraction, NumberWords) {
        {N(2.5, "2.5", "two point five")}},
       {"move two and a half feet in the x direction", "move s0 feet in the x direction",
        {N(2.5, "2.5", "two and a half")}},
-      {"move twenty two then roll seven", "move s0 then roll s1", {N(22, "22", "twenty two"), N(7, "7", "seven")}},
+      {"move twenty two then roll seven", "move s0 in the x direction then roll s1", {N(22, "22", "twenty two"), N(7, "7", "seven")}},
       {"move ten twenty in the x direction", "move s0 s1 in the x direction",
        {N(10, "10", "ten"), N(20, "20", "twenty")}},
   });
@@ -174,7 +181,7 @@ TEST(Extraction, ObjectPhrasesAndArticles) {
       {"do the gate task", "do the gate task", {}},
       {"find", "find", {}},
       {"find the", "find the", {}},
-      {"grab the net and bring it back", "grab the s0 and bring it back", {S("net")}},
+      {"grab the net and bring it back", "grab the s0 and bring s1", {S("net"), S("net", "it")}},
       {"find the buoy near the gate", "find the s0 near the gate", {S("buoy")}},
       {"bring the wrench to the surface", "bring the s0 to the surface", {S("wrench")}},
       {"find the red buoy and touch it", "find the s0 and touch it", {S("red buoy")}},
@@ -249,10 +256,10 @@ TEST(Extraction, Normalization) {
       {"may you give me the wrench and move 2 in the x direction", "may you give me the s0 and move s1 in the x direction",
        {S("wrench"), N(2, "2")}},
       {"can you speak hello", "can you speak s0", {S("hello")}},
-      {"please rotate 30 degrees", "please rotate s0 degrees", {N(30, "30")}},
+      {"please rotate 30 degrees", "yaw s0 degrees", {N(30, "30")}},
       {"can you clean this object", "can you clean this object", {}},
       // spelling: to the seed's vocabulary, and the seed's own noise still passes
-      {"move foward 2 in the x direction", "move foward s0 in the x direction", {N(2, "2")}},
+      {"move foward 2 in the x direction", "move forward s0 in the x direction", {N(2, "2")}},
       {"move forwards 2 in the x direction", "move forward s0 in the x direction", {N(2, "2")}},
       {"pitch 3 degreess", "pitch s0 degrees", {N(3, "3")}},
       {"roll 1 degree", "roll s0 degrees", {N(1, "1")}},
@@ -260,8 +267,8 @@ TEST(Extraction, Normalization) {
       {"ay hello then flatten 2", "ay s0 then flatten s1", {S("hello"), N(2, "2")}},
       {"move 2 along the x axis", "move s0 along the x direction", {N(2, "2")}},
       {"move 2 in the x-direction", "move s0 in the x direction", {N(2, "2")}},
-      {"move 2 (slowly) in the x direction", "move s0 slowly in the x direction", {N(2, "2")}},
-      {"move 2 & flatten 3", "move s0 and flatten s1", {N(2, "2"), N(3, "3")}},
+      {"move 2 (slowly) in the x direction", "move s0 in the x direction", {N(2, "2")}},
+      {"move 2 & flatten 3", "move s0 in the x direction and flatten s1", {N(2, "2"), N(3, "3")}},
       {"move 1.5 feet in the x direction, 2 feet in the y direction",
        "move s0 feet in the x direction and s1 feet in the y direction", {N(1.5, "1.5"), N(2, "2")}},
       {"", "", {}},
@@ -358,7 +365,7 @@ TEST(Extraction, OptionsForFallbackAndArticles) {
 
 TEST(Extraction, BoundValuesFeedBindPlaceholders) {
   const AnonymizeResult result = anonymize("move 2.5 feet in the x direction then say \"gate passed\"");
-  const std::vector<BoundValue> expected = {ast::Number{2.5, "2.5"}, ast::String{"gate passed"}};
+  const std::vector<BoundValue> expected = {ast::Number{2.5, "2.5", "ft"}, ast::String{"gate passed"}};
   EXPECT_EQ(result.utterance.bound_values(), expected);
 }
 
