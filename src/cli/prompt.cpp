@@ -1,9 +1,11 @@
 // The interactive prompt: stdin at a terminal is a conversation. Each command
-// is compiled and answered at once with its tree, one line per node; a bad one
+// is compiled and answered at once with its plain-English read-back (`tree`
+// shows its tree, one line per node; `xml` the XML); a bad one
 // is explained without ending the session. Lines are edited and recalled with
 // libedit; routines defined on one line ("patrol: ...") are known to the next.
 #include <editline/readline.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -26,6 +28,7 @@ constexpr const char* kHelp =
     "Words the prompt itself understands:\n"
     "  help       this text\n"
     "  routines   the routines defined so far\n"
+    "  tree       the behavior tree of the last answer, one line per node\n"
     "  xml        the BehaviorTree.CPP XML of the last answer\n"
     "  quit, exit leave (so does Ctrl-D)\n";
 
@@ -109,6 +112,8 @@ class Session {
     } else if (word == "routines") {
       if (routines_.empty()) out_ << "no routines yet (define one with \"name: command\")\n";
       for (const Routine& routine : routines_) out_ << printable(routine.line) << "\n";
+    } else if (word == "tree") {
+      out_ << (last_tree_.empty() ? "nothing compiled yet\n" : last_tree_);
     } else if (word == "xml") {
       out_ << (last_xml_.empty() ? "nothing compiled yet\n" : last_xml_);
     } else {
@@ -140,13 +145,36 @@ class Session {
       routines_.push_back({*label, line});
       tree = printable(*label) + ":\n" + tree;
     }
-    out_ << tree;
+    last_tree_ = tree;
     last_xml_ = result.xml;
+    out_ << read_back(result.text, label);
+  }
+
+  // The plain-English read-back (emit_text) of what was typed: the main
+  // trees' part for a command, the routine's part for a definition (the
+  // other routines of the session are not news).
+  static std::string read_back(const std::string& text, const std::optional<std::string>& label) {
+    std::size_t begin = 0;
+    if (label) {
+      const std::string heading = "routine " + *label + ":\n";
+      begin = text.rfind(text.starts_with(heading) ? heading : "\n" + heading);
+      if (begin == std::string::npos) return text;
+      if (text[begin] == '\n') ++begin;
+    }
+    const std::size_t end = std::min(text.find("\n\n", begin), text.size());
+    std::string out;
+    for (std::size_t at = begin; at < end;) {
+      const std::size_t stop = std::min(text.find('\n', at), end);
+      out += printable(std::string_view(text).substr(at, stop - at)) + "\n";
+      at = stop + 1;
+    }
+    return out;
   }
 
   const Compiler& compiler_;
   std::ostream& out_;
   std::vector<Routine> routines_;
+  std::string last_tree_;
   std::string last_xml_;
 };
 

@@ -274,20 +274,25 @@ TEST_F(Cli, InteractiveSessionAnswersEachLineCompactly) {
   const RunResult r = run("--interactive",
                           "patrol: yaw 45 units then find the red buoy\n"
                           "run patrol twice\n"
+                          "tree\n"
                           "say \"\n"
                           "routines\n"
                           "say \"hello\" then flatten 2.5\n"
+                          "tree\n"
                           "quit\n"
                           "say \"never compiled\"\n");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out,
-            "patrol:\n"
-            "  Sequence\n"
-            "    Move yaw=45\n"
-            "    Find val=\"red buoy\"\n"
+            "routine patrol:\n"
+            "  1. turn left 45\u00b0 (yaw = +45)\n"
+            "  2. find \"red buoy\"\n"
+            "2 times:\n"
+            "  1. run routine patrol\n"
             "Repeat 2 times\n"
             "  run patrol\n"
             "patrol: yaw 45 units then find the red buoy\n"
+            "1. say \"hello\"\n"
+            "2. level off at a depth (num = 2.5)\n"
             "Sequence\n"
             "  Say words=\"hello\"\n"
             "  Flatten num=2.5\n");
@@ -345,11 +350,11 @@ TEST_F(Cli, PromptAtATerminalHasLineEditingAndHistory) {
     ASSERT_EQ(::write(master, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
   };
   type("say \"hello\" then flatten 2.5\r");
-  ASSERT_TRUE(read_until(master, "Flatten num=2.5", seen)) << seen;
-  seen.erase(0, seen.find("Flatten num=2.5"));  // wait for the prompt after the answer
+  ASSERT_TRUE(read_until(master, "(num = 2.5)", seen)) << seen;
+  seen.erase(0, seen.find("(num = 2.5)"));  // wait for the prompt after the answer
   ASSERT_TRUE(read_until(master, "nlbtc> ", seen)) << seen;
   type("\x1b[A\x7f\x7f\x7f" "7\r");  // Up, three Backspaces, "7", Enter
-  ASSERT_TRUE(read_until(master, "Flatten num=7", seen)) << seen;
+  ASSERT_TRUE(read_until(master, "(num = 7)", seen)) << seen;
   type("quit\r");
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
