@@ -7,7 +7,7 @@
 #include "nlbtc/nn.hpp"
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
-#include "resources.hpp"
+#include "nlbtc/resources.hpp"
 
 namespace nlbtc {
 
@@ -40,6 +40,16 @@ Schema read_schema(const std::string& path) {
                         std::move(diagnostics));
   }
   return std::move(*schema);
+}
+
+// `explicit_path`, or the shipped file found by nlbtc_resources; a missing
+// one is this API's own error type, naming every place looked.
+std::string shipped_or(std::string_view relative, const std::string& explicit_path) {
+  try {
+    return find_resource(relative, explicit_path);
+  } catch (const ResourceError& e) {
+    throw CompilerError(e.what());
+  }
 }
 
 bool before(const SourcePosition& a, const SourcePosition& b) {
@@ -86,12 +96,10 @@ Compiler Compiler::load(const CompilerOptions& options) {
   }
   auto loaded = std::make_shared<Loaded>();
   loaded->options = options;
-  loaded->schema_path =
-      options.schema_path.empty() ? compiler_detail::default_resource("schema/robot.xml") : options.schema_path;
+  loaded->schema_path = shipped_or(kDefaultSchema, options.schema_path);
   loaded->schema = read_schema(loaded->schema_path);
   if (options.load_model) {
-    loaded->model_path =
-        options.model_path.empty() ? compiler_detail::default_resource("model/robot.nlbtc") : options.model_path;
+    loaded->model_path = shipped_or(kDefaultModel, options.model_path);
     try {
       loaded->model.emplace(nn::Model::load(loaded->model_path));
     } catch (const nn::ModelError& e) {
