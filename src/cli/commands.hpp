@@ -73,8 +73,8 @@ int run_prompt(const Compiler& compiler, bool terminal);
 
 // Reads an input file ("-": stdin); prints the I/O error and returns nullopt on failure.
 std::optional<std::string> read_input(const std::string& path);
-// Prints "nlbtc: error: MESSAGE" to stderr, MESSAGE printable() (it may echo
-// a file name or input).
+// Prints "nlbtc: error: MESSAGE" to stderr, each line of MESSAGE printable()
+// (it may echo a file name or input).
 void report_error(std::string_view message);
 // The name diagnostics give a file: "<stdin>" for "-".
 std::string display_name(const std::string& path);

@@ -72,7 +72,18 @@ std::optional<std::string> read_input(const std::string& path) {
   }
 }
 
-void report_error(std::string_view message) { std::cerr << "nlbtc: error: " << printable(message) << "\n"; }
+void report_error(std::string_view message) {
+  // A message may span lines (a list of places looked); each line is made printable.
+  std::string out = "nlbtc: error: ";
+  for (std::size_t at = 0;;) {
+    const std::size_t end = message.find('\n', at);
+    out += printable(message.substr(at, end == std::string_view::npos ? std::string_view::npos : end - at));
+    if (end == std::string_view::npos) break;
+    out += '\n';
+    at = end + 1;
+  }
+  std::cerr << out << "\n";
+}
 
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
