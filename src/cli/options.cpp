@@ -72,18 +72,17 @@ std::optional<std::string> read_input(const std::string& path) {
   }
 }
 
-// Line by line: a multi-line message (a list of places looked) keeps its
-// layout, while control characters inside a line are still shown escaped.
 void report_error(std::string_view message) {
-  std::string shown;
-  for (std::size_t begin = 0;;) {
-    const std::size_t end = message.find('\n', begin);
-    shown += printable(message.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin));
+  // A message may span lines (a list of places looked); each line is made printable.
+  std::string out = "nlbtc: error: ";
+  for (std::size_t at = 0;;) {
+    const std::size_t end = message.find('\n', at);
+    out += printable(message.substr(at, end == std::string_view::npos ? std::string_view::npos : end - at));
     if (end == std::string_view::npos) break;
-    shown += '\n';
-    begin = end + 1;
+    out += '\n';
+    at = end + 1;
   }
-  std::cerr << "nlbtc: error: " << shown << "\n";
+  std::cerr << out << "\n";
 }
 
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
