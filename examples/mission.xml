@@ -25,7 +25,7 @@
   </BehaviorTree>
   <BehaviorTree ID="Line6">
     <Sequence>
-      <Move x="10"/>
+      <Move x="3.048"/>
       <Gate/>
     </Sequence>
   </BehaviorTree>
@@ -46,7 +46,7 @@
   <BehaviorTree ID="Line9">
     <Sequence>
       <Move yaw="90"/>
-      <Move y="4"/>
+      <Move y="1.2192"/>
     </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="Line10">

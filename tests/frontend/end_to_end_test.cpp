@@ -69,8 +69,8 @@ TEST_F(EndToEnd, ExampleMissionTicksInOrder) {
   const nlbtc::testing::TickResult run = nlbtc::testing::mock_tick(xml, behaviour);
   ASSERT_TRUE(run.success) << run.error;
   const std::vector<std::string> expected = {
-      "Say words=starting the mission", "Flatten num=1.5", "Move x=10", "Gate", "Say words=gate passed",
-      "Move roll=30", "Find val=orange buoy", "Say words=no orange buoy", "Move yaw=90", "Move y=4",
+      "Say words=starting the mission", "Flatten num=1.5", "Move x=3.048", "Gate", "Say words=gate passed",
+      "Move roll=30", "Find val=orange buoy", "Say words=no orange buoy", "Move yaw=90", "Move y=1.2192",
       "Grab val=marker", "Grab val=marker", "Grab val=marker", "Move yaw=45", "Find val=red buoy", "Move yaw=45",
       "Find val=red buoy", "Move pitch=-10", "Flatten num=0.5", "Say words=mission complete"};
   EXPECT_EQ(run.ticks, expected);
@@ -80,7 +80,7 @@ TEST_F(EndToEnd, RealValuesReachTheTree) {
   Compiled c = compile("t", "Move 2.5 feet in the X direction, then say \"gate passed\"!\n");
   ASSERT_FALSE(c.diagnostics.has_errors()) << c.rendered;
   EXPECT_EQ(emit_lf(c.program),
-            "( seq ( move ( x lambda ( $0 ( 2.5 ) ) ) ) ( say ( words lambda ( $1 ( \"gate passed\" ) ) ) ) )\n");
+            "( seq ( move ( x lambda ( $0 ( 2.5 ft ) ) ) ) ( say ( words lambda ( $1 ( \"gate passed\" ) ) ) ) )\n");
 }
 
 TEST_F(EndToEnd, EmptyFileIsAnErrorNotACrash) {
@@ -140,7 +140,7 @@ TEST_F(EndToEnd, TwelveStepsComeOutStepByStep) {
   EXPECT_EQ(emit_lf(c.program),
             "( seq ( say ( words lambda ( $0 ( \"start\" ) ) ) ) ( find ( val lambda ( $1 ( \"red buoy\" ) ) ) ) "
             "( grab ( val lambda ( $2 ( \"red buoy\" ) ) ) ) ( bring ( val lambda ( $3 ( \"red buoy\" ) ) ) ) "
-            "( flatten ( num lambda ( $4 ( 2 ) ) ) ) ( move ( roll lambda ( $5 ( 30 ) ) ) ) "
+            "( flatten ( num lambda ( $4 ( 2 ) ) ) ) ( move ( roll lambda ( $5 ( 30 deg ) ) ) ) "
             "( move ( pitch lambda ( $6 ( 10 ) ) ) ) ( move ( yaw lambda ( $7 ( 20 ) ) ) ) ( gate ) "
             "( say ( words lambda ( $8 ( \"halfway\" ) ) ) ) ( clean ( obj lambda ( $9 ( \"lens\" ) ) ) ) ( goal ) )\n");
 }

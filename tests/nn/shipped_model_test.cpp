@@ -93,7 +93,7 @@ TEST(ShippedModel, EveryKernelAndArchitectureDecodesTheSameBits) {
   const std::uint64_t portable = decode_all("portable");
   EXPECT_EQ(decode_all("avx2"), portable);    // where the CPU lacks a kernel, the best one it has
   EXPECT_EQ(decode_all("avx512"), portable);
-  EXPECT_EQ(portable, 0x9f6babbd2f5e9433ULL);
+  EXPECT_EQ(portable, 0x21503783d6930987ULL);  // model/robot.nlbtc as retrained for issue 10
 }
 
 }  // namespace
