@@ -26,7 +26,7 @@ packages=(
 if [ "$cross_aarch64" = 1 ]; then
   # The target's libraries come from Debian's arm64 packages (multiarch);
   # Eigen and CLI11 are header-only and architecture-independent.
-  packages+=(g++-aarch64-linux-gnu libtinyxml2-dev:arm64 zlib1g-dev:arm64 libfl-dev:arm64
+  packages+=(g++-aarch64-linux-gnu libtinyxml2-dev:arm64 zlib1g-dev:arm64 libfl-dev:arm64 libedit-dev:arm64
              libgtest-dev:arm64 libgmock-dev:arm64)
 fi
 sudo_cmd=()
