@@ -530,6 +530,14 @@ class Scanner {
     return pick && word_is(k, "up");
   }
 
+  // No words, quote or number follow a speech verb (end of the command or a
+  // clause boundary right after it).
+  bool nothing_to_say_at(std::size_t j) const {
+    if (j >= items_.size()) return true;
+    if (items_[j].kind == ItemKind::Quoted || items_[j].kind == ItemKind::Number) return false;
+    return phrase_stop(j, ValueKind::Words, j);
+  }
+
   // After the object: "bring the sample back", "pick it up".
   std::size_t skip_final_particle(std::size_t k, bool pick) const {
     if (particle_at(k, pick) && boundary_at(k + 1)) return k + 1;
@@ -554,6 +562,12 @@ class Scanner {
     }
     if (mode_ == Mode::NormalizeOnly) return j;
     while (j < items_.size() && items_[j].kind == ItemKind::Punct && !boundary_at(j + 1)) ++j;  // "say: hi"
+    if (kind == ValueKind::Words && nothing_to_say_at(j)) {
+      // A bare "say" gave the model nothing to place and it guessed another
+      // action: a wrong tree that looks right. Ask for the words instead.
+      const std::size_t at = j > 0 ? items_[j - 1].source.begin : 0;
+      result_.errors.push_back(TextError{at, "nothing to say: put the words after it, e.g. say \"ready\""});
+    }
     if (j >= items_.size()) return j;
     if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_article(items_[j].text)) {
       const bool quote_follows = j + 1 < items_.size() && items_[j + 1].kind == ItemKind::Quoted;

@@ -32,7 +32,8 @@ constexpr std::array spelling = {
     Rewrite{"metre", "meters"},       Rewrite{"metres", "meters"},      Rewrite{"inch", "inches"},
     Rewrite{"directon", "direction"}, Rewrite{"dirction", "direction"}, Rewrite{"drection", "direction"},
     Rewrite{"axis", "direction"},     Rewrite{"flaten", "flatten"},     Rewrite{"teh", "the"},
-    Rewrite{"thne", "then"},          Rewrite{"ara", "area"},          Rewrite{"manoeuvre", "maneuver"}, Rewrite{"afterward", "afterwards"},
+    Rewrite{"thne", "then"},          Rewrite{"u", "you"},              Rewrite{"thx", "thanks"},
+    Rewrite{"ty", "thanks"},          Rewrite{"ara", "area"},          Rewrite{"manoeuvre", "maneuver"}, Rewrite{"afterward", "afterwards"},
 };
 
 // Short unit forms, only right after a number ("3 m", "3m"): "m" alone is no word.
@@ -129,7 +130,10 @@ constexpr std::string_view pronoun_words[] = {"it", "them", "that", "those", "th
 // Adverbs that change nothing the robot is told: dropped like "please".
 constexpr std::string_view fillers[] = {"please",   "kindly",     "thanks",     "thank you", "quickly", "slowly",
                                         "carefully", "gently",    "immediately", "right away", "asap",  "safely",
-                                        "smoothly", "also",       "right now",  "now",        "real quick"};
+                                        "smoothly", "also",       "right now",  "now",        "real quick",
+                                        // hesitations and chat openers typed or said around a command
+                                        "uh",       "uhh",        "um",         "umm",        "er",      "hmm",
+                                        "just"};
 
 // Longest first. "carry" is no trigger: the seed says "carry out the gate task" (5).
 // Seed counts: say 739, speak 85, detect 106, locate 32, utter 13,

@@ -200,9 +200,23 @@ TEST(Extraction, SpeechPhrases) {
       {"say twenty five", "say s0", {S("twenty five")}},
       {"say hi to the judges", "say s0 to the judges", {S("hi")}},
       {"say hello please", "say s0", {S("hello")}},
-      {"say", "say", {}},
-      {"say then flatten 2", "say then flatten s0", {N(2, "2")}},
   });
+}
+
+// A speech verb with nothing after it used to reach the model, which then
+// guessed another action (a bare "say" became the gate task). It is an error
+// at the verb; the rest of the command is still read.
+TEST(Extraction, SpeechVerbWithNothingToSayIsAnError) {
+  for (const auto& [typed, offset] : std::vector<std::pair<std::string, std::size_t>>{
+           {"say", 0}, {"say then flatten 2", 0}, {"flatten 2 then say", 15}, {"say please", 0}}) {
+    SCOPED_TRACE("typed: " + typed);
+    const AnonymizeResult result = anonymize(typed);
+    ASSERT_EQ(result.errors.size(), 1u);
+    EXPECT_EQ(result.errors.front().offset, offset);
+    EXPECT_EQ(result.errors.front().message, "nothing to say: put the words after it, e.g. say \"ready\"");
+  }
+  EXPECT_TRUE(anonymize("say \"\"").ok());  // an empty quote is something to say: silence, on purpose
+  EXPECT_TRUE(anonymize("say 3").ok());
 }
 
 TEST(Extraction, PhrasesEndAtEachConnector) {
