@@ -141,14 +141,21 @@ std::vector<std::string> steps_of(const std::vector<std::string>& lf) {
 // are moved onto the command's line and quote the LF instead.
 void report_on_line(const DiagnosticList& from, const SourceFile& file, int line, const std::string& lf,
                     DiagnosticList& to) {
+  // The decoded LF is a source of its own: a note points into it with a caret
+  // under the part the finding is about, instead of pasting it into the message.
+  const SourceFile decoded(file.name() + ":" + std::to_string(line) + " (logical form read from this command)", lf);
   for (const Diagnostic& d : from.all()) {
-    std::string message = d.message;
-    if (!lf.empty()) message += " (in the logical form \"" + lf + "\" read from this command)";
     switch (d.severity) {
-      case Severity::Error: to.error(whole_line(file, line), std::move(message)); break;
-      case Severity::Warning: to.warning(whole_line(file, line), std::move(message)); break;
-      case Severity::Note: to.note(whole_line(file, line), std::move(message)); break;
+      case Severity::Error: to.error(whole_line(file, line), d.message); break;
+      case Severity::Warning: to.warning(whole_line(file, line), d.message); break;
+      case Severity::Note: to.note(whole_line(file, line), d.message); break;
     }
+    if (lf.empty() || d.severity == Severity::Note) continue;
+    // The LF was parsed as if it stood on the command's line (ParseOptions.start).
+    const bool on_line = d.range.begin.line == line && d.range.end.line == line;
+    const SourceRange in_lf = on_line ? SourceRange{{1, d.range.begin.column}, {1, d.range.end.column}}
+                                      : SourceRange{{1, 1}, {1, static_cast<int>(lf.size()) + 1}};
+    to.note(decoded, in_lf, "here, in the logical form read from this command");
   }
 }
 
