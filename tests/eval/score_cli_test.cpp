@@ -33,7 +33,7 @@ class ScoreCli : public ::testing::Test {
   ScoreRun score(const std::string& args) const {
     const std::string out = (dir_ / "out").string();
     const std::string err = (dir_ / "err").string();
-    const int status = std::system((std::string(NLBTC_BINARY_DIR) + "/nlbtc score " + args + " >" + out + " 2>" + err).c_str());
+    const int status = std::system((std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc score " + args + " >" + out + " 2>" + err).c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, nlbtc::read_file(out), nlbtc::read_file(err)};
   }
 };
