@@ -34,4 +34,4 @@ target_link_libraries(nlbtc_nn_arch INTERFACE "$<BUILD_INTERFACE:Eigen3::Eigen>"
 
 add_library(nlbtc_nn model.cpp model_file.cpp train.cpp)
 target_include_directories(nlbtc_nn PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(nlbtc_nn PRIVATE nlbtc_nn_arch nlbtc_warnings nlbtc_io ZLIB::ZLIB Threads::Threads)
+target_link_libraries(nlbtc_nn PRIVATE nlbtc_nn_arch nlbtc_warnings nlbtc_io nlbtc_lf_tokens ZLIB::ZLIB Threads::Threads)

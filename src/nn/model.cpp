@@ -6,24 +6,15 @@
 #include <unordered_map>
 
 #include "exact_math.hpp"
+#include "nlbtc/lf_tokens.hpp"
 #include "model_impl.hpp"
 
 namespace nlbtc::nn {
 
 using detail::Mat;
 
-std::vector<std::string> tokenize(std::string_view text) {
-  std::vector<std::string> tokens;
-  std::size_t i = 0;
-  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; };
-  while (i < text.size()) {
-    while (i < text.size() && is_space(text[i])) ++i;
-    const std::size_t start = i;
-    while (i < text.size() && !is_space(text[i])) ++i;
-    if (i > start) tokens.emplace_back(text.substr(start, i - start));
-  }
-  return tokens;
-}
+// Whitespace splitting is the LF's own (lf_tokens); source and target text split the same way.
+std::vector<std::string> tokenize(std::string_view text) { return lf::split_lf_tokens(text); }
 
 // ---------------------------------------------------------------- Vocabulary
 
