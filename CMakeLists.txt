@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(NLBTC_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(NLBTC_SANITIZE_THREAD "Build everything with -fsanitize=thread (not with NLBTC_SANITIZE)" OFF)
 option(NLBTC_WERROR "Make warnings in nlbtc's own code errors (CI turns this on)" OFF)
 # Tests, benchmarks and fuzz targets are for working on nlbtc itself: a project
 # that adds nlbtc with add_subdirectory/FetchContent does not build them.
@@ -35,6 +36,13 @@ find_package(Threads REQUIRED)
 if(NLBTC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(NLBTC_SANITIZE_THREAD)
+  if(NLBTC_SANITIZE)
+    message(FATAL_ERROR "ThreadSanitizer cannot be combined with AddressSanitizer: pick one")
+  endif()
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Warnings on our own code only (generated parser code turns them off per
