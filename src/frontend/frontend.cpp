@@ -37,6 +37,22 @@ bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
          tokens[k].find_first_not_of("0123456789") == std::string::npos && tokens[k + 1] == "times";
 }
 
+// "yaw s0" with no unit word after the number: the seed says it that way only
+// inside a longer command ("yaw s3 then ..."), and as a group of its own the
+// model read it as roll (bare "roll s0" is the seed's commonest roll). The seed's
+// commonest yaw and pitch are "yaw s0 units" / "pitch s0 units" (158 / 225), and
+// "units" means what no unit means (the port's own), so the model reads that.
+// Done here, on what the model reads, because the text stage's tokens are the
+// seed's wording (its coverage test) and the value already knows it has no unit.
+void add_port_unit_to_bare_rotations(std::vector<std::string>& tokens) {
+  for (std::size_t k = 0; k + 1 < tokens.size(); ++k) {
+    if ((tokens[k] != "yaw" && tokens[k] != "pitch") || !lf::parse_placeholder(tokens[k + 1])) continue;
+    const bool unit_follows = k + 2 < tokens.size() && (tokens[k + 2] == "units" || tokens[k + 2] == "degrees" ||
+                                                        tokens[k + 2] == "radians" || tokens[k + 2] == "degreess");
+    if (!unit_follows) tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(k + 2), "units");
+  }
+}
+
 // One clause group as the model reads it: its own placeholders s0, s1 ... and
 // routines r0 ... in order of appearance, mapped back to the utterance's.
 struct LocalGroup {
@@ -69,6 +85,7 @@ LocalGroup localize(const text::Utterance& utterance, const text::ClauseGroup& g
     }
     local.tokens.push_back(std::move(token));
   }
+  add_port_unit_to_bare_rotations(local.tokens);
   for (std::size_t k = 0; k < local.tokens.size(); ++k)
     if (is_count_token(local.tokens, k)) local.context.counts.push_back(std::stoll(local.tokens[k]));
   local.context.routines = static_cast<int>(local.routine_of_local.size());

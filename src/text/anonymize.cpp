@@ -130,6 +130,11 @@ class Scanner {
       spelling = "100", k += 2;
     } else if (word_is(k, "hundred")) {
       spelling = "100", k += 1;
+    } else if (word_is(k, "half") && (word_is(k + 1, "a") || word_is(k + 1, "an")) && k + 2 < items_.size() &&
+               unit_word_for_one(items_[k + 2].text)) {
+      spelling = "0.5", k += 2;  // "dive half a meter"
+    } else if ((word_is(k, "a") || word_is(k, "an")) && k + 1 < items_.size() && unit_word_for_one(items_[k + 1].text)) {
+      spelling = "1", k += 1;  // "go up a meter", "turn an extra degree": one of the unit
     } else if (word_is(k, "a") && word_is(k + 1, "half")) {
       spelling = "0.5", k += 2;
     } else if (word_is(k, "half")) {
@@ -161,6 +166,15 @@ class Scanner {
     return NumberWords{k - i, value, spelling};
   }
 
+  // Unit words that "a" / "an" may count: spelled out, so "a m" or "an in" is no number.
+  static bool unit_word_for_one(std::string_view word) {
+    for (std::string_view unit : {"meters", "meter", "metre", "foot", "feet", "yard", "inches", "inch", "degrees",
+                                  "radian", "centimeters", "centimeter", "centimetre", "millimeter", "millimetre",
+                                  "kilometer", "kilometre"})
+      if (word == unit) return true;
+    return false;
+  }
+
   void merge_number_words() {
     std::vector<Item> merged;
     merged.reserve(items_.size());
@@ -174,6 +188,8 @@ class Scanner {
         merged_number.source = ByteRange{items_[i].source.begin, items_[last].source.end};
         merged.push_back(std::move(merged_number));
         i += number->consumed;
+        if (i < items_.size() && items_[i].kind == ItemKind::Word)  // "a foot": the unit's spelling after a number
+          items_[i].text = std::string(lexicon::respell(items_[i].text, true));
       } else {
         merged.push_back(std::move(items_[i++]));
       }

@@ -101,6 +101,31 @@ constexpr std::array unit_words = {
     UnitWord{"rads", "rad", "degrees"},      UnitWord{"units", "", "units"},
 };
 
+// The seed's verbs and direction words in "VERB [DIR] s0 in the x direction"
+// (move 786, advance 141, walk 27, proceed 12; forward 37, backwards 14, downwards 13,
+// foward 9, upwards 8, back 7, up 5): kept there; any other verb reads "move", any other
+// direction word is dropped (its sense is on the number).
+constexpr std::string_view seed_translation_verbs[] = {"move", "advance", "walk", "proceed", "go", "stroll",
+                                                       "maneuver"};
+constexpr std::string_view seed_axis_directions[] = {"forward", "foward", "backwards", "back",
+                                                     "up",      "upwards", "downwards"};
+
+// Verbs operators use that the seed (so the model) never says, read as the
+// seed's verb for the same action. None of them occurs in the seed; "carry" does
+// only as "carry out the gate task", which stays.
+struct Synonym {
+  std::string_view words;
+  std::string_view seed_verb;
+};
+constexpr std::array verb_synonyms = {
+    Synonym{"search for", "find"}, Synonym{"hunt for", "find"},   Synonym{"look around for", "find"},
+    Synonym{"scan for", "find"},   Synonym{"seek", "find"},       Synonym{"spot", "find"},
+    Synonym{"fetch", "bring"},     Synonym{"retrieve", "bring"},  Synonym{"carry", "bring"},
+    Synonym{"return", "bring"},    Synonym{"collect", "grab"},    Synonym{"grasp", "grab"},
+    Synonym{"grip", "grab"},       Synonym{"announce", "say"},    Synonym{"shout", "say"},
+    Synonym{"yell", "say"},        Synonym{"declare", "say"},     Synonym{"broadcast", "say"},
+};
+
 // Dropped right before a number said with a motion: "like 2 meters", "about 90 degrees".
 constexpr std::string_view approximations[] = {"like",   "about",  "around", "roughly", "approximately",
                                                 "approx", "some",   "maybe",  "just",    "exactly",
@@ -362,6 +387,8 @@ class Canonicalizer {
   std::optional<std::size_t> rewrite_at(std::size_t i, std::vector<Item>& out) {
     if (auto next = turn_phrase_at(i, out)) return next;  // may start at the number "half"
     if (auto next = bare_motion_at(i, out)) return next;  // may start at a number
+    if (auto next = synonym_at(i, out)) return next;
+    if (auto next = here_at(i, out)) return next;
     if (auto next = task_phrase_at(i, out)) return next;
     if (auto next = area_clean_at(i, out)) return next;
     if (auto next = level_off_at(i, out)) return next;
@@ -419,6 +446,39 @@ class Canonicalizer {
     return std::nullopt;
   }
 
+  // "fetch the net" -> "bring the net", "search for the buoy" -> "find the buoy";
+  // not after an article ("find the spot") nor in "carry out" / "return to".
+  std::optional<std::size_t> synonym_at(std::size_t i, std::vector<Item>& out) {
+    if (i > 0 && items_[i - 1].kind == ItemKind::Word && lexicon::is_article(items_[i - 1].text)) return std::nullopt;
+    for (const Synonym& synonym : verb_synonyms) {
+      const std::size_t n = match(i, synonym.words);
+      if (n == 0) continue;
+      if (word_is(i, "carry") && word_is(i + 1, "out")) return std::nullopt;
+      if (word_is(i, "return") && (word_is(i + 1, "to") || word_is(i + 1, "home") || clause_end(i + 1)))
+        return std::nullopt;  // "return to base": no action of the schema
+      out.push_back(word_item(std::string(synonym.seed_verb), span(i, i + n)));
+      return i + n;
+    }
+    return std::nullopt;
+  }
+
+  // "bring it here", "bring the bag back here": the seed says "bring s0 to me".
+  std::optional<std::size_t> here_at(std::size_t i, std::vector<Item>& out) {
+    std::size_t n = 0;
+    for (std::string_view words : {"here", "over here", "back here", "back to me", "back over here"})
+      n = std::max(n, match(i, words));
+    if (n == 0 || !clause_end(i + n) || word_is(i, "to")) return std::nullopt;
+    for (std::size_t j = i; j-- > 0 && !clause_start(j + 1);) {
+      for (std::string_view verb : {"bring", "give", "deliver", "fetch", "retrieve", "carry", "return"})
+        if (word_is(j, verb)) {
+          out.push_back(word_item("to", span(i, i + n)));
+          out.push_back(word_item("me", span(i, i + n)));
+          return i + n;
+        }
+    }
+    return std::nullopt;
+  }
+
   // "pass through the gate", "go to the goal", "do the gate", "complete the gate task" -> "do the gate task".
   std::optional<std::size_t> task_phrase_at(std::size_t i, std::vector<Item>& out) {
     static constexpr std::string_view movers[] = {"go",   "head",     "swim",   "move",  "pass",  "navigate",
@@ -467,7 +527,9 @@ class Canonicalizer {
         named_task = true;
         break;
       }
-    if (!mover && named_task && (word_is(k - 1, "task") || word_is(k - 1, "test"))) return std::nullopt;  // the seed's
+    // "do/perform/execute/carry out the gate task": the seed's own wording stays.
+    const bool seed_doer = word_is(i, "do") || word_is(i, "perform") || word_is(i, "execute") || word_is(i, "carry");
+    if (!mover && seed_doer && named_task && (word_is(k - 1, "task") || word_is(k - 1, "test"))) return std::nullopt;
     const ByteRange source = span(i, k);
     for (std::string_view word : {std::string_view("do"), std::string_view("the"), task, std::string_view("task")})
       out.push_back(word_item(std::string(word), source));
@@ -550,7 +612,8 @@ class Canonicalizer {
       return n;
     };
     k += take_direction(k);
-    if (!verb->implied.empty() && word_is(k, "to") && is_number(k + 1)) ++k;  // "dive to 3 meters"
+    if (!verb->implied.empty() && word_is(k, "to") && is_number(k + 1) && !word_is(k + 2, "times"))
+      ++k;  // not "... back up to 4 times" (a retry's limit)  // "dive to 3 meters"
     std::size_t axis_length = 0;
     std::optional<char> axis = axis_at(k, axis_length);  // "move in the x direction 3 meters"
     if (axis) k += axis_length;
@@ -582,11 +645,27 @@ class Canonicalizer {
     if (verb->motion == Motion::Translate) {
       value.direction = std::string(translation);
       if (axis) {
-        // The seed's own wording ("move backwards s2 in the x direction"): the
-        // tokens stay, the direction only gives the sign.
-        for (std::size_t j = i; j < number; ++j) out.push_back(items_[j]);
+        // The seed's own wording ("move backwards s2 in the x direction"): its
+        // verb and direction words stay, the direction only gives the sign.
+        // Words the seed never says there ("slide", "right", "along the x
+        // axis") become the seed's ("move", nothing, "in the x direction"), so
+        // the model reads only the wording it was trained on.
+        auto copy_without_directions = [&](std::size_t from, std::size_t to) {
+          for (std::size_t j = from; j < to;) {
+            std::size_t n = 0;
+            if (word_is(j, "along") || word_is(j, "on")) {
+              out.push_back(word_item("in", items_[j++].source));
+            } else if (direction_at(j, n) != nullptr && !in(items_[j].text, seed_axis_directions)) {
+              j += n;
+            } else {
+              out.push_back(items_[j++]);
+            }
+          }
+        };
+        out.push_back(in(items_[i].text, seed_translation_verbs) ? items_[i] : word_item("move", items_[i].source));
+        copy_without_directions(i + length, number);
         out.push_back(std::move(value));
-        for (std::size_t j = number + 1; j < k; ++j) out.push_back(items_[j]);
+        copy_without_directions(number + 1, k);
         return k;
       }
       emit_translation(out, translation.empty() ? "x" : axis_of(translation), std::move(value), source);

@@ -110,7 +110,8 @@ constexpr std::string_view polite_table[] = {
     "may you please",      "robot please",     "hey robot",       "ok robot",         "okay robot",
     "could you",           "can you",          "would you",       "will you",         "may you",
     "you should",          "please",           "kindly",          "robot",            "hey",
-    "okay",                "ok",               "first",
+    "okay",                "ok",               "first",           "yo",               "go and",
+    "come and",
 };
 
 // polite prefix + next word exactly as in the seed: these stay untouched.
@@ -133,7 +134,9 @@ constexpr std::string_view fillers[] = {"please",   "kindly",     "thanks",     
                                         "smoothly", "also",       "right now",  "now",        "real quick",
                                         // hesitations and chat openers typed or said around a command
                                         "uh",       "uhh",        "um",         "umm",        "er",      "hmm",
-                                        "just"};
+                                        "just",
+                                        // "find the red buoy first, then grab it": an order word, not a name
+                                        "first"};
 
 // Longest first. "carry" is no trigger: the seed says "carry out the gate task" (5).
 // Seed counts: say 739, speak 85, detect 106, locate 32, utter 13,

@@ -49,6 +49,15 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       {"level off at 2 meters", "flatten s0", 2, "m", ""},
       {"dive to 3 meters", "move s0 in the z direction", 3, "m", "down"},
       {"then 2 meters to the left", "then move s0 in the y direction", 2, "m", "left"},
+      // an axis named with a direction word the seed never says there: the seed's wording, the sign on the number
+      {"move right 1 in the y direction", "move s0 in the y direction", 1, "", "right", true},
+      {"slide 3 to the left in the y direction", "move s0 in the y direction", 3, "", "left", true},
+      {"go back 3 meters along the x axis", "go back s0 meters in the x direction", 3, "m", "back", true},
+      {"move up 2 in the z direction", "move up s0 in the z direction", 2, "", "up", true},
+      // "a" / "half a" before a spelled-out unit is a number
+      {"go up a meter", "move s0 in the z direction", 1, "m", "up"},
+      {"dive half a meter", "move s0 in the z direction", 0.5, "m", "down"},
+      {"go forward a foot", "move s0 in the x direction", 1, "ft", "forward"},
   };
   for (const MotionRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
@@ -88,6 +97,20 @@ TEST(Canonical, PronounsParticlesAndOnePhraseOneAction) {
       {"do the gate", "do the gate task", {}},
       {"tidy up", "clean up", {}},
       {"clean the area", "clean up", {}},
+      // verbs the seed never says, read as the seed's verb for the same action
+      {"search for the white buoy", "find the s0", {"white buoy"}},
+      {"fetch back the toolbox", "bring the s0", {"toolbox"}},
+      {"carry the bag back", "bring the s0", {"bag"}},
+      {"announce mission complete", "say s0", {"mission complete"}},
+      {"find the spot", "find the s0", {"spot"}},
+      {"carry out the gate task", "carry out the gate task", {}},
+      {"complete the gate task", "do the gate task", {}},
+      {"finish the goal task", "do the goal task", {}},
+      // "here" after a bring verb is the seed's "to me"; "first" after an object is no part of it
+      {"grab the toolbox then bring it here", "grab the s0 then bring s1 to me", {"toolbox", "toolbox"}},
+      {"find the red buoy first, then grab it", "find the s0 then grab s1", {"red buoy", "red buoy"}},
+      {"go and grab the buoy", "grab the s0", {"buoy"}},
+      {"yo go find the net", "go find the s0", {"net"}},
   };
   for (const WordingRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);

@@ -279,7 +279,8 @@ TEST(Extraction, Normalization) {
       {"roll 1 degree", "roll s0 degrees", {N(1, "1")}},
       {"do the competition taks", "do the competition task", {}},
       {"ay hello then flatten 2", "ay s0 then flatten s1", {S("hello"), N(2, "2")}},
-      {"move 2 along the x axis", "move s0 along the x direction", {N(2, "2")}},
+      // "along" is no word of the seed (nor of the model): the seed's "in the x direction"
+      {"move 2 along the x axis", "move s0 in the x direction", {N(2, "2")}},
       {"move 2 in the x-direction", "move s0 in the x direction", {N(2, "2")}},
       {"move 2 (slowly) in the x direction", "move s0 in the x direction", {N(2, "2")}},
       {"move 2 & flatten 3", "move s0 in the x direction and flatten s1", {N(2, "2"), N(3, "3")}},
