@@ -235,6 +235,23 @@ std::string action_list(const Schema& schema) {
   return out;
 }
 
+// Only the tasks and cleaning the area take no value; a clause with no value
+// and no word naming one of them ("pitch up", "dive", "find the") has nothing
+// the model could place, and it answered with a task that looks right ("pitch
+// up" -> gate).
+bool lacks_what_its_action_needs(const text::Utterance& utterance, const text::ClauseGroup& group) {
+  static constexpr std::string_view no_value_words[] = {"gate",  "goal",  "competition", "contest", "pool",
+                                                        "win",   "clean", "wash",        "scrub",   "declutter",
+                                                        "tidy"};
+  for (std::size_t k = group.begin; k < group.end; ++k) {
+    const std::string& token = utterance.tokens[k];
+    if (lf::parse_placeholder(token) || lf::parse_routine(token)) return false;
+    if (std::find(std::begin(no_value_words), std::end(no_value_words), token) != std::end(no_value_words))
+      return false;
+  }
+  return true;
+}
+
 // Every word of a clause must be one the model was trained on (or a value)
 // and some word must name an action (a verb of the seed's, or an action's LF
 // name): otherwise the clause is refused instead of guessed. The model's
@@ -263,7 +280,7 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       if (first_unplaced == group.end) first_unplaced = k;
     }
   }
-  if (unplaced.empty() && has_action) return true;
+  if (unplaced.empty() && has_action && !lacks_what_its_action_needs(utterance, group)) return true;
   // "run patrol twice" with no line "patrol: ...".
   if (first_unplaced < group.end && first_unplaced > group.begin) {
     const std::string& verb = utterance.tokens[first_unplaced - 1];
@@ -293,6 +310,9 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       for (std::size_t k = 0; k < suggestions.size(); ++k) message += (k ? ", " : "") + suggestions[k];
       message += "?)";
     }
+  } else if (has_action) {
+    message += "it gives no number, object or words to act on (say how far or what, e.g. \"pitch up 10 degrees\", "
+               "\"find the red buoy\")";
   } else {
     message += "no word of it names an action";
   }

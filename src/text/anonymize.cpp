@@ -294,6 +294,12 @@ class Scanner {
   // "and if that fails ...")?
   bool clause_follows(std::size_t k) const {
     if (starts_command(k)) return true;
+    // "find the buoy and photograph it": a word and a pronoun read as a verb and
+    // its object, so the clause is one of its own (and refused if the verb is unknown)
+    // instead of part of the name.
+    if (k + 1 < items_.size() && items_[k].kind == ItemKind::Word && !lexicon::is_article(items_[k].text) &&
+        !lexicon::is_pronoun(items_[k].text) && (word_is(k + 1, "it") || word_is(k + 1, "them")) && boundary_at(k + 2))
+      return true;
     std::size_t length = 0;
     const auto* connector = connector_at(k, length);
     return connector != nullptr && connector->strength == ConnectorStrength::Strong;

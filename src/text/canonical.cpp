@@ -210,6 +210,7 @@ class Canonicalizer {
       : items_(items), placeholders_are_numbers_(placeholders_are_numbers) {}
 
   void run() {
+    read_gerunds();
     attach_units();
     std::vector<Item> out;
     out.reserve(items_.size() + 8);
@@ -399,12 +400,31 @@ class Canonicalizer {
   // "turn around", "make a quarter turn to the left", "half turn", "turn left" (no number: 90).
   std::optional<std::size_t> turn_phrase_at(std::size_t i, std::vector<Item>& out) {
     std::size_t k = i;
-    for (std::string_view verb : {"make", "do", "perform", "take", "execute"})
+    for (std::string_view verb : {"make", "do", "perform", "take", "execute", "hang"})
       if (word_is(k, verb)) {
         ++k;
         break;
       }
-    if (word_is(k, "a")) ++k;
+    if (word_is(k, "a") || word_is(k, "an")) ++k;
+    // "do a u-turn" (its "u" already reads "you"), "make a uturn", "about face": a half turn.
+    for (std::string_view words : {"u turn", "you turn", "uturn", "about face"}) {
+      const std::size_t n = match(k, words);
+      if (n == 0 || (n == 2 && words != "about face" && !(k > i && word_is(k - 1, "a")))) continue;  // "can you turn"
+      const std::size_t end = k + n;
+      const ByteRange source = span(i, end);
+      emit_rotation(out, Motion::Yaw, synthesized_number(180, "180", source), source);
+      return end;
+    }
+    // "make a left turn", "take a right", "hang a left": a right angle that way.
+    if (k > i && k < items_.size() && (word_is(k, "left") || word_is(k, "right")) &&
+        (word_is(i, "make") || word_is(i, "take") || word_is(i, "hang") || word_is(i, "do")) &&
+        (word_is(k + 1, "turn") || clause_end(k + 1))) {
+      const std::size_t end = k + 1 + (word_is(k + 1, "turn") ? 1 : 0);
+      const ByteRange source = span(i, end);
+      emit_rotation(out, Motion::Yaw, synthesized_number(90, "90", source), source);
+      out[out.size() - 2].direction = "turn_" + items_[k].text;
+      return end;
+    }
     double degrees = 0;
     if (word_is(k, "quarter")) degrees = 90;
     // "half" and "a half" are already the number 0.5 here.
@@ -460,6 +480,28 @@ class Canonicalizer {
       return i + n;
     }
     return std::nullopt;
+  }
+
+  // "after grabbing the net, say got it" -> "after you grab the net ...", and
+  // "before diving 2 m"; the segmentation orders the clauses. In place, before
+  // the rewrites, so "you dive 2 m" is read as a motion like any other.
+  void read_gerunds() {
+    for (std::size_t i = 1; i < items_.size(); ++i) {
+      if (!(word_is(i - 1, "after") || word_is(i - 1, "before"))) continue;
+      const std::string& word = items_[i].text;
+      if (items_[i].kind != ItemKind::Word || word.size() < 6 || !word.ends_with("ing")) continue;
+      const std::string stem = word.substr(0, word.size() - 3);
+      for (const std::string& candidate : {stem, stem + "e", stem.substr(0, stem.size() - 1)}) {
+        bool verb = lexicon::is_command_verb(candidate) || in(candidate, std::array<std::string_view, 5>{
+                                                                              "pass", "cross", "enter", "reach", "navigate"});
+        for (const Verb& v : verbs) verb = verb || v.words == candidate;
+        if (!verb) continue;
+        items_[i].text = candidate;
+        items_.insert(items_.begin() + static_cast<std::ptrdiff_t>(i), word_item("you", items_[i].source));
+        ++i;
+        break;
+      }
+    }
   }
 
   // "bring it here", "bring the bag back here": the seed says "bring s0 to me".
@@ -618,7 +660,7 @@ class Canonicalizer {
     std::optional<char> axis = axis_at(k, axis_length);  // "move in the x direction 3 meters"
     if (axis) k += axis_length;
     while (std::size_t n = approximation_at(k)) k += n;
-    if (!is_number(k)) return std::nullopt;
+    if (!is_number(k) || word_is(k + 1, "times")) return std::nullopt;  // "pitch up 3 times": a count
     const std::size_t number = k++;
     const bool has_unit_word = items_[number].has_unit && k < items_.size() && items_[k].kind == ItemKind::Word;
     if (has_unit_word) ++k;

@@ -131,6 +131,23 @@ TEST_F(EndToEnd, OutOfScopeCommandsAreRefusedNamingTheWords) {
             "    ^~~~~~\n");
 }
 
+// A motion with no number gives the model nothing to place ("pitch up" came out
+// as the gate task), and "and VERB it" with an unknown verb is a clause of its own.
+TEST_F(EndToEnd, AClauseWithNothingToActOnOrAnUnknownVerbIsRefused) {
+  Compiled c = compile("r.txt", "pitch up\nfind the buoy and photograph it\n");
+  EXPECT_TRUE(c.program.forms.empty());
+  EXPECT_EQ(c.rendered,
+            "r.txt:1:1: error: cannot understand \"pitch up\": it gives no number, object or words to act on (say how "
+            "far or what, e.g. \"pitch up 10 degrees\", \"find the red buoy\"); the actions this robot has are: move, "
+            "flatten, say, clean, bring, find, grab, goal, gate\n"
+            "pitch up\n"
+            "^~~~~~~~\n"
+            "r.txt:2:19: error: cannot understand \"find the buoy and photograph it\": could not place \"photograph\" "
+            "and \"it\"; the actions this robot has are: move, flatten, say, clean, bring, find, grab, goal, gate\n"
+            "find the buoy and photograph it\n"
+            "                  ^~~~~~~~~~\n");
+}
+
 // Each clause group is decoded on its own, so twelve steps read like one.
 TEST_F(EndToEnd, TwelveStepsComeOutStepByStep) {
   Compiled c = compile("long.txt",

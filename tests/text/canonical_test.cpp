@@ -58,6 +58,15 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       {"go up a meter", "move s0 in the z direction", 1, "m", "up"},
       {"dive half a meter", "move s0 in the z direction", 0.5, "m", "down"},
       {"go forward a foot", "move s0 in the x direction", 1, "ft", "forward"},
+      // turns said as a noun phrase
+      {"do a u-turn", "yaw s0 degrees", 180, "deg", ""},
+      {"make a left turn", "yaw s0 degrees", 90, "deg", "turn_left"},
+      {"take a right", "yaw s0 degrees", 90, "deg", "turn_right"},
+      {"can you turn left 45 degrees", "yaw s0 degrees", 45, "deg", "turn_left"},
+      // a count is no distance
+      {"pitch up 10 degrees 3 times", "pitch s0 degrees 3 times", 10, "deg", "pitch_up"},
+      // "before/after VERB-ing": the verb, as "before/after you VERB"
+      {"before diving 2 m", "before you move s0 in the z direction", 2, "m", "down"},
   };
   for (const MotionRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
