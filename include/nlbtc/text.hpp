@@ -130,6 +130,13 @@ AnonymizeResult anonymize(std::string_view text, const AnonymizeOptions& options
 // that the model trains on exactly what anonymize() produces at run time.
 std::string normalize_anonymized(std::string_view utterance, const AnonymizeOptions& options = {});
 
+// The text stage's verb table (src/text/lexicon.cpp), for the front end's
+// refusal check: does a token the text stage produced name something a schema
+// action does ("move", "find", "do" ...; not "open", "touch"); and all such
+// verbs, for did-you-mean suggestions.
+bool is_action_verb(std::string_view word);
+std::vector<std::string> action_verbs();
+
 // Adds each error as a diagnostic on `line` of a file (column = offset + 1 +
 // column_offset, for text that starts mid-line).
 void report(const std::vector<TextError>& errors, int line, DiagnosticList& diagnostics,

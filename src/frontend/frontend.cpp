@@ -11,17 +11,6 @@
 namespace nlbtc::frontend {
 namespace {
 
-std::vector<std::string> split_tokens(std::string_view text) { return nn::tokenize(text); }
-
-std::string join_tokens(const std::vector<std::string>& tokens) {
-  std::string out;
-  for (const std::string& token : tokens) {
-    if (!out.empty()) out += ' ';
-    out += token;
-  }
-  return out;
-}
-
 SourceRange whole_line(const SourceFile& file, int line) {
   const auto length = static_cast<int>(file.line(line).size());
   return {{line, 1}, {line, std::max(length, 1) + 1}};
@@ -186,19 +175,6 @@ text::ByteRange group_bytes(const text::Utterance& utterance, const text::Clause
   return {utterance.token_sources[group.begin].begin, utterance.token_sources[group.end - 1].end};
 }
 
-// Words that name something the schema does (after the text stage's
-// canonical pass). A clause without one of them is not a command.
-constexpr std::string_view kActionWords[] = {
-    "move",    "go",       "advance",  "walk",     "stroll",   "proceed",   "prance",   "zigzag",    "weave",
-    "swerve",  "veer",     "maneuver", "roll",     "pitch",    "yaw",       "pivot",    "turn",      "rotate",
-    "spin",    "tip",      "flatten",  "say",      "speak",    "tell",      "utter",    "vocalize",  "communicate",
-    "ay",      "saying",   "mention",  "announce", "shout",    "bring",     "give",     "deliver",   "escort",
-    "guide",   "carry",    "find",     "detect",   "locate",   "look",      "aquire",   "search",    "seek",
-    "spot",    "grab",     "pick",     "get",      "fetch",    "retrieve",  "collect",  "clean",     "wash",
-    "scrub",   "declutter", "tidy",    "do",       "perform",  "execute",   "complete", "conclude",  "gate",
-    "goal",    "run",      "repeat",   "retry",    "try",      "keep",      "swim",     "descend",   "ascend",
-    "dive",    "rise",     "talk",     "greet",    "stroll",   "skidaddle", "level",
-};
 
 bool is_value_token(std::string_view token) {
   return lf::parse_placeholder(token) || lf::parse_routine(token) ||
@@ -270,8 +246,7 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       if (lf::parse_routine(token)) has_action = true;
       continue;
     }
-    if (std::find(std::begin(kActionWords), std::end(kActionWords), token) != std::end(kActionWords) ||
-        schema.find_by_lf_name(token) != nullptr)
+    if (text::is_action_verb(token) || schema.find_by_lf_name(token) != nullptr)
       has_action = true;
     if (!vocabulary.contains(token)) {
       const text::ByteRange source = utterance.token_sources[k];
@@ -295,7 +270,8 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
   std::string message = "cannot understand \"" + clause + "\": ";
   if (!unplaced.empty()) {
     message += "could not place " + quoted_list(unplaced);
-    std::vector<std::string> candidates(std::begin(kActionWords), std::end(kActionWords));
+    std::vector<std::string> candidates = text::action_verbs();
+    for (const ActionSpec& action : schema.actions()) candidates.push_back(action.lf_name);
     std::vector<std::string> suggestions;
     for (const std::string& word : unplaced) {
       std::string lower = word;
@@ -331,7 +307,7 @@ std::string decode_anonymized(std::string_view anonymized_utterance, const Decod
   decode.n_best = 1;
   decode.max_length = options.max_length;
   if (options.constrained) decode.constraint = make_constraint(model.target_vocabulary(), schema, context);
-  const std::vector<std::string> tokens = split_tokens(anonymized_utterance);
+  const std::vector<std::string> tokens = lf::split_lf_tokens(anonymized_utterance);
   const std::vector<nn::Hypothesis> best = model.decode(tokens, decode);
   if (best.empty() || !best.front().complete) return {};
   return model.join(best.front());
@@ -395,7 +371,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
     std::vector<std::vector<std::string>> steps;
     for (const text::ClauseGroup& group : utterance.groups) {
       const LocalGroup local = localize(utterance, group);
-      const std::string lf = decode_anonymized(join_tokens(local.tokens), local.context, model, schema, options);
+      const std::string lf = decode_anonymized(lf::join_lf_tokens(local.tokens), local.context, model, schema, options);
       if (lf.empty()) {
         const text::ByteRange bytes = group_bytes(utterance, group);
         diagnostics.error(range_of(command.line, bytes),
@@ -404,7 +380,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
         ok = false;
         continue;
       }
-      std::vector<std::string> lf_tokens = split_tokens(lf);
+      std::vector<std::string> lf_tokens = lf::split_lf_tokens(lf);
       for (std::string& token : lf_tokens) {
         if (auto value = lf::parse_placeholder(token); value && *value < static_cast<int>(local.value_of_local.size())) {
           token = lf::placeholder_token(local.value_of_local[*value]);
@@ -432,7 +408,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       joined.emplace_back(")");
     }
     joined.emplace_back(")");
-    const std::string named_lf = join_tokens(joined);
+    const std::string named_lf = lf::join_lf_tokens(joined);
     DiagnosticList local;
     SourceFile lf_source(file.name(), named_lf);
     ast::Program parsed = parse_lf(lf_source, local, ParseOptions{SourcePosition{command.line, 1}});

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
+#include <string>
+#include <vector>
+
+#include "nlbtc/text.hpp"
 
 namespace nlbtc::text::lexicon {
 namespace {
@@ -42,22 +46,45 @@ constexpr std::array units_after_number = {
     Rewrite{"deg", "degrees"}, Rewrite{"degs", "degrees"}, Rewrite{"time", "times"},
 };
 
-// Verbs that start a command: a comma or "and" before one of these ends a
-// phrase value, and a comma before one reads as "then".
-constexpr std::string_view command_verbs[] = {
-    "advance", "ascend", "announce", "aquire",   "ay",       "bring",     "carry",     "clean",    "collect",
-    "communicate", "conclude", "declutter", "deliver", "descend", "detect", "dive",  "do",        "escort",
-    "execute", "fetch",   "find",     "flatten",  "get",      "give",      "go",        "grab",     "greet",
-    "guide",   "head",    "keep",     "locate",   "look",     "maneuver",  "mention",   "move",     "perform",
-    "pick",    "pitch",   "pivot",    "prance",   "proceed",  "repeat",    "retrieve",  "retry",    "rise",
-    "roll",    "rotate",  "run",      "say",      "scrub",    "search",    "seek",      "shout",    "sink",
-    "skidaddle", "speak", "spin",     "spot",     "stroll",   "surface",   "swerve",    "swim",     "take",
-    "talk",    "tell",    "tidy",     "tip",      "try",      "turn",      "utter",     "veer",     "vocalize",
-    "walk",    "wash",    "weave",    "yaw",      "zigzag",   "complete",  "call",      "climb",
-    // not in the seed, but people chain them: "find the buoy and touch it"
-    "touch",   "hit",     "bump",     "ram",      "follow",   "track",     "approach",  "circle",   "hold",
-    "wait",    "stop",    "hover",    "face",     "push",     "pull",      "release",   "lift",     "raise",
-    "lower",   "inspect", "check",    "scan",     "return",   "come",      "stay",      "open",     "close",
+// THE verb table of the text stage and the front end. Every verb here starts a
+// command: a comma or "and" before one ends a phrase value, and a comma before
+// one reads as "then". `names_action`: the verb says something the robot's
+// schema does (the seed's verbs for move, flatten, say, clean, bring, find,
+// grab and the tasks, and the constructs' run/repeat/retry/keep trying); the
+// front end wants one of these (or an action's LF name, or a routine) in every
+// clause it decodes, and suggests them for a misspelt word. The others are
+// verbs people chain that no action of the default schema does ("find the buoy
+// and touch it", "open the claw"): they end a phrase, and the clause is refused.
+struct Verb {
+  std::string_view word;
+  bool names_action;
+};
+constexpr Verb verb_table[] = {
+    Verb{"advance", true}, Verb{"ascend", true}, Verb{"announce", true}, Verb{"aquire", true}, Verb{"ay", true},
+    Verb{"bring", true}, Verb{"carry", true}, Verb{"clean", true}, Verb{"collect", true}, Verb{"communicate", true},
+    Verb{"conclude", true}, Verb{"declutter", true}, Verb{"deliver", true}, Verb{"descend", true},
+    Verb{"detect", true}, Verb{"dive", true}, Verb{"do", true}, Verb{"escort", true}, Verb{"execute", true},
+    Verb{"fetch", true}, Verb{"find", true}, Verb{"flatten", true}, Verb{"get", true}, Verb{"give", true},
+    Verb{"go", true}, Verb{"grab", true}, Verb{"greet", true}, Verb{"guide", true}, Verb{"head", true},
+    Verb{"keep", true}, Verb{"locate", true}, Verb{"look", true}, Verb{"maneuver", true}, Verb{"mention", true},
+    Verb{"move", true}, Verb{"perform", true}, Verb{"pick", true}, Verb{"pitch", true}, Verb{"pivot", true},
+    Verb{"prance", true}, Verb{"proceed", true}, Verb{"repeat", true}, Verb{"retrieve", true}, Verb{"retry", true},
+    Verb{"rise", true}, Verb{"roll", true}, Verb{"rotate", true}, Verb{"run", true}, Verb{"say", true},
+    Verb{"scrub", true}, Verb{"search", true}, Verb{"seek", true}, Verb{"shout", true}, Verb{"sink", true},
+    Verb{"skidaddle", true}, Verb{"speak", true}, Verb{"spin", true}, Verb{"spot", true}, Verb{"stroll", true},
+    Verb{"surface", true}, Verb{"swerve", true}, Verb{"swim", true}, Verb{"talk", true}, Verb{"tell", true},
+    Verb{"tidy", true}, Verb{"tip", true}, Verb{"try", true}, Verb{"turn", true}, Verb{"utter", true},
+    Verb{"veer", true}, Verb{"vocalize", true}, Verb{"walk", true}, Verb{"wash", true}, Verb{"weave", true},
+    Verb{"yaw", true}, Verb{"zigzag", true}, Verb{"complete", true}, Verb{"climb", true}, Verb{"return", true},
+    Verb{"level", true}, Verb{"saying", true}, Verb{"finish", true}, Verb{"pass", true}, Verb{"navigate", true},
+    Verb{"yell", true}, Verb{"grasp", true},
+    // verbs no action of the default schema does
+    Verb{"take", false}, Verb{"call", false}, Verb{"touch", false}, Verb{"hit", false}, Verb{"bump", false},
+    Verb{"ram", false}, Verb{"follow", false}, Verb{"track", false}, Verb{"approach", false}, Verb{"circle", false},
+    Verb{"hold", false}, Verb{"wait", false}, Verb{"stop", false}, Verb{"hover", false}, Verb{"face", false},
+    Verb{"push", false}, Verb{"pull", false}, Verb{"release", false}, Verb{"lift", false}, Verb{"raise", false},
+    Verb{"lower", false}, Verb{"inspect", false}, Verb{"check", false}, Verb{"scan", false}, Verb{"come", false},
+    Verb{"stay", false}, Verb{"open", false}, Verb{"close", false},
 };
 
 // Connectors, longest first so "and then" wins over "and". "then" 3004,
@@ -225,8 +252,15 @@ std::string_view respell(std::string_view word, bool after_number) {
 }
 
 bool is_command_verb(std::string_view word) {
-  return std::find(std::begin(command_verbs), std::end(command_verbs), word) != std::end(command_verbs);
+  return std::any_of(std::begin(verb_table), std::end(verb_table), [&](const Verb& verb) { return verb.word == word; });
 }
+
+bool names_action(std::string_view word) {
+  return std::any_of(std::begin(verb_table), std::end(verb_table),
+                     [&](const Verb& verb) { return verb.names_action && verb.word == word; });
+}
+
+
 
 bool is_article(std::string_view word) { return word == "the" || word == "a" || word == "an"; }
 
@@ -262,3 +296,16 @@ std::span<const std::string_view> object_final_words() { return final_words; }
 std::span<const std::string_view> speech_tails() { return addressees; }
 
 }  // namespace nlbtc::text::lexicon
+
+namespace nlbtc::text {
+
+bool is_action_verb(std::string_view word) { return lexicon::names_action(word); }
+
+std::vector<std::string> action_verbs() {
+  std::vector<std::string> out;
+  for (const lexicon::Verb& verb : lexicon::verb_table)
+    if (verb.names_action) out.emplace_back(verb.word);
+  return out;
+}
+
+}  // namespace nlbtc::text

@@ -16,7 +16,10 @@ std::string_view unit_suffix(std::string_view suffix);
 // it needs no fix. `after_number` enables the short unit forms ("m", "ft").
 std::string_view respell(std::string_view word, bool after_number);
 
+// The verb table (lexicon.cpp): any verb that starts a command, and those that
+// name something a schema action does.
 bool is_command_verb(std::string_view word);
+bool names_action(std::string_view word);
 bool is_article(std::string_view word);
 
 // zero..nineteen -> 0..19, twenty..ninety -> 20..90.
