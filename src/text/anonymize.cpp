@@ -561,8 +561,14 @@ class Scanner {
   }
 
   // After the object: "bring the sample back", "pick it up".
+  // A particle ends the object when the phrase would end after it anyway
+  // ("bring the sample back up to 4 times", "bring the net back to me").
+  bool final_particle_at(std::size_t k, bool pick) const {
+    return particle_at(k, pick) && (boundary_at(k + 1) || phrase_stop(k + 1, ValueKind::Object, k + 1));
+  }
+
   std::size_t skip_final_particle(std::size_t k, bool pick) const {
-    if (particle_at(k, pick) && boundary_at(k + 1)) return k + 1;
+    if (final_particle_at(k, pick)) return k + 1;
     return k;
   }
 
@@ -604,7 +610,7 @@ class Scanner {
     if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_pronoun(items_[j].text))
       return j;  // "bring it back": no value, the words stay
     std::size_t k = j;
-    while (!phrase_stop(k, kind, j) && !(kind != ValueKind::Words && k > j && particle_at(k, pick) && boundary_at(k + 1)))
+    while (!phrase_stop(k, kind, j) && !(kind != ValueKind::Words && k > j && final_particle_at(k, pick)))
       ++k;
     std::size_t last = k - 1;
     while (last > j && items_[last].kind == ItemKind::Punct) --last;

@@ -124,6 +124,7 @@ constexpr std::array verb_synonyms = {
     Synonym{"return", "bring"},    Synonym{"collect", "grab"},    Synonym{"grasp", "grab"},
     Synonym{"grip", "grab"},       Synonym{"announce", "say"},    Synonym{"shout", "say"},
     Synonym{"yell", "say"},        Synonym{"declare", "say"},     Synonym{"broadcast", "say"},
+    Synonym{"get", "grab"},
 };
 
 // Dropped right before a number said with a motion: "like 2 meters", "about 90 degrees".
@@ -388,9 +389,9 @@ class Canonicalizer {
   std::optional<std::size_t> rewrite_at(std::size_t i, std::vector<Item>& out) {
     if (auto next = turn_phrase_at(i, out)) return next;  // may start at the number "half"
     if (auto next = bare_motion_at(i, out)) return next;  // may start at a number
+    if (auto next = task_phrase_at(i, out)) return next;  // before the synonyms: "get to the goal"
     if (auto next = synonym_at(i, out)) return next;
     if (auto next = here_at(i, out)) return next;
-    if (auto next = task_phrase_at(i, out)) return next;
     if (auto next = area_clean_at(i, out)) return next;
     if (auto next = level_off_at(i, out)) return next;
     if (auto next = motion_at(i, out)) return next;
@@ -654,8 +655,16 @@ class Canonicalizer {
       return n;
     };
     k += take_direction(k);
-    if (!verb->implied.empty() && word_is(k, "to") && is_number(k + 1) && !word_is(k + 2, "times"))
-      ++k;  // not "... back up to 4 times" (a retry's limit)  // "dive to 3 meters"
+    if ((!verb->implied.empty() || said_direction) && word_is(k, "to")) {
+      // "dive to 3 meters", "go down to a depth of 3 m"; not "... back up to 4 times" (a retry's limit)
+      std::size_t at = k + 1;
+      for (std::string_view words : {"a depth of", "depth of", "a depth", "depth"})
+        if (std::size_t n = match(at, words)) {
+          at += n;
+          break;
+        }
+      if (is_number(at) && !word_is(at + 1, "times")) k = at;
+    }  // "dive to 3 meters"
     std::size_t axis_length = 0;
     std::optional<char> axis = axis_at(k, axis_length);  // "move in the x direction 3 meters"
     if (axis) k += axis_length;

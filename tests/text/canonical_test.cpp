@@ -67,6 +67,9 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       {"pitch up 10 degrees 3 times", "pitch s0 degrees 3 times", 10, "deg", "pitch_up"},
       // "before/after VERB-ing": the verb, as "before/after you VERB"
       {"before diving 2 m", "before you move s0 in the z direction", 2, "m", "down"},
+      // "to (a depth of) N" after a direction is the distance
+      {"go down to 3 meters", "move s0 in the z direction", 3, "m", "down"},
+      {"dive to a depth of 3 m", "move s0 in the z direction", 3, "m", "down"},
   };
   for (const MotionRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
@@ -119,6 +122,9 @@ TEST(Canonical, PronounsParticlesAndOnePhraseOneAction) {
       {"grab the toolbox then bring it here", "grab the s0 then bring s1 to me", {"toolbox", "toolbox"}},
       {"find the red buoy first, then grab it", "find the s0 then grab s1", {"red buoy", "red buoy"}},
       {"go and grab the buoy", "grab the s0", {"buoy"}},
+      {"go get the wrench", "go grab the s0", {"wrench"}},
+      {"get to the goal", "do the goal task", {}},
+      {"keep trying to bring the sample back up to 4 times", "keep trying to bring the s0 up to 4 times", {"sample"}},
       {"yo go find the net", "go find the s0", {"net"}},
   };
   for (const WordingRow& row : rows) {
