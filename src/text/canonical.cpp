@@ -59,6 +59,10 @@ struct Direction {
 };
 
 constexpr std::array directions = {
+    // longest first
+    Direction{"to the port side", "left", "left"},  Direction{"to the starboard side", "right", "right"},
+    Direction{"to port side", "left", "left"},      Direction{"to starboard side", "right", "right"},
+    Direction{"to the left side", "left", "left"},  Direction{"to the right side", "right", "right"},
     Direction{"to the left", "left", "left"},       Direction{"to the right", "right", "right"},
     Direction{"to your left", "left", "left"},      Direction{"to your right", "right", "right"},
     Direction{"to port", "left", "left"},           Direction{"to starboard", "right", "right"},
@@ -130,7 +134,9 @@ constexpr std::array verb_synonyms = {
 // Dropped right before a number said with a motion: "like 2 meters", "about 90 degrees".
 constexpr std::string_view approximations[] = {"like",   "about",  "around", "roughly", "approximately",
                                                 "approx", "some",   "maybe",  "just",    "exactly",
-                                                "precisely", "by", "for", "another", "an extra", "a further"};
+                                                "precisely", "by", "for", "another", "an extra", "a further",
+                                                // "move sideways 2 m to the left": the direction comes after
+                                                "sideways"};
 
 // Structural words a typo may be fixed to (4+ letters, so "go" or "up" never are).
 constexpr std::string_view typo_targets[] = {

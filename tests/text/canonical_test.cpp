@@ -70,6 +70,8 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       // "to (a depth of) N" after a direction is the distance
       {"go down to 3 meters", "move s0 in the z direction", 3, "m", "down"},
       {"dive to a depth of 3 m", "move s0 in the z direction", 3, "m", "down"},
+      {"move 1 meter to the starboard side", "move s0 in the y direction", 1, "m", "right"},
+      {"move sideways 2 meters to the left", "move s0 in the y direction", 2, "m", "left"},
   };
   for (const MotionRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
