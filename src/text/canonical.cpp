@@ -140,7 +140,7 @@ constexpr std::string_view approximations[] = {"like",   "about",  "around", "ro
 
 // Structural words a typo may be fixed to (4+ letters, so "go" or "up" never are).
 constexpr std::string_view typo_targets[] = {
-    "move",     "turn",      "rotate",     "forward",   "backwards", "left",       "right",     "down",
+    "move",     "turn",      "rotate",     "forward",   "backwards", "back",      "left",       "right",     "down",
     "dive",     "descend",   "ascend",     "rise",      "climb",     "surface",    "submerge",  "degrees",
     "meters",   "feet",      "inches",     "radians",   "centimeters", "yards",    "direction", "then",
     "otherwise", "afterwards", "find",     "locate",    "detect",    "grab",       "bring",     "deliver",

@@ -37,7 +37,9 @@ constexpr std::array spelling = {
     Rewrite{"directon", "direction"}, Rewrite{"dirction", "direction"}, Rewrite{"drection", "direction"},
     Rewrite{"axis", "direction"},     Rewrite{"flaten", "flatten"},     Rewrite{"teh", "the"},
     Rewrite{"thne", "then"},          Rewrite{"u", "you"},              Rewrite{"thx", "thanks"},
-    Rewrite{"ty", "thanks"},          Rewrite{"ara", "area"},          Rewrite{"manoeuvre", "maneuver"}, Rewrite{"afterward", "afterwards"},
+    Rewrite{"ty", "thanks"},          Rewrite{"thn", "then"},           Rewrite{"sya", "say"},
+    Rewrite{"fnd", "find"},           Rewrite{"grb", "grab"},           Rewrite{"mve", "move"},
+    Rewrite{"trn", "turn"},           Rewrite{"lft", "left"},          Rewrite{"ara", "area"},          Rewrite{"manoeuvre", "maneuver"}, Rewrite{"afterward", "afterwards"},
 };
 
 // Short unit forms, only right after a number ("3 m", "3m"): "m" alone is no word.
