@@ -59,6 +59,10 @@ struct Direction {
 };
 
 constexpr std::array directions = {
+    // longest first
+    Direction{"to the port side", "left", "left"},  Direction{"to the starboard side", "right", "right"},
+    Direction{"to port side", "left", "left"},      Direction{"to starboard side", "right", "right"},
+    Direction{"to the left side", "left", "left"},  Direction{"to the right side", "right", "right"},
     Direction{"to the left", "left", "left"},       Direction{"to the right", "right", "right"},
     Direction{"to your left", "left", "left"},      Direction{"to your right", "right", "right"},
     Direction{"to port", "left", "left"},           Direction{"to starboard", "right", "right"},
@@ -101,14 +105,42 @@ constexpr std::array unit_words = {
     UnitWord{"rads", "rad", "degrees"},      UnitWord{"units", "", "units"},
 };
 
+// The seed's verbs and direction words in "VERB [DIR] s0 in the x direction"
+// (move 786, advance 141, walk 27, proceed 12; forward 37, backwards 14, downwards 13,
+// foward 9, upwards 8, back 7, up 5): kept there; any other verb reads "move", any other
+// direction word is dropped (its sense is on the number).
+constexpr std::string_view seed_translation_verbs[] = {"move", "advance", "walk", "proceed", "go", "stroll",
+                                                       "maneuver"};
+constexpr std::string_view seed_axis_directions[] = {"forward", "foward", "backwards", "back",
+                                                     "up",      "upwards", "downwards"};
+
+// Verbs operators use that the seed (so the model) never says, read as the
+// seed's verb for the same action. None of them occurs in the seed; "carry" does
+// only as "carry out the gate task", which stays.
+struct Synonym {
+  std::string_view words;
+  std::string_view seed_verb;
+};
+constexpr std::array verb_synonyms = {
+    Synonym{"search for", "find"}, Synonym{"hunt for", "find"},   Synonym{"look around for", "find"},
+    Synonym{"scan for", "find"},   Synonym{"seek", "find"},       Synonym{"spot", "find"},
+    Synonym{"fetch", "bring"},     Synonym{"retrieve", "bring"},  Synonym{"carry", "bring"},
+    Synonym{"return", "bring"},    Synonym{"collect", "grab"},    Synonym{"grasp", "grab"},
+    Synonym{"grip", "grab"},       Synonym{"announce", "say"},    Synonym{"shout", "say"},
+    Synonym{"yell", "say"},        Synonym{"declare", "say"},     Synonym{"broadcast", "say"},
+    Synonym{"get", "grab"},
+};
+
 // Dropped right before a number said with a motion: "like 2 meters", "about 90 degrees".
 constexpr std::string_view approximations[] = {"like",   "about",  "around", "roughly", "approximately",
                                                 "approx", "some",   "maybe",  "just",    "exactly",
-                                                "precisely", "by", "for", "another", "an extra", "a further"};
+                                                "precisely", "by", "for", "another", "an extra", "a further",
+                                                // "move sideways 2 m to the left": the direction comes after
+                                                "sideways"};
 
 // Structural words a typo may be fixed to (4+ letters, so "go" or "up" never are).
 constexpr std::string_view typo_targets[] = {
-    "move",     "turn",      "rotate",     "forward",   "backwards", "left",       "right",     "down",
+    "move",     "turn",      "rotate",     "forward",   "backwards", "back",      "left",       "right",     "down",
     "dive",     "descend",   "ascend",     "rise",      "climb",     "surface",    "submerge",  "degrees",
     "meters",   "feet",      "inches",     "radians",   "centimeters", "yards",    "direction", "then",
     "otherwise", "afterwards", "find",     "locate",    "detect",    "grab",       "bring",     "deliver",
@@ -185,6 +217,7 @@ class Canonicalizer {
       : items_(items), placeholders_are_numbers_(placeholders_are_numbers) {}
 
   void run() {
+    read_gerunds();
     attach_units();
     std::vector<Item> out;
     out.reserve(items_.size() + 8);
@@ -362,7 +395,9 @@ class Canonicalizer {
   std::optional<std::size_t> rewrite_at(std::size_t i, std::vector<Item>& out) {
     if (auto next = turn_phrase_at(i, out)) return next;  // may start at the number "half"
     if (auto next = bare_motion_at(i, out)) return next;  // may start at a number
-    if (auto next = task_phrase_at(i, out)) return next;
+    if (auto next = task_phrase_at(i, out)) return next;  // before the synonyms: "get to the goal"
+    if (auto next = synonym_at(i, out)) return next;
+    if (auto next = here_at(i, out)) return next;
     if (auto next = area_clean_at(i, out)) return next;
     if (auto next = level_off_at(i, out)) return next;
     if (auto next = motion_at(i, out)) return next;
@@ -372,12 +407,31 @@ class Canonicalizer {
   // "turn around", "make a quarter turn to the left", "half turn", "turn left" (no number: 90).
   std::optional<std::size_t> turn_phrase_at(std::size_t i, std::vector<Item>& out) {
     std::size_t k = i;
-    for (std::string_view verb : {"make", "do", "perform", "take", "execute"})
+    for (std::string_view verb : {"make", "do", "perform", "take", "execute", "hang"})
       if (word_is(k, verb)) {
         ++k;
         break;
       }
-    if (word_is(k, "a")) ++k;
+    if (word_is(k, "a") || word_is(k, "an")) ++k;
+    // "do a u-turn" (its "u" already reads "you"), "make a uturn", "about face": a half turn.
+    for (std::string_view words : {"u turn", "you turn", "uturn", "about face"}) {
+      const std::size_t n = match(k, words);
+      if (n == 0 || (n == 2 && words != "about face" && !(k > i && word_is(k - 1, "a")))) continue;  // "can you turn"
+      const std::size_t end = k + n;
+      const ByteRange source = span(i, end);
+      emit_rotation(out, Motion::Yaw, synthesized_number(180, "180", source), source);
+      return end;
+    }
+    // "make a left turn", "take a right", "hang a left": a right angle that way.
+    if (k > i && k < items_.size() && (word_is(k, "left") || word_is(k, "right")) &&
+        (word_is(i, "make") || word_is(i, "take") || word_is(i, "hang") || word_is(i, "do")) &&
+        (word_is(k + 1, "turn") || clause_end(k + 1))) {
+      const std::size_t end = k + 1 + (word_is(k + 1, "turn") ? 1 : 0);
+      const ByteRange source = span(i, end);
+      emit_rotation(out, Motion::Yaw, synthesized_number(90, "90", source), source);
+      out[out.size() - 2].direction = "turn_" + items_[k].text;
+      return end;
+    }
     double degrees = 0;
     if (word_is(k, "quarter")) degrees = 90;
     // "half" and "a half" are already the number 0.5 here.
@@ -415,6 +469,61 @@ class Canonicalizer {
       emit_rotation(out, Motion::Yaw, synthesized_number(90, "90", source), source);
       out[out.size() - 2].direction = direction;
       return end;
+    }
+    return std::nullopt;
+  }
+
+  // "fetch the net" -> "bring the net", "search for the buoy" -> "find the buoy";
+  // not after an article ("find the spot") nor in "carry out" / "return to".
+  std::optional<std::size_t> synonym_at(std::size_t i, std::vector<Item>& out) {
+    if (i > 0 && items_[i - 1].kind == ItemKind::Word && lexicon::is_article(items_[i - 1].text)) return std::nullopt;
+    for (const Synonym& synonym : verb_synonyms) {
+      const std::size_t n = match(i, synonym.words);
+      if (n == 0) continue;
+      if (word_is(i, "carry") && word_is(i + 1, "out")) return std::nullopt;
+      if (word_is(i, "return") && (word_is(i + 1, "to") || word_is(i + 1, "home") || clause_end(i + 1)))
+        return std::nullopt;  // "return to base": no action of the schema
+      out.push_back(word_item(std::string(synonym.seed_verb), span(i, i + n)));
+      return i + n;
+    }
+    return std::nullopt;
+  }
+
+  // "after grabbing the net, say got it" -> "after you grab the net ...", and
+  // "before diving 2 m"; the segmentation orders the clauses. In place, before
+  // the rewrites, so "you dive 2 m" is read as a motion like any other.
+  void read_gerunds() {
+    for (std::size_t i = 1; i < items_.size(); ++i) {
+      if (!(word_is(i - 1, "after") || word_is(i - 1, "before"))) continue;
+      const std::string& word = items_[i].text;
+      if (items_[i].kind != ItemKind::Word || word.size() < 6 || !word.ends_with("ing")) continue;
+      const std::string stem = word.substr(0, word.size() - 3);
+      for (const std::string& candidate : {stem, stem + "e", stem.substr(0, stem.size() - 1)}) {
+        bool verb = lexicon::is_command_verb(candidate) || in(candidate, std::array<std::string_view, 5>{
+                                                                              "pass", "cross", "enter", "reach", "navigate"});
+        for (const Verb& v : verbs) verb = verb || v.words == candidate;
+        if (!verb) continue;
+        items_[i].text = candidate;
+        items_.insert(items_.begin() + static_cast<std::ptrdiff_t>(i), word_item("you", items_[i].source));
+        ++i;
+        break;
+      }
+    }
+  }
+
+  // "bring it here", "bring the bag back here": the seed says "bring s0 to me".
+  std::optional<std::size_t> here_at(std::size_t i, std::vector<Item>& out) {
+    std::size_t n = 0;
+    for (std::string_view words : {"here", "over here", "back here", "back to me", "back over here"})
+      n = std::max(n, match(i, words));
+    if (n == 0 || !clause_end(i + n) || word_is(i, "to")) return std::nullopt;
+    for (std::size_t j = i; j-- > 0 && !clause_start(j + 1);) {
+      for (std::string_view verb : {"bring", "give", "deliver", "fetch", "retrieve", "carry", "return"})
+        if (word_is(j, verb)) {
+          out.push_back(word_item("to", span(i, i + n)));
+          out.push_back(word_item("me", span(i, i + n)));
+          return i + n;
+        }
     }
     return std::nullopt;
   }
@@ -467,7 +576,9 @@ class Canonicalizer {
         named_task = true;
         break;
       }
-    if (!mover && named_task && (word_is(k - 1, "task") || word_is(k - 1, "test"))) return std::nullopt;  // the seed's
+    // "do/perform/execute/carry out the gate task": the seed's own wording stays.
+    const bool seed_doer = word_is(i, "do") || word_is(i, "perform") || word_is(i, "execute") || word_is(i, "carry");
+    if (!mover && seed_doer && named_task && (word_is(k - 1, "task") || word_is(k - 1, "test"))) return std::nullopt;
     const ByteRange source = span(i, k);
     for (std::string_view word : {std::string_view("do"), std::string_view("the"), task, std::string_view("task")})
       out.push_back(word_item(std::string(word), source));
@@ -550,12 +661,21 @@ class Canonicalizer {
       return n;
     };
     k += take_direction(k);
-    if (!verb->implied.empty() && word_is(k, "to") && is_number(k + 1)) ++k;  // "dive to 3 meters"
+    if ((!verb->implied.empty() || said_direction) && word_is(k, "to")) {
+      // "dive to 3 meters", "go down to a depth of 3 m"; not "... back up to 4 times" (a retry's limit)
+      std::size_t at = k + 1;
+      for (std::string_view words : {"a depth of", "depth of", "a depth", "depth"})
+        if (std::size_t n = match(at, words)) {
+          at += n;
+          break;
+        }
+      if (is_number(at) && !word_is(at + 1, "times")) k = at;
+    }  // "dive to 3 meters"
     std::size_t axis_length = 0;
     std::optional<char> axis = axis_at(k, axis_length);  // "move in the x direction 3 meters"
     if (axis) k += axis_length;
     while (std::size_t n = approximation_at(k)) k += n;
-    if (!is_number(k)) return std::nullopt;
+    if (!is_number(k) || word_is(k + 1, "times")) return std::nullopt;  // "pitch up 3 times": a count
     const std::size_t number = k++;
     const bool has_unit_word = items_[number].has_unit && k < items_.size() && items_[k].kind == ItemKind::Word;
     if (has_unit_word) ++k;
@@ -582,11 +702,27 @@ class Canonicalizer {
     if (verb->motion == Motion::Translate) {
       value.direction = std::string(translation);
       if (axis) {
-        // The seed's own wording ("move backwards s2 in the x direction"): the
-        // tokens stay, the direction only gives the sign.
-        for (std::size_t j = i; j < number; ++j) out.push_back(items_[j]);
+        // The seed's own wording ("move backwards s2 in the x direction"): its
+        // verb and direction words stay, the direction only gives the sign.
+        // Words the seed never says there ("slide", "right", "along the x
+        // axis") become the seed's ("move", nothing, "in the x direction"), so
+        // the model reads only the wording it was trained on.
+        auto copy_without_directions = [&](std::size_t from, std::size_t to) {
+          for (std::size_t j = from; j < to;) {
+            std::size_t n = 0;
+            if (word_is(j, "along") || word_is(j, "on")) {
+              out.push_back(word_item("in", items_[j++].source));
+            } else if (direction_at(j, n) != nullptr && !in(items_[j].text, seed_axis_directions)) {
+              j += n;
+            } else {
+              out.push_back(items_[j++]);
+            }
+          }
+        };
+        out.push_back(in(items_[i].text, seed_translation_verbs) ? items_[i] : word_item("move", items_[i].source));
+        copy_without_directions(i + length, number);
         out.push_back(std::move(value));
-        for (std::size_t j = number + 1; j < k; ++j) out.push_back(items_[j]);
+        copy_without_directions(number + 1, k);
         return k;
       }
       emit_translation(out, translation.empty() ? "x" : axis_of(translation), std::move(value), source);
