@@ -7,6 +7,7 @@
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
 #include "nlbtc/text.hpp"
+#include "control_words.hpp"
 
 namespace nlbtc::frontend {
 namespace {
@@ -30,6 +31,10 @@ SourceRange whole_line(const SourceFile& file, int line) {
 struct Command {
   int line = 0;
   text::Utterance utterance;
+  // Control words (issue 11): the skeleton its clause groups go into; refused: an
+  // error in them was reported.
+  std::optional<control::Structure> control;
+  bool refused = false;
 };
 
 bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
@@ -325,6 +330,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       diagnostics.error(whole_line(file, line), "nothing to do in this command");
       continue;
     }
+    if (result.utterance.label && control::is_control_label(*result.utterance.label)) result.utterance.label.reset();
     if (result.utterance.label) {
       if (std::find(routines.begin(), routines.end(), *result.utterance.label) != routines.end()) {
         const auto begin = static_cast<int>(result.utterance.label_source.begin) + 1;
@@ -334,12 +340,22 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       }
       routines.push_back(*result.utterance.label);
     }
-    commands.push_back(Command{line, std::move(result.utterance)});
+    commands.push_back(Command{line, std::move(result.utterance), std::nullopt, false});
   }
   for (Command& command : commands) {
     std::optional<std::string> label = command.utterance.label;
     command.utterance = text::anonymize(file.line(command.line), text_options).utterance;
     command.utterance.label = std::move(label);
+    control::Result structure = control::structure(file.line(command.line), text_options);
+    text::report(structure.errors, command.line, diagnostics);
+    command.refused = !structure.errors.empty();
+    if (structure.structure) {
+      text::Utterance& leaves = structure.structure->utterance;  // keeps the line's routine label
+      leaves.label = std::move(command.utterance.label);
+      leaves.label_source = command.utterance.label_source;
+      command.utterance = std::move(leaves);
+      command.control = std::move(structure.structure);
+    }
   }
 
   // Pass 2: each clause group decoded on its own (short inputs, re-anonymised),
@@ -350,7 +366,8 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
   for (Command& command : commands) {
     text::Utterance& utterance = command.utterance;
     const std::string_view line_text = file.line(command.line);
-    bool ok = !utterance.groups.empty();
+    if (command.refused) continue;
+    bool ok = !utterance.groups.empty() || command.control;  // "wait 5 seconds" has no clause
     if (!ok) diagnostics.error(whole_line(file, command.line), "nothing to do in this command");
     for (const text::ClauseGroup& group : utterance.groups)
       ok = check_group(utterance, group, line_text, command.line, model.source_vocabulary(), schema, diagnostics) && ok;
@@ -395,6 +412,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       joined.emplace_back(")");
     }
     joined.emplace_back(")");
+    if (command.control) joined = control::assemble(*command.control, steps);
     const std::string named_lf = join_tokens(joined);
     DiagnosticList local;
     SourceFile lf_source(file.name(), named_lf);
