@@ -127,7 +127,7 @@ constexpr auto kVerbs = std::to_array<std::string_view>({
     "shout", "utter",   "find",    "locate",  "detect",   "look",    "search",  "seek",    "spot",
     "grab",  "pick",    "get",     "fetch",   "retrieve", "collect", "bring",   "deliver", "give",
     "carry", "clean",   "wash",    "scrub",   "tidy",     "flatten", "level",   "do",      "perform",
-    "complete", "pass", "reach",   "circle",  "return",   "navigate", "approach", "drop",  "lift",
+    "complete", "pass", "reach",   "circle",  "return",   "navigate", "approach", "drop",  "lift", "hunt", "scan",
 });
 
 // Perception verbs: a condition saying one of them is the Find action.
@@ -505,9 +505,13 @@ class Parser {
   // Where the step starting at i ends: at a comma, a sequence or fallback
   // connector, or "and" before a verb or a construct.
   std::size_t step_end(const Words& w, std::size_t i) const {
-    for (std::size_t k = i + 1; k < w.size(); ++k) {
+    for (std::size_t k = i + std::max<std::size_t>(1, match_any(w, i, kRegardless)); k < w.size(); ++k) {
       if (w[k].kind == Kind::Comma || w[k].kind == Kind::Stop) return k;
       if (w[k].kind != Kind::Word) continue;
+      if (std::size_t n = match_any(w, k, kRegardless); n > 0) {  // "even if it fails" is no "if it fails"
+        k += n - 1;
+        continue;
+      }
       if (match_any(w, k, kElse) > 0 || match_any(w, k, kSeqConnectors) > 0) return k;
       if (at(w, k, "before you") || at(w, k, "before u")) return k;
       if ((at(w, k, "and") || at(w, k, "but")) && k + 1 < w.size() &&
@@ -678,6 +682,10 @@ class Parser {
     std::size_t else_len = 0;
     for (std::size_t j = k; j < w.size(); ++j) {
       if (w[j].kind != Kind::Word) continue;
+      if (std::size_t n = match_any(w, j, kRegardless); n > 0) {
+        j += n - 1;
+        continue;
+      }
       if (std::size_t n = match_any(w, j, kElse); n > 0) {
         else_at = j;
         else_len = n;
@@ -852,8 +860,8 @@ class Parser {
       b = 2;
     }
     // the first modifier ends the body
-    std::size_t m = w.size();
-    for (std::size_t j = b + 1; j < w.size(); ++j)
+    std::size_t m = b < w.size() && modifier_at(w, b) > 0 ? b : w.size();
+    for (std::size_t j = b + 1; j < m; ++j)
       if (modifier_at(w, j) > 0) {
         m = j;
         break;
@@ -1079,6 +1087,8 @@ class Parser {
       if (word.kind == Kind::Word && lower != word.text) text = word.text;
       if (word.kind == Kind::Word && (k == 0 || at(words, k - 1, "and"))) {
         if (std::string base = base_of_gerund(word.text); !base.empty()) text = base;
+        // the model knows "look for" (seed), not "search for"
+        if ((text == "search" || text == "hunt" || text == "scan") && at(words, k + 1, "for")) text = "look";
       }
       node.leaf.push_back({std::move(text), word.begin, word.end});
     }
@@ -1146,7 +1156,7 @@ Result structure(std::string_view line, const text::AnonymizeOptions& options) {
   // "patrol: ..." -- the routine label is not part of the command
   {
     const text::AnonymizeResult plain = text::anonymize(line, options);
-    if (plain.utterance.label) {
+    if (plain.utterance.label && !is_control_label(*plain.utterance.label)) {
       start = plain.utterance.label_source.end;
       const std::size_t colon = line.find(':', start);
       if (colon != std::string_view::npos) start = colon + 1;
@@ -1264,6 +1274,19 @@ std::vector<std::string> assemble(const Structure& structure,
   }
   std::vector<std::string> out;
   emit(structure.root, leaf_steps, false, out);
+  return out;
+}
+
+std::string describe(const Structure& structure) {
+  const text::Utterance& u = structure.utterance;
+  std::vector<std::vector<std::string>> groups;
+  for (const text::ClauseGroup& group : u.groups) {
+    std::string clause = "[";
+    for (std::size_t k = group.begin; k < group.end; ++k) clause += (k > group.begin ? " " : "") + u.tokens[k];
+    groups.push_back({clause + "]"});
+  }
+  std::string out;
+  for (const std::string& token : assemble(structure, groups)) out += (out.empty() ? "" : " ") + token;
   return out;
 }
 

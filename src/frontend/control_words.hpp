@@ -68,4 +68,8 @@ bool is_control_label(std::string_view label);
 std::vector<std::string> assemble(const Structure& structure,
                                   const std::vector<std::vector<std::string>>& group_steps);
 
+// The skeleton with each leaf shown as the clause groups the model will read,
+// "[find the s0] [grab s1]" (for tests and debugging; no model needed).
+std::string describe(const Structure& structure);
+
 }  // namespace nlbtc::frontend::control

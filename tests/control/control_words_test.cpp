@@ -1,0 +1,176 @@
+// The control-word layer (src/frontend/control_words.*): which skeleton each
+// construct of notes/control.md gets, with the clause groups the model will read
+// in its leaves; that commands without control words are left to the front end as
+// before; and the located errors of bad control wording. No model is needed: the
+// leaves are shown as the text stage's clause groups ("[find the s0]").
+#include <gtest/gtest.h>
+
+#include "control_words.hpp"
+
+namespace nlbtc::frontend::control {
+namespace {
+
+struct Case {
+  const char* line;
+  const char* skeleton;
+};
+
+std::string skeleton_of(const std::string& line) {
+  const Result result = structure(line, {});
+  std::string errors;
+  for (const text::TextError& e : result.errors) errors += std::to_string(e.offset + 1) + ": " + e.message + "\n";
+  if (!errors.empty()) return "errors: " + errors;
+  if (!result.structure) return "no control words";
+  return describe(*result.structure);
+}
+
+class Skeleton : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Skeleton, IsTheOneTheWordsSay) { EXPECT_EQ(skeleton_of(GetParam().line), GetParam().skeleton); }
+
+INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
+    Case{"wait 5 seconds",
+         "( seq ( sleep ( 5 s ) ) )"},
+    Case{"pause for 2 secs then come up 1 meter",
+         "( seq ( sleep ( 2 s ) ) [move s0 in the z direction] )"},
+    Case{"wait half a minute",
+         "( seq ( sleep ( 30 s ) ) )"},
+    Case{"wait 500ms",
+         "( seq ( sleep ( 500 ms ) ) )"},
+    Case{"after 3 seconds, grab the marker",
+         "( seq ( delay ( 3 s ) [grab the s0] ) )"},
+    Case{"find the flare within 30 seconds",
+         "( seq ( timeout ( 30 s ) [find the s0] ) )"},
+    Case{"look for the gate, give up after a minute",
+         "( seq ( timeout ( 1 min ) [look for the s0] ) )"},
+    Case{"if you find the orange buoy grab it, otherwise say \"lost\"",
+         "( seq ( if [find the s0] [grab s1] [say s2] ) )"},
+    Case{"if you see the gate go through it",
+         "( seq ( if [find the s0] [do the gate task] ) )"},
+    Case{"unless you see the gate, turn around",
+         "( seq ( if ( invert [find the s0] ) [yaw s1 degrees] ) )"},
+    Case{"if you don't find the buoy, come up 1 meter",
+         "( seq ( if ( invert [find the s0] ) [move s1 in the z direction] ) )"},
+    Case{"grab the wrench unless you see the net",
+         "( seq ( if ( invert [find the s0] ) [grab the s1] ) )"},
+    Case{"while you can see the buoy, move forward 1 meter",
+         "( seq ( while [find the s0] [move s1 in the x direction] ) )"},
+    Case{"while going forward 5 meters, look for the gate",
+         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) )"},
+    Case{"look for the red buoy while diving 3 meters",
+         "( seq ( parallel -1 1 [look for the s0] [move s1 in the z direction] ) )"},
+    Case{"go forward 10 meters and look for the flare at the same time",
+         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) )"},
+    Case{"keep searching for the gate until you find it",
+         "( seq ( retry -1 [look for the s0] ) )"},
+    Case{"keep turning left 30 degrees until you see the gate",
+         "( seq ( retry -1 ( seq [yaw s0 degrees] [find the s1] ) ) )"},
+    Case{"keep going forward 1 meter until it fails",
+         "( seq ( until_failure [move s0 in the x direction] ) )"},
+    Case{"turn left 90 degrees forever",
+         "( seq ( repeat -1 [yaw s0 degrees] ) )"},
+    Case{"keep going forward 2 meters and turning left 90 degrees",
+         "( seq ( repeat -1 ( seq [move s0 in the x direction] [yaw s1 degrees] ) ) )"},
+    Case{"forever: go forward 1 meter then turn around",
+         "( seq ( repeat -1 ( seq [move s0 in the x direction] [yaw s1 degrees] ) ) )"},
+    Case{"grab the marker only once",
+         "( seq ( once [grab the s0] ) )"},
+    Case{"say \"done\" even if it fails",
+         "( seq ( force_success [say s0] ) )"},
+    Case{"try to find the flare, carry on regardless, then go forward 2 meters",
+         "( seq ( force_success [find the s0] ) [move s1 in the x direction] )"},
+    Case{"grab the sample only once, even if it fails",
+         "( seq ( force_success ( once [grab the s0] ) ) )"},
+    Case{"keep trying to grab the net, give up after 30 seconds, otherwise say no net",
+         "( seq ( fallback ( timeout ( 30 s ) ( retry -1 [grab the s0] ) ) [say s1] ) )"},
+    Case{"if you find the buoy, grab it within 10 seconds, otherwise say lost",
+         "( seq ( if [find the s0] ( timeout ( 10 s ) [grab s1] ) [say s2] ) )"},
+    Case{"repeat 3 times: find the buoy within 10 seconds",
+         "( seq ( repeat 3 ( timeout ( 10 s ) [find the s0] ) ) )"},
+    Case{"patrol: go forward 2 meters then wait 3 seconds",
+         "( seq [move s0 in the x direction] ( sleep ( 3 s ) ) )"}
+));
+
+// Without a control word the command goes the way it went before (the text
+// stage's own sequence, fallback and "once you" handling).
+TEST(ControlWords, PlainCommandsAreLeftAlone) {
+  EXPECT_EQ(skeleton_of("find the red buoy then grab it"), "no control words");
+  EXPECT_EQ(skeleton_of("find the buoy, otherwise say lost"), "no control words");
+  EXPECT_EQ(skeleton_of("once you find the buoy, grab it"), "no control words");
+}
+
+struct Refusal {
+  const char* line;
+  int column;
+  const char* message;
+};
+
+class Refused : public ::testing::TestWithParam<Refusal> {};
+
+TEST_P(Refused, WithALocatedError) {
+  const Result result = structure(GetParam().line, {});
+  EXPECT_FALSE(result.structure.has_value());
+  ASSERT_FALSE(result.errors.empty()) << GetParam().line;
+  EXPECT_EQ(result.errors.front().offset + 1, static_cast<std::size_t>(GetParam().column));
+  EXPECT_EQ(result.errors.front().message, GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(BadControlWords, Refused, ::testing::Values(
+    Refusal{"wait", 1,
+            "\"wait\": expected how long to wait (for example \"wait 5 seconds\")"},
+    Refusal{"wait -5 seconds", 6,
+            "a duration must be more than zero, found \"-5 seconds\""},
+    Refusal{"wait 5 meters", 6,
+            "expected a duration (seconds, milliseconds or minutes), found \"5 meters\""},
+    Refusal{"find the flare within 3 meters", 23,
+            "expected a duration (seconds, milliseconds or minutes), found \"3 meters\""},
+    Refusal{"forever", 1,
+            "\"forever\" has no step before it to apply to"},
+    Refusal{"even if it fails", 1,
+            "\"even if it fails\" has no step before it to apply to"},
+    Refusal{"if, otherwise", 1,
+            "expected a condition after \"if\""},
+    Refusal{"within 30 seconds", 1,
+            "expected something to do after \"within\""},
+    Refusal{"if banana, wait", 12,
+            "\"wait\": expected how long to wait (for example \"wait 5 seconds\")"},
+    Refusal{"wait 5 seconds and dance", 16,
+            "cannot understand \"and dance\" after \"wait 5 seconds\""}
+));
+
+// The leaves' words keep the bytes of the line they came from, so an error in a
+// leaf points at what the operator typed (a rewritten word at the word it replaces).
+TEST(ControlWords, LeafSourcesPointIntoTheLine) {
+  const std::string line = "if you see the red buoy, grab it within 10 seconds";
+  const Result result = structure(line, {});
+  ASSERT_TRUE(result.structure.has_value());
+  const text::Utterance& u = result.structure->utterance;
+  ASSERT_EQ(u.joined(), "find the s0 then grab s1");
+  EXPECT_EQ(line.substr(u.token_sources[0].begin, u.token_sources[0].end - u.token_sources[0].begin), "see");
+  EXPECT_EQ(line.substr(u.token_sources[2].begin, u.token_sources[2].end - u.token_sources[2].begin), "red buoy");
+  ASSERT_EQ(u.values.size(), 2u);
+  EXPECT_EQ(std::get<ast::String>(u.values[1].value).text, "red buoy");  // "it": the object named before
+  EXPECT_EQ(line.substr(u.values[0].source.begin, u.values[0].source.end - u.values[0].source.begin), "red buoy");
+  EXPECT_EQ(result.structure->leaf_of_group, (std::vector<std::size_t>{0, 1}));
+}
+
+// A routine label stays the front end's; "forever:" is no routine.
+TEST(ControlWords, ControlLabelsAreNoRoutines) {
+  EXPECT_TRUE(is_control_label("forever"));
+  EXPECT_FALSE(is_control_label("patrol"));
+}
+
+// assemble() puts the decoded steps of each clause group into the skeleton: a leaf
+// of several steps is spliced into a sequence and wrapped in one elsewhere.
+TEST(ControlWords, AssemblePutsStepsIntoTheSkeleton) {
+  const Result result = structure("if you find the buoy, grab it and bring it back, otherwise say lost", {});
+  ASSERT_TRUE(result.structure.has_value());
+  const std::vector<std::vector<std::string>> steps = {
+      {"(", "find", ")"}, {"(", "grab", ")"}, {"(", "bring", ")"}, {"(", "say", ")"}};
+  std::string lf;
+  for (const std::string& token : assemble(*result.structure, steps)) lf += (lf.empty() ? "" : " ") + token;
+  EXPECT_EQ(lf, "( seq ( if ( find ) ( seq ( grab ) ( bring ) ) ( say ) ) )");
+}
+
+}  // namespace
+}  // namespace nlbtc::frontend::control
