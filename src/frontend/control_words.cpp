@@ -161,6 +161,24 @@ constexpr auto kElse = std::to_array<std::string_view>({
     "and if that fails", "or otherwise",
 });
 
+// "..., and if you don't, say missing": an else when only a pronoun or nothing follows.
+constexpr auto kIfNot = std::to_array<std::string_view>({
+    "if you don't", "if you do not", "if you can't", "if you cannot", "if you can not", "if you didn't",
+    "if you did not", "if you couldn't", "and if you don't", "and if you can't", "and if not", "if it doesn't",
+    "if it does not", "if that doesn't", "if you fail", "if you don't manage", "if unable"});
+
+std::size_t else_at(const Words& w, std::size_t k) {
+  if (std::size_t n = match_any(w, k, kElse)) return n;
+  const std::size_t n = match_any(w, k, kIfNot);
+  if (n == 0) return 0;
+  std::size_t e = k + n;
+  for (std::string_view object : {"find it", "see it", "find one", "see one", "find them", "get it", "manage to"})
+    if (at(w, e, object)) e += 2;
+  if (at(w, e, "manage") || at(w, e, "succeed") || at(w, e, "work") || at(w, e, "do")) e += 1;
+  if (e >= w.size() || w[e].kind == Kind::Comma || at(w, e, "then")) return e - k;
+  return 0;
+}
+
 constexpr auto kSeqConnectors = std::to_array<std::string_view>({
     "and then", "then", "after that", "and after that", "afterwards", "followed by",
     "and finally", "finally", "lastly", "after which"});
@@ -171,9 +189,9 @@ constexpr auto kInOrder = std::to_array<std::string_view>({"after you", "once yo
 
 constexpr auto kForever = std::to_array<std::string_view>({
     "forever",  "over and over again", "over and over", "again and again", "endlessly", "indefinitely",
-    "continuously", "nonstop", "non-stop", "non stop", "in a loop", "on a loop", "on repeat", "all the time"});
+    "continuously", "nonstop", "non-stop", "non stop", "in a loop", "on a loop", "on repeat", "all the time", "repeatedly", "without stopping", "in a loop forever"});
 
-constexpr auto kOnce = std::to_array<std::string_view>({"only once", "just once", "once only", "one time only",
+constexpr auto kOnce = std::to_array<std::string_view>({"once and only once", "only once", "just once", "once only", "one time only",
                                                    "only one time", "a single time", "just one time", "only 1 time"});
 
 constexpr auto kRegardless = std::to_array<std::string_view>({
@@ -181,13 +199,17 @@ constexpr auto kRegardless = std::to_array<std::string_view>({
     "even if it doesn't work", "even if it does not work", "even if you can't", "even if you cannot",
     "even if you don't",    "even if not",         "even on failure",    "regardless",
     "no matter what",       "whatever happens",    "either way",         "anyway",
-    "even if it does not succeed"});
+    "even if it does not succeed", "no matter what happens", "ignore failure", "ignore failures",
+    "ignoring failure", "ignoring failures", "ignore any failure", "ignore errors", "whether or not it works",
+    "whether it works or not", "even if unsuccessful", "and ignore failure", "and ignore any failure",
+    "whatever the result", "pass or fail", "success or not"});
 
 constexpr auto kCarryOn = std::to_array<std::string_view>({"carry on", "continue", "proceed", "move on", "go on",
-                                                      "keep going"});
+                                                      "keep going", "do it", "do that", "do this", "do so"});
 
 constexpr auto kSameTime = std::to_array<std::string_view>({"at the same time", "simultaneously", "concurrently",
-                                                       "in parallel", "at once"});
+                                                       "in parallel", "at once", "meanwhile", "in the meantime",
+                                                       "all at once", "together"});
 
 constexpr auto kUntilFailure = std::to_array<std::string_view>({
     "it fails",  "you fail",   "it doesn't work", "it does not work", "you can't", "you cannot",
@@ -402,7 +424,7 @@ class Parser {
       // connectors before a step
       std::size_t n = 0;
       if (w[i].kind != Kind::Word) { ++i; continue; }
-      if ((n = match_any(w, i, kElse)) > 0) {
+      if ((n = else_at(w, i)) > 0) {
         pending_fallback = true;
         i += n;
         continue;
@@ -417,7 +439,19 @@ class Parser {
       }
       // a leading construct takes the rest of the words
       if (auto rest = leading(w, i)) {
-        for (Node& node : *rest) push(nodes, std::move(node), pending_fallback, last_plain, last_keep, false);
+        for (Node& node : *rest) {
+          if (node.with_previous && !nodes.empty()) {
+            node.with_previous = false;
+            node.children.insert(node.children.begin(), std::move(nodes.back()));
+            nodes.back() = std::move(node);
+            continue;
+          }
+          if (node.with_previous) {
+            error(offset_of(w, i), "\"" + text_of(slice(w, i, i + 1)) + "\": nothing before it to run beside");
+            continue;
+          }
+          push(nodes, std::move(node), pending_fallback, last_plain, last_keep, false);
+        }
         return nodes;
       }
       const std::size_t end = step_end(w, i);
@@ -472,6 +506,7 @@ class Parser {
   std::vector<std::pair<std::string, std::vector<std::string>>> modifiers_;
 
   void error(std::size_t offset, std::string message) { errors.push_back({offset, std::move(message)}); }
+  static std::size_t offset_of(const Words& w, std::size_t i) { return i < w.size() ? w[i].begin : 0; }
 
   std::string text_of(const Words& w) const {
     if (w.empty()) return {};
@@ -508,11 +543,13 @@ class Parser {
     for (std::size_t k = i + std::max<std::size_t>(1, match_any(w, i, kRegardless)); k < w.size(); ++k) {
       if (w[k].kind == Kind::Comma || w[k].kind == Kind::Stop) return k;
       if (w[k].kind != Kind::Word) continue;
-      if (std::size_t n = match_any(w, k, kRegardless); n > 0) {  // "even if it fails" is no "if it fails"
+      // "even if it fails" is no "if it fails", "once and only once" no "and" before a step
+      if (std::size_t n = std::max({match_any(w, k, kRegardless), match_any(w, k, kOnce), match_any(w, k, kForever)});
+          n > 0) {
         k += n - 1;
         continue;
       }
-      if (match_any(w, k, kElse) > 0 || match_any(w, k, kSeqConnectors) > 0) return k;
+      if (else_at(w, k) > 0 || match_any(w, k, kSeqConnectors) > 0) return k;
       if (at(w, k, "before you") || at(w, k, "before u")) return k;
       if ((at(w, k, "and") || at(w, k, "but")) && k + 1 < w.size() &&
           (is_clause_verb(w[k + 1]) || starts_construct(w, k + 1)))
@@ -524,7 +561,7 @@ class Parser {
   bool starts_construct(const Words& w, std::size_t k) const {
     static constexpr auto words = std::to_array<std::string_view>({
         "if", "unless", "while", "whilst", "within", "wait", "pause", "keep", "try", "repeat", "forever", "only",
-        "give"});
+        "give", "meanwhile", "simultaneously"});
     if (k >= w.size() || w[k].kind != Kind::Word) return false;
     if (one_of(w[k].text, words)) return true;
     return (w[k].text == "after" || w[k].text == "in") && duration_at(w, k + 1, false).status != DurationStatus::None;
@@ -544,7 +581,64 @@ class Parser {
       return sequence_of(std::move(nodes));
     };
     const std::size_t offset = w[i].begin;
-    if (at(w, i, "if") && match_any(w, i, kElse) == 0) return if_construct(rest_after(1), false, offset);
+    if (at(w, i, "if") && else_at(w, i) == 0) return if_construct(rest_after(1), false, offset);
+    for (std::string_view opening : {"in case", "should", "in the event that", "provided that", "assuming", "if ever"})
+      if (at(w, i, opening) && i + phrase_length(opening) < w.size() &&
+          (opening != "should" || at(w, i + 1, "you")))
+        return if_construct(rest_after(phrase_length(opening)), false, offset);
+    // "take no more than 20 seconds to find the flare", "spend at most 30 s looking for the pipe"
+    for (std::string_view opening : {"take no more than", "take at most", "take less than", "take under",
+                                     "spend no more than", "spend at most", "spend up to", "spend", "you've got",
+                                     "you get", "you have", "you got"}) {
+      if (!at(w, i, opening)) continue;
+      const DurationParse d = duration_at(w, i + phrase_length(opening), false);
+      if (d.status != DurationStatus::Ok) break;
+      saw_control = true;
+      std::size_t next = d.duration.next;
+      for (std::string_view joiner : {"trying to", "to", "on", "for", "max", "tops"})
+        if (at(w, next, joiner)) next += phrase_length(joiner);
+      auto body = body_of(slice(w, next, w.size()), offset);
+      if (!body) return std::vector<Node>{};
+      return std::vector<Node>{wrap("timeout", {d.duration.spelling}, std::move(*body))};
+    }
+    // "after waiting 5 seconds, grab the net": the wait, then the rest
+    for (std::string_view opening : {"after waiting", "after a wait of", "after pausing for", "after pausing",
+                                     "after a pause of", "after waiting for"}) {
+      if (!at(w, i, opening)) continue;
+      const DurationParse d = duration_at(w, i + phrase_length(opening), true);
+      if (d.status != DurationStatus::Ok) break;
+      saw_control = true;
+      std::vector<Node> out;
+      out.push_back(form("sleep", {d.duration.spelling}, {}));
+      for (Node& node : sequence(slice(w, d.duration.next, w.size()))) out.push_back(std::move(node));
+      return out;
+    }
+    // "wait until you see the gate": keep looking until it is there
+    if ((at(w, i, "wait") || at(w, i, "wait around")) && i + 1 < w.size() && one_of(w[i + 1].text, kUntil)) {
+      saw_control = true;
+      const std::size_t cut = i + 2 + condition_end(slice(w, i + 2, w.size()));
+      std::optional<Node> until = condition(slice(w, i + 2, cut), false);
+      if (!until) return std::vector<Node>{};
+      std::vector<Node> out;
+      out.push_back(wrap("retry", {"-1"}, std::move(*until)));
+      for (Node& node : sequence(slice(w, cut, w.size()))) out.push_back(std::move(node));
+      return out;
+    }
+    // "simultaneously go forward 3 meters and look for the buoy"; "meanwhile, say grabbing"
+    if (std::size_t same = match_any(w, i, kSameTime); same > 0 && !nothing_after_words(w, i + same)) {
+      saw_control = true;
+      std::vector<Node> all = sequence(rest_after(same));
+      if (at(w, i, "meanwhile") || at(w, i, "in the meantime") || all.size() < 2) {
+        if (all.empty()) return std::vector<Node>{};
+        Node beside = wrap("parallel", {"-1", "1"}, std::move(all.front()));
+        beside.with_previous = true;
+        std::vector<Node> out;
+        out.push_back(std::move(beside));
+        for (std::size_t k = 1; k < all.size(); ++k) out.push_back(std::move(all[k]));
+        return out;
+      }
+      return std::vector<Node>{form("parallel", {"-1", "1"}, std::move(all))};
+    }
     if (at(w, i, "unless")) return if_construct(rest_after(1), true, offset);
     if (at(w, i, "while") || at(w, i, "whilst")) return while_construct(rest_after(1), false, offset);
     if (at(w, i, "as long as")) return while_construct(rest_after(3), true, offset);
@@ -632,6 +726,12 @@ class Parser {
     return std::nullopt;
   }
 
+  static bool nothing_after_words(const Words& w, std::size_t from) {
+    for (std::size_t k = from; k < w.size(); ++k)
+      if (w[k].kind == Kind::Word || w[k].kind == Kind::Quoted) return false;
+    return true;
+  }
+
   static std::size_t first_of_kind(const Words& w, Kind kind) {
     for (std::size_t k = 0; k < w.size(); ++k)
       if (w[k].kind == kind) return k;
@@ -656,7 +756,7 @@ class Parser {
       if (w[k].kind == Kind::Comma || w[k].kind == Kind::Stop) return k;
       if (w[k].kind != Kind::Word) continue;
       if (at(w, k, "then")) return k;
-      if (match_any(w, k, kElse) > 0 && k > 0) return k;
+      if (else_at(w, k) > 0 && k > 0) return k;
       const bool aux = match_any(w, k, kNegations) > 0 || match_any(w, k, kModals) > 0;
       if (aux) continue;
       const bool verb = is_clause_verb(w[k]) || one_of(w[k].text, kSeeVerbs);
@@ -678,7 +778,7 @@ class Parser {
     std::size_t k = cut;
     while (k < w.size() && (w[k].kind == Kind::Comma || at(w, k, "then"))) ++k;
     // the else part: after the first else connector
-    std::size_t else_at = w.size();
+    std::size_t else_pos = w.size();
     std::size_t else_len = 0;
     for (std::size_t j = k; j < w.size(); ++j) {
       if (w[j].kind != Kind::Word) continue;
@@ -686,13 +786,13 @@ class Parser {
         j += n - 1;
         continue;
       }
-      if (std::size_t n = match_any(w, j, kElse); n > 0) {
-        else_at = j;
+      if (std::size_t n = else_at(w, j); n > 0) {
+        else_pos = j;
         else_len = n;
         break;
       }
     }
-    std::vector<Node> then_nodes = sequence(slice(w, k, else_at));
+    std::vector<Node> then_nodes = sequence(slice(w, k, else_pos));
     if (then_nodes.empty()) {
       error(offset, "expected what to do after the condition of \"" + text_of(slice(w, 0, cut)) + "\"");
       return std::vector<Node>{};
@@ -701,10 +801,10 @@ class Parser {
     std::vector<Node> kids;
     kids.push_back(std::move(*condition));
     kids.push_back(sequence_of(std::move(then_nodes)));
-    if (else_at < w.size()) {
-      std::vector<Node> else_nodes = sequence(slice(w, else_at + else_len, w.size()));
+    if (else_pos < w.size()) {
+      std::vector<Node> else_nodes = sequence(slice(w, else_pos + else_len, w.size()));
       if (else_nodes.empty()) {
-        error(w[else_at].begin, "expected what to do after \"" + text_of(slice(w, else_at, else_at + else_len)) + "\"");
+        error(w[else_pos].begin, "expected what to do after \"" + text_of(slice(w, else_pos, else_pos + else_len)) + "\"");
         return std::vector<Node>{};
       }
       kids.push_back(sequence_of(std::move(else_nodes)));
@@ -729,6 +829,15 @@ class Parser {
     if (rest.empty()) {
       error(offset, "expected what to do while \"" + text_of(first) + "\"");
       return std::vector<Node>{};
+    }
+    // "dive 3 meters, and while diving look for the red buoy": beside the step before
+    if (!always_condition && first.size() == 1 && !base_of_gerund(first.front().text).empty()) {
+      Node beside = wrap("parallel", {"-1", "1"}, std::move(rest.front()));
+      beside.with_previous = true;
+      std::vector<Node> out;
+      out.push_back(std::move(beside));
+      for (std::size_t j = 1; j < rest.size(); ++j) out.push_back(std::move(rest[j]));
+      return out;
     }
     std::optional<Node> head;
     std::string kind;
@@ -846,14 +955,17 @@ class Parser {
     std::size_t b = 0;
     if (at(w, 0, "keep trying to") || at(w, 0, "keep on trying to") || at(w, 0, "keep attempting to")) {
       // "keep trying to grab the net up to 3 times" is the text stage's retry
-      for (std::size_t j = 0; j + 1 < w.size(); ++j)
+      for (std::size_t j = 0; j < w.size(); ++j)
         if (at(w, j, "times") || at(w, j, "twice") || at(w, j, "thrice")) return leaf(w);
       loop = Loop::Retry;
       b = at(w, 0, "keep trying to") ? 3 : 4;
-    } else if ((at(w, 0, "keep") || at(w, 0, "keep on")) ) {
-      const std::size_t g = at(w, 0, "keep on") ? 2 : 1;
+    } else if (at(w, 0, "keep") || at(w, 0, "never stop") || at(w, 0, "don't stop")) {
+      std::size_t g = at(w, 0, "keep") ? 1 : 2;
+      if (at(w, g, "on")) ++g;
       if (g < w.size() && !base_of_gerund(w[g].text).empty() && !at(w, 0, "keep going regardless")) {
-        loop = Loop::Repeat;
+        // "keep looking for the flare": looking stops when it finds
+        const std::string base = base_of_gerund(w[g].text);
+        loop = base == "look" || base == "search" || base == "hunt" || base == "seek" ? Loop::Retry : Loop::Repeat;
         b = g;
       }
     } else if (at(w, 0, "try to") || at(w, 0, "attempt to")) {
@@ -948,7 +1060,9 @@ class Parser {
           not_time(d);
           return std::nullopt;
         }
-        const bool delay = at(w, j, "after") || (at(w, j, "in") && !at(w, j, "in under") && !at(w, j, "in less than"));
+        // "after 5 seconds", "in 20 seconds": a delay; every longer head is a time limit
+        const bool delay = (at(w, j, "after") || at(w, j, "in")) && duration_at(w, j + 1, false).status == d.status &&
+                           duration_at(w, j + 1, false).duration.next == d.duration.next;
         mods.push_back({delay ? "delay" : "timeout", {d.duration.spelling}});
         j = d.duration.next;
         continue;
@@ -1006,7 +1120,8 @@ class Parser {
   std::optional<Node> wait_step(const Words& w) {
     static constexpr auto starts = std::to_array<std::string_view>({
         "wait", "pause", "hold position", "hold on", "hold", "stay put", "stay there", "stay here", "stay",
-        "sit tight", "sleep", "idle", "rest"});
+        "sit tight", "sleep", "idle", "rest", "hang on", "hang tight", "hold still", "stand by", "standby",
+        "hover", "delay", "hold station", "keep still", "stay still", "wait around", "chill"});
     const std::size_t n = match_any(w, 0, starts);
     if (n == 0) return std::nullopt;
     saw_control = true;
@@ -1046,7 +1161,10 @@ class Parser {
     static constexpr auto heads = std::to_array<std::string_view>({
         "within",         "in under",      "in less than",   "for at most",   "for up to",  "for no more than",
         "give up after",  "but give up after", "and give up after", "time out after", "timeout after",
-        "with a timeout of", "for",        "after",          "in",            "give up in"});
+        "with a timeout of", "for",        "after",          "in",            "give up in",
+        "timeout",        "time out",      "timeout of",     "time limit",    "time limit of", "with a time limit of",
+        "at most",        "max",           "tops",           "no longer than", "in no more than", "in at most",
+        "and give up after", "give up if it takes more than"});
     const std::size_t n = match_any(w, j, heads);
     if (n == 0) return {};
     return duration_at(w, j + n, false);
@@ -1064,7 +1182,7 @@ class Parser {
     if (one_of(w[j].text, kUntil)) return 1;
     if ((w[j].text == "while" || w[j].text == "whilst") && j + 1 < w.size()) return 1;
     if (w[j].text == "unless" && j + 1 < w.size()) return 1;
-    if (w[j].text == "if" && j + 1 < w.size() && match_any(w, j, kElse) == 0) return 1;
+    if (w[j].text == "if" && j + 1 < w.size() && else_at(w, j) == 0) return 1;
     const DurationParse d = duration_after(w, j);
     if (d.status == DurationStatus::Ok || d.status == DurationStatus::NotPositive) return d.duration.next - j;
     // "within 3 meters": a modifier with the wrong unit, reported by the caller

@@ -42,6 +42,7 @@ struct Node {
   std::vector<Piece> leaf;
   std::size_t leaf_index = 0;  // leaves numbered in the order they are written out
   text::ByteRange source;      // leaf: the words it came from
+  bool with_previous = false;  // "..., and meanwhile say grabbing": runs beside the step before it
 };
 
 struct Structure {
