@@ -148,7 +148,8 @@ constexpr auto kSubjects = std::to_array<std::string_view>({"you", "u", "ya", "w
 constexpr auto kNegations = std::to_array<std::string_view>({
     "don't",        "dont",     "do not",   "can't",   "cant",        "cannot",          "can not",
     "couldn't",     "could not", "didn't",  "did not", "fail to",     "are unable to",   "are not able to",
-    "won't",        "will not", "doesn't",  "does not",
+    "won't",        "will not", "doesn't",  "does not", "haven't", "have not", "hasn't", "has not",
+    "still haven't", "never",
 });
 constexpr auto kModals = std::to_array<std::string_view>({"can",         "could", "still", "manage to", "are able to",
                                                       "do",          "did",   "actually", "really", "ever"});
@@ -589,6 +590,7 @@ class Parser {
     // "take no more than 20 seconds to find the flare", "spend at most 30 s looking for the pipe"
     for (std::string_view opening : {"take no more than", "take at most", "take less than", "take under",
                                      "spend no more than", "spend at most", "spend up to", "spend", "you've got",
+                                     "try for", "keep trying for", "attempt for", "search for up to",
                                      "you get", "you have", "you got"}) {
       if (!at(w, i, opening)) continue;
       const DurationParse d = duration_at(w, i + phrase_length(opening), false);
@@ -681,6 +683,12 @@ class Parser {
     if (match_any(w, i, kForever) > 0 && nothing_after(match_any(w, i, kForever))) return std::nullopt;
     if (match_any(w, i, kOnce) > 0 && nothing_after(match_any(w, i, kOnce))) return std::nullopt;
     if (match_any(w, i, kRegardless) > 0 && nothing_after(match_any(w, i, kRegardless))) return std::nullopt;
+    if (at(w, i, "repeat the following") && match_any(w, i + 3, kForever) > 0) {
+      saw_control = true;
+      auto body = body_of(rest_after(3 + match_any(w, i + 3, kForever)), offset);
+      if (!body) return std::vector<Node>{};
+      return std::vector<Node>{wrap("repeat", {"-1"}, std::move(*body))};
+    }
     if ((n = match_any(w, i, kForever)) > 0 || (at(w, i, "repeat") && (n = match_any(w, i + 1, kForever)) > 0 && ++n) ||
         (at(w, i, "loop") && (n = match_any(w, i + 1, kForever)) > 0 && ++n)) {
       saw_control = true;
@@ -953,12 +961,19 @@ class Parser {
     // "keep trying to X", "keep X-ing", "try to X"
     enum class Loop { None, Retry, Repeat } loop = Loop::None;
     std::size_t b = 0;
-    if (at(w, 0, "keep trying to") || at(w, 0, "keep on trying to") || at(w, 0, "keep attempting to")) {
+    std::size_t retry_words = 0;
+    for (std::string_view opening : {"keep trying to", "keep on trying to", "keep attempting to", "keep retrying to",
+                                     "keep retrying", "retry", "keep trying"})
+      if (retry_words == 0 && at(w, 0, opening) &&
+          (opening.back() == 'o' || (phrase_length(opening) < w.size() &&
+                                     !base_of_gerund(w[phrase_length(opening)].text).empty())))
+        retry_words = phrase_length(opening);
+    if (retry_words > 0) {
       // "keep trying to grab the net up to 3 times" is the text stage's retry
       for (std::size_t j = 0; j < w.size(); ++j)
         if (at(w, j, "times") || at(w, j, "twice") || at(w, j, "thrice")) return leaf(w);
       loop = Loop::Retry;
-      b = at(w, 0, "keep trying to") ? 3 : 4;
+      b = retry_words;
     } else if (at(w, 0, "keep") || at(w, 0, "never stop") || at(w, 0, "don't stop")) {
       std::size_t g = at(w, 0, "keep") ? 1 : 2;
       if (at(w, g, "on")) ++g;
@@ -1001,7 +1016,7 @@ class Parser {
       if (match_any(w, j, kSameTime) == n) {
         same_time = true;
       } else if (match_any(w, j, kForever) == n) {
-        mods.push_back({"repeat", {"-1"}});
+        if (loop != Loop::Retry) mods.push_back({"repeat", {"-1"}});  // "retry grabbing the net forever"
       } else if (match_any(w, j, kOnce) == n || (n == 1 && w[j].text == "once")) {
         mods.push_back({"once", {}});
       } else if (match_any(w, j, kRegardless) == n) {
@@ -1207,6 +1222,11 @@ class Parser {
         if (std::string base = base_of_gerund(word.text); !base.empty()) text = base;
         // the model knows "look for" (seed), not "search for"
         if ((text == "search" || text == "hunt" || text == "scan") && at(words, k + 1, "for")) text = "look";
+        if (text == "look" && at(words, k + 1, "around for")) {  // "look around for the gate"
+          node.leaf.push_back({"look", word.begin, word.end});
+          ++k;
+          continue;
+        }
       }
       node.leaf.push_back({std::move(text), word.begin, word.end});
     }
