@@ -36,6 +36,48 @@ bool is_word_byte(unsigned char c) {
   return std::isalnum(c) != 0 || c == '\'' || c == '-' || c == '+' || c >= 0x80;
 }
 
+// One edit or one swap of neighbours apart.
+bool one_edit_apart(std::string_view a, std::string_view b) {
+  if (a == b) return false;
+  if (a.size() == b.size()) {
+    std::size_t first = 0;
+    while (a[first] == b[first]) ++first;
+    std::size_t last = a.size() - 1;
+    while (a[last] == b[last]) --last;
+    if (first == last) return true;  // one substitution
+    return last == first + 1 && a[first] == b[last] && a[last] == b[first];  // "wiat"
+  }
+  if (a.size() + 1 != b.size() && b.size() + 1 != a.size()) return false;
+  const std::string_view shorter = a.size() < b.size() ? a : b;
+  const std::string_view longer = a.size() < b.size() ? b : a;
+  std::size_t k = 0;
+  while (k < shorter.size() && shorter[k] == longer[k]) ++k;
+  return shorter.substr(k) == longer.substr(k + 1);
+}
+
+// A misspelt control word ("wiat", "secnds", "untill", "forver") is read as the
+// word; common words one edit away from one are never touched, nor a word
+// after an article (part of a name).
+std::string fix_control_typo(const std::string& word, std::string_view before) {
+  static constexpr auto targets = std::to_array<std::string_view>(
+      {"wait", "pause", "until", "unless", "while", "within", "forever", "seconds", "second", "minutes", "minute",
+       "otherwise", "regardless", "simultaneously", "meanwhile"});
+  static constexpr auto common = std::to_array<std::string_view>(
+      {"what", "want", "with", "white", "whole", "whale", "wall", "walt", "watt", "bait", "gait", "mute", "pose",
+       "cause", "paused", "waits", "unlit", "untie", "minutes", "seconds", "withing", "secondly", "mine", "wail",
+       "waist", "wilt", "whine", "whiles", "minuet"});
+  if (word.size() < 4 || before == "the" || before == "a" || before == "an") return word;
+  if (std::find(targets.begin(), targets.end(), word) != targets.end()) return word;
+  if (std::find(common.begin(), common.end(), word) != common.end()) return word;
+  std::string found;
+  for (std::string_view target : targets) {
+    if (!one_edit_apart(word, target)) continue;
+    if (!found.empty()) return word;  // two candidates: leave it
+    found = std::string(target);
+  }
+  return found.empty() ? word : found;
+}
+
 Words tokenize(std::string_view line, std::size_t start) {
   Words words;
   std::size_t i = start;
@@ -68,8 +110,10 @@ Words tokenize(std::string_view line, std::size_t start) {
       // hesitations and politeness around a control word ("uh wait like 4 seconds pls")
       static constexpr auto fillers =
           std::to_array<std::string_view>({"uh", "uhh", "um", "umm", "er", "hmm", "pls", "plz", "please", "kindly"});
-      if (std::find(fillers.begin(), fillers.end(), text) == fillers.end())
-        words.push_back({std::move(text), i, end, Kind::Word});
+      if (std::find(fillers.begin(), fillers.end(), text) == fillers.end()) {
+        const std::string_view before = words.empty() || words.back().kind != Kind::Word ? "" : words.back().text;
+        words.push_back({fix_control_typo(text, before), i, end, Kind::Word});
+      }
       i = end;
     } else {
       ++i;

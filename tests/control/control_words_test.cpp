@@ -230,7 +230,15 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"after 1 minute, if you haven't found the buoy, come up",
          "( seq ( delay ( 1 min ) ( if ( invert [find the s0] ) [come up] ) ) )"},
     Case{"if you find the buoy, say found, else if you find the gate, go through it, else turn around",
-         "( seq ( if [find the s0] [say s1] ( if [find the s2] [do the gate task] [yaw s3 degrees] ) ) )"}));
+         "( seq ( if [find the s0] [say s1] ( if [find the s2] [do the gate task] [yaw s3 degrees] ) ) )"},
+    Case{"wiat 5 secnds",
+         "( seq ( sleep ( 5 s ) ) )"},
+    Case{"find the flare withn 30 seconds",
+         "( seq ( timeout ( 30 s ) [find the s0] ) )"},
+    Case{"turn left 90 degrees forver",
+         "( seq ( repeat -1 [yaw s0 degrees] ) )"},
+    Case{"go forward 2 meters whiel looking for the buoy",
+         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) )"}));
 
 // Without a control word the command goes the way it went before (the text
 // stage's own sequence, fallback and "once you" handling).
@@ -239,6 +247,7 @@ TEST(ControlWords, PlainCommandsAreLeftAlone) {
   EXPECT_EQ(skeleton_of("find the buoy, otherwise say lost"), "no control words");
   EXPECT_EQ(skeleton_of("once you find the buoy, grab it"), "no control words");
   EXPECT_EQ(skeleton_of("keep trying to grab the net up to 3 times"), "no control words");
+  EXPECT_EQ(skeleton_of("find the wait marker"), "no control words");
 }
 
 struct Refusal {
