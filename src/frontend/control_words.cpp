@@ -927,9 +927,13 @@ class Parser {
       break;
     }
     if (k < c.size() && one_of(c[k].text, kSeeVerbs)) return true;
-    for (std::size_t j = 0; j < c.size(); ++j)
-      if ((at(c, j, "is") || at(c, j, "are") || at(c, j, "remains")) && match_any(c, j + 1, kPresentWords) > 0)
+    if (at(c, 0, "there is") || at(c, 0, "there's") || at(c, 0, "there are")) return true;
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      if ((at(c, j, "is") || at(c, j, "are") || at(c, j, "remains")) &&
+          (match_any(c, j + 1, kPresentWords) > 0 || (at(c, j + 1, "not") && match_any(c, j + 2, kPresentWords) > 0)))
         return true;
+      if ((at(c, j, "isn't") || at(c, j, "aren't")) && match_any(c, j + 1, kPresentWords) > 0) return true;
+    }
     return false;
   }
 
@@ -956,11 +960,35 @@ class Parser {
       error(words.empty() ? 0 : words.front().begin, "expected a condition, found \"" + text_of(words) + "\"");
       return std::nullopt;
     }
+    // "there is a flare", "there's no gate"
+    for (std::string_view there : {"there is", "there's", "there are", "theres"}) {
+      if (!at(c, 0, there) || phrase_length(there) >= c.size()) continue;
+      Word find = c.front();
+      find.text = "find";
+      find.end = find.begin;
+      std::size_t from = phrase_length(there);
+      if (at(c, from, "no")) {
+        negated = !negated;
+        ++from;
+      }
+      Words rewritten{find};
+      rewritten.insert(rewritten.end(), c.begin() + static_cast<std::ptrdiff_t>(from), c.end());
+      c = std::move(rewritten);
+      break;
+    }
     if (one_of(c.front().text, kSeeVerbs)) {
       c.front().text = "find";
-    } else {
+    } else if (c.front().text != "find") {
       // "the red buoy is there", "there is a flare"
       for (std::size_t j = 1; j < c.size(); ++j) {
+        if ((at(c, j, "isn't") || at(c, j, "aren't") || at(c, j, "is not") || at(c, j, "are not")) &&
+            match_any(c, j + (at(c, j, "isn't") || at(c, j, "aren't") ? 1 : 2), kPresentWords) > 0) {
+          // "the buoy is not there": the same finding, inverted
+          negated = !negated;
+          const std::size_t length = at(c, j, "isn't") || at(c, j, "aren't") ? 1 : 2;
+          c.erase(c.begin() + static_cast<std::ptrdiff_t>(j + 1), c.begin() + static_cast<std::ptrdiff_t>(j + length));
+          c[j].text = "is";
+        }
         if ((at(c, j, "is") || at(c, j, "are") || at(c, j, "remains")) && match_any(c, j + 1, kPresentWords) > 0) {
           Word find = c.front();
           find.text = "find";

@@ -238,7 +238,17 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"turn left 90 degrees forver",
          "( seq ( repeat -1 [yaw s0 degrees] ) )"},
     Case{"go forward 2 meters whiel looking for the buoy",
-         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) )"}));
+         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) )"},
+    Case{"if the buoy is not there, come up 1 meter",
+         "( seq ( if ( invert [find the s0] ) [move s1 in the z direction] ) )"},
+    Case{"if there's a flare, grab it",
+         "( seq ( if [find the s0] [grab s1] ) )"},
+    Case{"if there is no gate, turn around",
+         "( seq ( if ( invert [find s0] ) [yaw s1 degrees] ) )"},
+    Case{"while the gate isn't visible, turn left 10 degrees",
+         "( seq ( while ( invert [find the s0] ) [yaw s1 degrees] ) )"},
+    Case{"if the red buoy isn't there say lost",
+         "( seq ( if ( invert [find the s0] ) [say s1] ) )"}));
 
 // Without a control word the command goes the way it went before (the text
 // stage's own sequence, fallback and "once you" handling).
