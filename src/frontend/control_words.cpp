@@ -1208,7 +1208,8 @@ class Parser {
     static constexpr auto starts = std::to_array<std::string_view>({
         "wait", "pause", "hold position", "hold on", "hold", "stay put", "stay there", "stay here", "stay",
         "sit tight", "sleep", "idle", "rest", "hang on", "hang tight", "hold still", "stand by", "standby",
-        "hover", "delay", "hold station", "keep still", "stay still", "wait around", "chill"});
+        "hover", "delay", "hold station", "keep still", "stay still", "wait around", "chill", "stop for", "halt for",
+        "stop there for", "stay where you are for", "hold your position for"});
     const std::size_t n = match_any(w, 0, starts);
     if (n == 0) return std::nullopt;
     saw_control = true;

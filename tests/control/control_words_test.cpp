@@ -248,7 +248,9 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"while the gate isn't visible, turn left 10 degrees",
          "( seq ( while ( invert [find the s0] ) [yaw s1 degrees] ) )"},
     Case{"if the red buoy isn't there say lost",
-         "( seq ( if ( invert [find the s0] ) [say s1] ) )"}));
+         "( seq ( if ( invert [find the s0] ) [say s1] ) )"},
+    Case{"stop for 5 seconds then go forward 1 meter",
+         "( seq ( sleep ( 5 s ) ) [move s0 in the x direction] )"}));
 
 // Without a control word the command goes the way it went before (the text
 // stage's own sequence, fallback and "once you" handling).
