@@ -111,7 +111,8 @@ Words tokenize(std::string_view line, std::size_t start) {
       static constexpr auto fillers =
           std::to_array<std::string_view>({"uh", "uhh", "um", "umm", "er", "hmm", "pls", "plz", "please", "kindly"});
       if (std::find(fillers.begin(), fillers.end(), text) == fillers.end()) {
-        const std::string_view before = words.empty() || words.back().kind != Kind::Word ? "" : words.back().text;
+        const std::string_view before =
+            words.empty() || words.back().kind != Kind::Word ? std::string_view{} : std::string_view(words.back().text);
         words.push_back({fix_control_typo(text, before), i, end, Kind::Word});
       }
       i = end;
