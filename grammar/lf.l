@@ -28,16 +28,10 @@ STR_CHAR  ([^"\\\n]|\\[^\n])
 
 "("               { return yyextra->token(Parser::make_LPAREN); }
 ")"               { return yyextra->token(Parser::make_RPAREN); }
-"seq"             { return yyextra->token(Parser::make_SEQ); }
-"fallback"        { return yyextra->token(Parser::make_FALLBACK); }
-"repeat"          { return yyextra->token(Parser::make_REPEAT); }
-"retry"           { return yyextra->token(Parser::make_RETRY); }
-"subtree"         { return yyextra->token(Parser::make_SUBTREE); }
-"run"             { return yyextra->token(Parser::make_RUN); }
-"lambda"          { return yyextra->token(Parser::make_LAMBDA); }
 
 "s"{DIGIT}+       { return yyextra->placeholder(); }
 "$"{DIGIT}+       { return yyextra->lambda_var(); }
+  /* A keyword (lf::keyword: kKeywords and kControlNodes) or an identifier. */
 {ID_START}{ID_CHAR}* { return yyextra->identifier(); }
 
 [+-]?{DIGIT}+     { return yyextra->integer(); }

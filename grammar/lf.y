@@ -38,6 +38,7 @@ class Driver;
 // drifting from the grammar.
 %code yy_bison_internal_hook {
   friend class Automaton;
+  friend class TokenTablesBuilder;
 }
 
 %code {
@@ -63,6 +64,13 @@ inline ast::Value with_unit(ast::Value number, std::string unit, const SourceRan
 %token LPAREN "(" RPAREN ")"
 %token SEQ "seq" FALLBACK "fallback" REPEAT "repeat" RETRY "retry"
 %token SUBTREE "subtree" RUN "run" LAMBDA "lambda"
+// Control-node keywords: each spelling is a row of kControlNodes
+// (include/nlbtc/control_nodes.hpp); keyword tokens go between ")" and
+// IDENTIFIER (Lexer.KeywordsMatchGrammarTokens checks both).
+%token IF "if" WHILE "while" REACTIVE_SEQ "reactive_seq" REACTIVE_FALLBACK "reactive_fallback"
+%token PARALLEL "parallel" TIMEOUT "timeout" DELAY "delay" SLEEP "sleep" INVERT "invert"
+%token FORCE_SUCCESS "force_success" FORCE_FAILURE "force_failure" UNTIL_FAILURE "until_failure"
+%token ONCE "once"
 %token <std::string> IDENTIFIER "identifier"
 %token <int> LAMBDA_VAR "lambda variable"
 %token <int> PLACEHOLDER "placeholder"
@@ -76,7 +84,7 @@ inline ast::Value with_unit(ast::Value number, std::string unit, const SourceRan
 %type <ast::NodePtr> node child
 %type <std::vector<ast::NodePtr>> children
 %type <std::vector<ast::Param>> params
-%type <ast::Value> value
+%type <ast::Value> value count duration
 
 %%
 
@@ -113,6 +121,52 @@ node:
     { $$ = driver.make_node(ast::SubTreeCall{std::move($3), @3}, @$); }
 | "(" IDENTIFIER params ")"
     { $$ = driver.make_node(ast::Action{std::move($2), @2, std::move($3)}, @$); }
+// Control nodes of kControlNodes: one rule per form, so the LR tables (and the
+// decoder's constraint) know each node's exact shape; driver.control() builds
+// the node from the table row its keyword names. Lists use `children` (an
+// empty one parses and sema reports it).
+| "(" "if" node node ")"
+    { $$ = driver.control("if", {}, nodes($3, $4), @$); }
+| "(" "if" node node node ")"
+    { $$ = driver.control("if", {}, nodes($3, $4, $5), @$); }
+| "(" "while" node node ")"
+    { $$ = driver.control("while", {}, nodes($3, $4), @$); }
+| "(" "while" node node node ")"
+    { $$ = driver.control("while", {}, nodes($3, $4, $5), @$); }
+| "(" "reactive_seq" children ")"
+    { $$ = driver.control("reactive_seq", {}, in_order(std::move($3)), @$); }
+| "(" "reactive_fallback" children ")"
+    { $$ = driver.control("reactive_fallback", {}, in_order(std::move($3)), @$); }
+| "(" "parallel" count count children ")"
+    { $$ = driver.control("parallel", values($3, $4), in_order(std::move($5)), @$); }
+| "(" "timeout" duration node ")"
+    { $$ = driver.control("timeout", values($3), nodes($4), @$); }
+| "(" "delay" duration node ")"
+    { $$ = driver.control("delay", values($3), nodes($4), @$); }
+| "(" "sleep" duration ")"
+    { $$ = driver.control("sleep", values($3), {}, @$); }
+| "(" "invert" node ")"
+    { $$ = driver.control("invert", {}, nodes($3), @$); }
+| "(" "force_success" node ")"
+    { $$ = driver.control("force_success", {}, nodes($3), @$); }
+| "(" "force_failure" node ")"
+    { $$ = driver.control("force_failure", {}, nodes($3), @$); }
+| "(" "until_failure" node ")"
+    { $$ = driver.control("until_failure", {}, nodes($3), @$); }
+| "(" "once" node ")"
+    { $$ = driver.control("once", {}, nodes($3), @$); }
+;
+
+// A count argument ("( parallel 2 1 ...)"); sema checks its range.
+count:
+  INTEGER
+    { $$ = driver.count_value(std::move($1), @1); }
+;
+
+// A duration argument: ( VALUE ), a number with an optional time unit or a placeholder.
+duration:
+  "(" value ")"
+    { $$ = std::move($2); }
 ;
 
 // An empty seq/fallback parses; sema reports it with its location.

@@ -4,6 +4,8 @@
 //   form      := node | ( subtree NAME node )
 //   node      := ( seq node+ ) | ( fallback node+ ) | ( repeat N node )
 //              | ( retry N node ) | ( run NAME ) | ( action param* )
+//              | ( KEYWORD arg* node* )   a control node of kControlNodes
+//                                         (include/nlbtc/control_nodes.hpp)
 //   param     := ( pname lambda ( $k ( value ) ) )
 //   value     := placeholder s<k> | number | number UNIT | "string"
 //
@@ -17,6 +19,7 @@
 #include <variant>
 #include <vector>
 
+#include "nlbtc/control_nodes.hpp"
 #include "nlbtc/source.hpp"
 #include "nlbtc/value.hpp"
 
@@ -90,8 +93,19 @@ struct Action {
   std::vector<Param> params;
 };
 
+// A node of the control-node table (if, while, parallel, timeout, sleep,
+// invert, ...): `spec` says which, its arguments and its children. Arguments
+// are as written: a count is an integer Number; a duration a Number with an
+// optional time unit, or a placeholder until bound. Sema checks the counts of
+// both against the spec; the writers convert durations with duration_msec().
+struct Control {
+  const ControlNodeSpec* spec = nullptr;  // a row of kControlNodes
+  std::vector<Value> args;                // spec->arguments(), in order
+  std::vector<NodePtr> children;
+};
+
 struct Node {
-  std::variant<Sequence, Fallback, Repeat, Retry, SubTreeCall, Action> data;
+  std::variant<Sequence, Fallback, Repeat, Retry, SubTreeCall, Action, Control> data;
   SourceRange range;
 };
 

@@ -7,6 +7,7 @@
 
 #include "nlbtc/ast.hpp"
 #include "nlbtc/schema.hpp"
+#include "nlbtc/source.hpp"
 
 namespace nlbtc {
 
@@ -30,7 +31,14 @@ struct XmlOptions {
 // Leaf attributes follow the schema's port order; a missing parameter whose
 // port has a default is written with that default. Numbers keep their
 // spelling. 2-space indentation, UTF-8, XML declaration first.
+// Control nodes (include/nlbtc/control_nodes.hpp) are written with their
+// table row's tag and ports: durations in whole milliseconds, counts as
+// given (v3: a -1 Parallel count as the number of children).
 std::string emit_xml(const ast::Program& program, const Schema& schema, const XmlOptions& options = {});
+// What `format` cannot express, one located error per node: under V3 a control
+// node BehaviorTree.CPP 3.8 lacks (Sleep, RunOnce). Every compile path runs it
+// before emit_xml; nothing to report for V4.
+void check_xml_format(const ast::Program& program, XmlFormat format, DiagnosticList& diagnostics);
 // IDs of the BehaviorTrees that main forms become, in form order:
 // {"MainTree"} for one main form, else "Line<N>" (N = the form's first line;
 // "Line<N>_<C>" with its column when two main forms start on one line).

@@ -8,20 +8,29 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "nlbtc/control_nodes.hpp"
+
 namespace nlbtc {
 
-// Terminal classes of the LF grammar, as the decoder sees them.
-enum class Terminal {
+// Terminal classes of the LF grammar, as the decoder sees them. The keywords
+// of the control-node table (control_nodes.hpp) have no enumerator of their
+// own: row r of kControlNodes is Terminal(FirstControl + r), see
+// lf::control_terminal and lf::control_node, so a new row needs no edit here.
+enum class Terminal : unsigned {
   LParen, RParen, Seq, Fallback, Repeat, Retry, SubTree, Run, Lambda,
   Identifier, LambdaVar /* $k */, Placeholder /* s<k> */, Integer, Decimal, String,
-  EndOfInput, Invalid
+  EndOfInput, Invalid,
+  FirstControl
 };
+// Every terminal value: the named ones and one per control-node row.
+inline constexpr std::size_t kTerminalCount = static_cast<std::size_t>(Terminal::FirstControl) + kControlNodes.size();
 
 // The terminal class of one whitespace-separated LF token, as the lexer
 // would classify it ("(" -> LParen, "move" -> Identifier, "$0" -> LambdaVar).
@@ -43,7 +52,11 @@ inline constexpr std::array<Keyword, 7> kKeywords{{
     {"run", Terminal::Run},
     {"lambda", Terminal::Lambda},
 }};
-// The keyword spelled `token`, or nullopt.
+// The terminal of a control-node row, and the row of a terminal (nullptr for
+// the named terminals).
+Terminal control_terminal(const ControlNodeSpec& spec);
+const ControlNodeSpec* control_node(Terminal terminal);
+// The keyword spelled `token` (kKeywords or a control-node keyword), or nullopt.
 std::optional<Terminal> keyword(std::string_view token);
 // The spelling of a keyword or parenthesis terminal ("seq" for Terminal::Seq); empty for token classes.
 std::string_view spelling(Terminal terminal);

@@ -50,7 +50,9 @@ class LfPrefixState {
 
   bool viable() const { return viable_; }
   // Whether `terminal` may come next; never true once not viable.
-  bool expects(Terminal terminal) const { return (expected_ >> static_cast<unsigned>(terminal) & 1u) != 0; }
+  bool expects(Terminal terminal) const {
+    return static_cast<std::size_t>(terminal) < kTerminalCount && (expected_ >> static_cast<unsigned>(terminal) & 1u) != 0;
+  }
   // As analyze_lf_prefix reports it.
   PrefixAnalysis analysis() const;
 
@@ -60,9 +62,10 @@ class LfPrefixState {
 
   std::vector<int> stack_;      // LR states, the start state first
   int depth_ = 0;               // open parentheses
-  bool count_follows_ = false;  // the last token was "repeat" or "retry"
+  int counts_left_ = 0;         // count arguments still to come (after "repeat", "parallel", ...)
   bool viable_ = true;
-  std::uint32_t expected_ = 0;  // bit t: Terminal t may come next
+  std::uint64_t expected_ = 0;  // bit t: Terminal t may come next
+  static_assert(kTerminalCount <= 64, "expected_ has one bit per terminal");
 };
 
 // One token as the scanner sees it, for tests and tooling. Lexical errors are

@@ -2,6 +2,7 @@
 // (a BehaviorTree.CPP <TreeNodesModel>, data/schema/robot.xml), never code.
 //
 // File format: <root><TreeNodesModel><Action ID=".." nlbtc_lf=".." nlbtc_min_params="N">
+// (or <Condition ...>, same attributes: a node that checks rather than acts)
 //   <input_port name=".." type="double|int|std::string|string" default=".."
 //               nlbtc_lf=".." nlbtc_required="true|false">description</input_port>
 // nlbtc_lf defaults to the ID in lower case (action) or the port name (port);
@@ -96,6 +97,7 @@ struct ActionSpec {
   std::vector<PortSpec> ports;
   int min_params = 0;     // e.g. move needs at least one of its axes
   std::string description;
+  bool is_condition = false;  // declared <Condition>: written <Condition ID=..> (v3) and in the TreeNodesModel
 
   const PortSpec* find_port_by_lf_name(const std::string& lf) const;
   // The port declared with nlbtc_axis = `axis`, nullptr if none.

@@ -64,6 +64,10 @@ void print_tree(const ast::Node& node, const Schema& schema, int depth, std::str
                    print_tree(*r.child, schema, depth + 1, out);
                  },
                  [&](const ast::SubTreeCall& call) { line("run " + call.name); },
+                 [&](const ast::Control& control) {
+                   line(std::string(control.spec->v4_tag));
+                   for (const ast::NodePtr& child : control.children) print_tree(*child, schema, depth + 1, out);
+                 },
                  [&](const ast::Action& action) {
                    const ActionSpec* spec = schema.find_by_lf_name(action.name);
                    std::string text = spec ? spec->node_id : action.name;

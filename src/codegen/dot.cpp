@@ -98,6 +98,20 @@ class DotWriter {
               }
               return emit(label, "ellipse");
             },
+            [&](const ast::Control& control) {
+              std::string label(control.spec->v4_tag);
+              for (const auto& attribute : codegen_detail::control_attributes(control, false)) {
+                label += "\\n" + std::string(attribute.port) + "=" + dot_escaped(attribute.value);
+              }
+              // Shape by kind, as for the built-ins: lists boxes, one child hexagons, leaves ellipses.
+              const char* shape = control.spec->max_children == 0 ? "ellipse"
+                                  : control.spec->max_children == 1 ? "hexagon" : "box";
+              const std::string id = emit(label, shape);
+              for (const ast::NodePtr& child : control.children) {
+                if (child) edge(id, node(*child));
+              }
+              return id;
+            },
         },
         n.data);
   }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "nlbtc/codegen.hpp"
+#include "nlbtc/control_nodes.hpp"
 #include "values.hpp"
 
 namespace nlbtc {
@@ -125,16 +126,73 @@ class ReadBack {
         if (child) this->node(*child, depth + 1, step);
       }
     } else if (const auto* repeat = std::get_if<ast::Repeat>(&node.data)) {
-      line(depth, repeat->count == 1 ? std::string("once:") : std::to_string(repeat->count) + " times:");
+      line(depth, repeat->count == -1  ? std::string("forever:")
+                  : repeat->count == 1 ? std::string("once:")
+                                       : std::to_string(repeat->count) + " times:");
       if (repeat->child) block(*repeat->child, depth + 1, step);
     } else if (const auto* retry = std::get_if<ast::Retry>(&node.data)) {
-      line(depth, "up to " + std::to_string(retry->count) + (retry->count == 1 ? " attempt:" : " attempts:"));
+      line(depth, retry->count == -1 ? std::string("until it succeeds:")
+                                     : "up to " + std::to_string(retry->count) + (retry->count == 1 ? " attempt:" : " attempts:"));
       if (retry->child) block(*retry->child, depth + 1, step);
     } else if (const auto* call = std::get_if<ast::SubTreeCall>(&node.data)) {
       line(depth, std::to_string(++step) + ". run routine " + call->name);
+    } else if (const auto* control = std::get_if<ast::Control>(&node.data)) {
+      this->control(*control, depth, step);
     } else {
       line(depth, std::to_string(++step) + ". " + action(std::get<ast::Action>(node.data)));
     }
+  }
+
+  // From the table row: labelled children ("if:", "then:", ...), or the
+  // heading with the arguments filled in; a node without children is a step.
+  void control(const ast::Control& control, int depth, int& step) {
+    const ControlNodeSpec& spec = *control.spec;
+    if (!spec.child_labels[0].empty()) {
+      for (std::size_t i = 0; i < control.children.size(); ++i) {
+        if (!control.children[i]) continue;
+        line(depth, std::string(i < spec.child_labels.size() ? spec.child_labels[i] : "and:"));
+        block(*control.children[i], depth + 1, step);
+      }
+      return;
+    }
+    const std::string heading = fill_in(spec.heading, control);
+    if (spec.max_children == 0) {
+      line(depth, std::to_string(++step) + ". " + heading);
+      return;
+    }
+    line(depth, heading);
+    for (const ast::NodePtr& child : control.children) {
+      if (!child) continue;
+      if (spec.is_list()) {
+        this->node(*child, depth + 1, step);
+      } else {
+        block(*child, depth + 1, step);
+      }
+    }
+  }
+
+  // "{0}" -> the first argument: "30 s" (a duration as given, in seconds when
+  // no unit was), "all" for a -1 count.
+  static std::string fill_in(std::string_view heading, const ast::Control& control) {
+    std::string out;
+    for (std::size_t i = 0; i < heading.size(); ++i) {
+      if (heading[i] == '{' && i + 2 < heading.size() && heading[i + 2] == '}') {
+        const auto k = static_cast<std::size_t>(heading[i + 1] - '0');
+        if (k < control.args.size()) out += argument_text(control, k);
+        i += 2;
+      } else {
+        out += heading[i];
+      }
+    }
+    return out;
+  }
+
+  static std::string argument_text(const ast::Control& control, std::size_t k) {
+    const ast::Value& value = control.args[k];
+    const auto* number = std::get_if<ast::Number>(&value.data);
+    if (number == nullptr) return attribute_text(value);
+    if (control.spec->arguments()[k].kind == ArgKind::Count) return number->value == -1 ? "all" : number_text(*number);
+    return number_text(*number) + " " + (number->unit.empty() ? std::string(kDefaultTimeUnit) : number->unit);
   }
 
   std::string action(const ast::Action& action) const {

@@ -69,6 +69,15 @@ class AstPrinter {
       if (retry->child) node(*retry->child, depth + 1);
     } else if (const auto* call = std::get_if<ast::SubTreeCall>(&n.data)) {
       line(depth, "Run " + call->name + where);
+    } else if (const auto* control = std::get_if<ast::Control>(&n.data)) {
+      line(depth, "Control " + std::string(control->spec->keyword) + " (" + std::string(control->spec->v4_tag) + ")" +
+                      where);
+      const auto args = control->spec->arguments();
+      for (std::size_t i = 0; i < control->args.size(); ++i) {
+        const std::string name = i < args.size() ? std::string(args[i].v4_port) : prefixed("arg", static_cast<long long>(i));
+        line(depth + 1, "Arg " + name + " = " + value(control->args[i]) + range_text(control->args[i].range));
+      }
+      children(control->children, depth + 1);
     } else {
       const auto& action = std::get<ast::Action>(n.data);
       line(depth, "Action " + action.name + where);
@@ -141,6 +150,17 @@ class LfPrinter {
       decorator("retry", retry->count, retry->child);
     } else if (const auto* call = std::get_if<ast::SubTreeCall>(&n.data)) {
       out_ += "( run " + call->name + " ) ";
+    } else if (const auto* control = std::get_if<ast::Control>(&n.data)) {
+      out_ += "( " + std::string(control->spec->keyword) + " ";
+      const auto args = control->spec->arguments();
+      for (std::size_t i = 0; i < control->args.size(); ++i) {
+        const bool duration = i < args.size() && args[i].kind == ArgKind::Duration;
+        out_ += duration ? "( " + value(control->args[i]) + " ) " : value(control->args[i]) + " ";
+      }
+      for (const ast::NodePtr& child : control->children) {
+        if (child) node(*child);
+      }
+      out_ += ") ";
     } else {
       const auto& action = std::get<ast::Action>(n.data);
       out_ += "( " + action.name + " ";

@@ -2,11 +2,14 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "nlbtc/ast.hpp"
+#include "nlbtc/control_nodes.hpp"
 #include "nlbtc/schema.hpp"
 
 namespace nlbtc::codegen_detail {
@@ -72,6 +75,35 @@ inline std::vector<LeafAttribute> leaf_attributes(const ast::Action& action, con
   }
   for (std::size_t i = 0; i < action.params.size(); ++i) {
     if (!used[i]) out.push_back({action.params[i].name, attribute_text(action.params[i].value)});
+  }
+  return out;
+}
+
+// A control node's argument as BT.CPP reads it: a count as written (in v3, a
+// -1 count is written as the number of children: BT.CPP 3.8's Parallel reads
+// negative thresholds differently), a duration in whole milliseconds, an
+// unbound placeholder as its blackboard entry.
+inline std::string control_arg_text(const ast::Control& control, std::size_t i, bool v3) {
+  const ast::Value& value = control.args[i];
+  const auto* number = std::get_if<ast::Number>(&value.data);
+  if (number == nullptr) return attribute_text(value);
+  if (control.spec->arguments()[i].kind == ArgKind::Count) {
+    if (v3 && number->value == -1) return std::to_string(control.children.size());
+    return number_text(*number);
+  }
+  const std::optional<long long> msec = duration_msec(number->value, number->unit);
+  return msec ? std::to_string(*msec) : number_text(*number);  // sema rejects what does not convert
+}
+
+struct ControlAttribute {
+  std::string_view port;
+  std::string value;
+};
+inline std::vector<ControlAttribute> control_attributes(const ast::Control& control, bool v3) {
+  std::vector<ControlAttribute> out;
+  const std::span<const ArgSpec> args = control.spec->arguments();
+  for (std::size_t i = 0; i < args.size() && i < control.args.size(); ++i) {
+    out.push_back({v3 ? args[i].v3_port : args[i].v4_port, control_arg_text(control, i, v3)});
   }
   return out;
 }

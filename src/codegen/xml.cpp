@@ -1,5 +1,6 @@
 #include <tinyxml2.h>
 
+#include <deque>
 #include <map>
 #include <set>
 #include <variant>
@@ -111,8 +112,24 @@ class XmlWriter {
                    },
                    [&](const ast::SubTreeCall& call) { write_subtree_call(call.name); },
                    [&](const ast::Action& action) { write_action(action); },
+                   [&](const ast::Control& control) { write_control(control); },
                },
                node.data);
+  }
+
+  // A node v3 lacks is written with its v4 tag: check_xml_format reports it
+  // first on every compile path.
+  void write_control(const ast::Control& control) {
+    const std::string_view tag = v3() && !control.spec->v3_tag.empty() ? control.spec->v3_tag : control.spec->v4_tag;
+    // XMLPrinter keeps the name pointer until CloseElement: hand it one that lives as long as the writer.
+    out_.OpenElement(tag_names_.emplace_back(tag).c_str());
+    for (const auto& attribute : codegen_detail::control_attributes(control, v3())) {
+      out_.PushAttribute(std::string(attribute.port).c_str(), attribute.value.c_str());
+    }
+    for (const ast::NodePtr& child : control.children) {
+      if (child) write_node(*child);
+    }
+    out_.CloseElement();
   }
 
   void write_action(const ast::Action& action) {
@@ -120,7 +137,7 @@ class XmlWriter {
     if (spec != nullptr) used_.insert(spec);
     const std::string id = node_id_of(action, spec);
     if (v3()) {
-      out_.OpenElement("Action");
+      out_.OpenElement(spec != nullptr && spec->is_condition ? "Condition" : "Action");
       out_.PushAttribute("ID", id.c_str());
     } else {
       out_.OpenElement(id.c_str());
@@ -136,7 +153,7 @@ class XmlWriter {
     out_.OpenElement("TreeNodesModel");
     for (const ActionSpec& action : schema_.actions()) {
       if (!used_.contains(&action)) continue;
-      out_.OpenElement("Action");
+      out_.OpenElement(action.is_condition ? "Condition" : "Action");
       out_.PushAttribute("ID", action.node_id.c_str());
       for (const PortSpec& port : action.ports) {
         out_.OpenElement("input_port");
@@ -155,6 +172,7 @@ class XmlWriter {
   const XmlOptions& options_;
   TwoSpacePrinter out_;
   std::set<const ActionSpec*> used_;
+  std::deque<std::string> tag_names_;  // stable addresses (see write_control)
 };
 
 }  // namespace
@@ -175,6 +193,51 @@ std::vector<std::string> main_tree_ids(const ast::Program& program) {
     ids.push_back(std::move(id));
   }
   return ids;
+}
+
+namespace {
+
+void check_node_format(const ast::Node& node, XmlFormat format, DiagnosticList& diagnostics) {
+  std::visit(overloaded{
+                 [&](const ast::Sequence& seq) {
+                   for (const ast::NodePtr& child : seq.children) {
+                     if (child) check_node_format(*child, format, diagnostics);
+                   }
+                 },
+                 [&](const ast::Fallback& fallback) {
+                   for (const ast::NodePtr& child : fallback.children) {
+                     if (child) check_node_format(*child, format, diagnostics);
+                   }
+                 },
+                 [&](const ast::Repeat& repeat) {
+                   if (repeat.child) check_node_format(*repeat.child, format, diagnostics);
+                 },
+                 [&](const ast::Retry& retry) {
+                   if (retry.child) check_node_format(*retry.child, format, diagnostics);
+                 },
+                 [](const ast::SubTreeCall&) {},
+                 [](const ast::Action&) {},
+                 [&](const ast::Control& control) {
+                   if (format == XmlFormat::V3 && control.spec->v3_tag.empty()) {
+                     diagnostics.error(node.range, "--format v3: BehaviorTree.CPP 3.8 has no " +
+                                                       std::string(control.spec->v4_tag) + " node (for \"" +
+                                                       std::string(control.spec->keyword) +
+                                                       "\"); write BT.CPP 4 XML (--format v4) instead");
+                   }
+                   for (const ast::NodePtr& child : control.children) {
+                     if (child) check_node_format(*child, format, diagnostics);
+                   }
+                 },
+             },
+             node.data);
+}
+
+}  // namespace
+
+void check_xml_format(const ast::Program& program, XmlFormat format, DiagnosticList& diagnostics) {
+  for (const ast::Form& form : program.forms) {
+    if (form.body) check_node_format(*form.body, format, diagnostics);
+  }
 }
 
 std::string emit_xml(const ast::Program& program, const Schema& schema, const XmlOptions& options) {

@@ -120,6 +120,8 @@ namespace {
 // keep_going, then the forms that hold none.
 void finish(ast::Program& program, const Schema& schema, const CompilerOptions& options,
             const std::string& source_name, CompileResult& result) {
+  // A node the chosen XML format lacks (v3: Sleep, RunOnce) is an error of its form.
+  check_xml_format(program, options.format, result.diagnostics);
   if (result.diagnostics.has_errors()) {
     if (!options.keep_going) return;
     keep_valid_forms(program, schema, result.diagnostics);

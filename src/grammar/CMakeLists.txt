@@ -8,7 +8,7 @@ ADD_FLEX_BISON_DEPENDENCY(lf_scanner lf_parser)
 
 # The LF's token spellings (include/nlbtc/lf_tokens.hpp), on their own so the
 # text stage and the generator can share them without the parser.
-add_library(nlbtc_lf_tokens lf_tokens.cpp)
+add_library(nlbtc_lf_tokens lf_tokens.cpp control_nodes.cpp)
 target_include_directories(nlbtc_lf_tokens PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(nlbtc_lf_tokens PRIVATE nlbtc_warnings)
 
@@ -18,6 +18,7 @@ add_library(nlbtc_grammar
   incremental.cpp
   prefix.cpp
   scanner.cpp
+  token_tables.cpp
   ${BISON_lf_parser_OUTPUTS}
   ${FLEX_lf_scanner_OUTPUTS})
 target_include_directories(nlbtc_grammar

@@ -45,6 +45,14 @@ bool same_structure(const Node& a, const Node& b) {
             return x.count == y.count && same_optional_child(x.child, y.child);
           },
           [&](const SubTreeCall& x) { return x.name == std::get<SubTreeCall>(b.data).name; },
+          [&](const Control& x) {
+            const auto& y = std::get<Control>(b.data);
+            if (x.spec != y.spec || x.args.size() != y.args.size()) return false;
+            for (std::size_t i = 0; i < x.args.size(); ++i) {
+              if (!same_value(x.args[i], y.args[i])) return false;
+            }
+            return same_children(x.children, y.children);
+          },
           [&](const Action& x) {
             const auto& y = std::get<Action>(b.data);
             if (x.name != y.name || x.params.size() != y.params.size()) return false;

@@ -5,9 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <span>
+#include <stdexcept>
 #include <utility>
 
 #include "scanner.hpp"
+#include "token_tables.hpp"
 
 namespace nlbtc::lf {
 
@@ -21,10 +23,16 @@ const char* keyword_resembled_by(std::string_view name) {
   std::string lower(name);
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   static constexpr std::pair<std::string_view, const char*> kAliases[] = {
-      {"sequence", "seq"}, {"reactivesequence", "seq"}, {"sequencewithmemory", "seq"}, {"selector", "fallback"},
-      {"reactivefallback", "fallback"}, {"retryuntilsuccessful", "retry"}, {"loop", "repeat"}};
+      {"sequence", "seq"}, {"sequencewithmemory", "seq"}, {"selector", "fallback"},
+      {"retryuntilsuccessful", "retry"}, {"loop", "repeat"}};
   for (const auto& [alias, keyword] : kAliases) {
     if (lower == alias) return keyword;
+  }
+  // A control node's BT.CPP name ("( Inverter ..." for "( invert ...").
+  for (const ControlNodeSpec& spec : kControlNodes) {
+    std::string tag(spec.v4_tag);
+    std::transform(tag.begin(), tag.end(), tag.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (lower == tag && lower != spec.keyword) return spec.keyword.data();
   }
   static constexpr const char* kKeywords[] = {"fallback", "repeat", "retry", "subtree"};
   for (const char* keyword : kKeywords) {
@@ -59,6 +67,7 @@ Parser::symbol_type Driver::next_token() {
     const Kind::symbol_kind_type kind = token.kind();
     const Kind::symbol_kind_type previous = previous_kind_;
     previous_kind_ = kind;
+    just_closed_.reset();
     saw_token_ |= kind != Kind::S_YYEOF;
     switch (kind) {
       case Kind::S_LPAREN:
@@ -75,11 +84,19 @@ Parser::symbol_type Driver::next_token() {
       case Kind::S_FALLBACK:
         list_pending_ = previous == Kind::S_LPAREN && !skipping_;
         break;
+      case Kind::S_INTEGER:
+        // The counts of "( parallel 2 1": the list starts after the last one.
+        if (list_countdown_ > 0 && --list_countdown_ == 0) list_pending_ = !skipping_;
+        break;
       case Kind::S_RPAREN:
         unmatched_close_ = depth_ == 0;
         // Extra ')' after a broken form are its leftovers, already accounted for.
         if (unmatched_close_ && had_syntax_error_ && !skipping_) continue;
         if (!open_lists_.empty() && open_lists_.back() == depth_) open_lists_.pop_back();
+        if (!open_controls_.empty() && open_controls_.back().depth == depth_) {
+          just_closed_ = open_controls_.back();
+          open_controls_.pop_back();
+        }
         if (depth_ > 0) --depth_;
         if (lookalike_ && depth_ < lookalike_->depth) lookalike_.reset();
         if (skipping_ && depth_ == skip_to_depth_) {
@@ -103,8 +120,19 @@ Parser::symbol_type Driver::next_token() {
       case Kind::S_YYEOF:
         return token;
       default:
+        if (const ControlNodeSpec* spec = control_node(TokenTables::terminal_of(kind));
+            spec != nullptr && previous == Kind::S_LPAREN && !skipping_) {
+          open_controls_.push_back(OpenControl{spec, depth_});
+          // A list form's children are a `children` list that recovers from
+          // a broken child, like seq's; it opens after the count arguments.
+          if (spec->is_list()) {
+            list_countdown_ = static_cast<int>(spec->arg_count);
+            list_pending_ = list_countdown_ == 0;
+          }
+        }
         break;
     }
+    if (kind != Kind::S_INTEGER && !control_node(TokenTables::terminal_of(kind))) list_countdown_ = 0;
     if (!skipping_) return token;
   }
 }
@@ -167,6 +195,18 @@ std::string Driver::hint(Kind::symbol_kind_type found, std::span<const Kind::sym
   if (found == Kind::S_SUBTREE) return " (a subtree can only be defined at top level)";
   if (found == Kind::S_LAMBDA_VAR && !is_expected(found)) return " (a $k only appears in ( NAME lambda ( $k ( VALUE ) ) ))";
   if (found == Kind::S_RPAREN && unmatched_close_) return " (this ')' has no matching '(')";
+  // Inside a control node, at its own level: say what shape it has.
+  const OpenControl* control = nullptr;
+  if (found == Kind::S_RPAREN && just_closed_) {
+    control = &*just_closed_;
+  } else if (!open_controls_.empty() && open_controls_.back().depth == depth_ - (found == Kind::S_LPAREN ? 1 : 0)) {
+    control = &open_controls_.back();
+  }
+  if (control != nullptr) {
+    const ControlNodeSpec& spec = *control->spec;
+    return " (" + std::string(spec.keyword) + " is written " + std::string(spec.usage) + ", with " +
+           spec.children_text() + ")";
+  }
   if (is_expected(Kind::S_LPAREN) && !is_expected(Kind::S_IDENTIFIER)) {
     if (found == Kind::S_LAMBDA) return " (a parameter is written ( NAME lambda ( $k ( VALUE ) ) ))";
     if (found == Kind::S_IDENTIFIER) return " (an action is written ( " + std::string(tokens_->lexeme()) + " ... ))";
@@ -194,10 +234,23 @@ void Driver::syntax_error(const Parser::context& context) {
 
   std::string message;
   if (count > 0) {
-    message = "expected ";
+    // Where every control-node keyword may come (a node starts), they are
+    // one item: the list would otherwise hide what else was possible.
+    const auto is_control = [](Kind::symbol_kind_type kind) { return control_node(terminal_of(kind)) != nullptr; };
+    const auto controls = std::count_if(expected, expected + count, is_control);
+    const bool summarize = controls == static_cast<std::ptrdiff_t>(kControlNodes.size()) && controls > 1;
+    std::vector<std::string> names;
     for (int i = 0; i < count; ++i) {
-      if (i > 0) message += (i + 1 == count) ? " or " : ", ";
-      message += display_name(expected[i]);
+      if (!summarize || !is_control(expected[i])) {
+        names.push_back(display_name(expected[i]));
+      } else if (i == 0 || !is_control(expected[i - 1])) {
+        names.emplace_back("a control-node keyword");
+      }
+    }
+    message = "expected ";
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (i > 0) message += (i + 1 == names.size()) ? " or " : ", ";
+      message += names[i];
     }
     message += ", found ";
   } else {
@@ -233,6 +286,20 @@ void Driver::add_form(std::optional<std::string> subtree_name, SourceRange name_
   program_->forms.push_back(ast::Form{std::move(subtree_name), name_range, std::move(body), range});
 }
 
+ast::NodePtr Driver::control(std::string_view keyword, std::vector<ast::Value> args,
+                             std::vector<ast::NodePtr> children, const SourceRange& range) {
+  const ControlNodeSpec* spec = find_control_node(keyword);
+  // A grammar rule naming a keyword without a table row: Grammar.EveryControlRuleHasARow fails.
+  if (spec == nullptr) throw std::logic_error("grammar/lf.y names control node \"" + std::string(keyword) +
+                                              "\", which kControlNodes lacks");
+  return make_node(ast::Control{spec, std::move(args), std::move(children)}, range);
+}
+
+ast::Value Driver::count_value(std::string spelling, const SourceRange& range) {
+  const long long value = count(spelling, range);
+  return ast::Value{ast::Number{static_cast<double>(value), std::move(spelling)}, range};
+}
+
 long long Driver::count(const std::string& spelling, const SourceRange& range) {
   const std::optional<long long> value = parse_count(spelling);
   if (!value) {
@@ -263,26 +330,18 @@ std::string quoted(std::string_view spelling) {
   return out;
 }
 
-Terminal terminal_of(Parser::symbol_kind_type kind) {
-  switch (kind) {
-    case Kind::S_LPAREN: return Terminal::LParen;
-    case Kind::S_RPAREN: return Terminal::RParen;
-    case Kind::S_SEQ: return Terminal::Seq;
-    case Kind::S_FALLBACK: return Terminal::Fallback;
-    case Kind::S_REPEAT: return Terminal::Repeat;
-    case Kind::S_RETRY: return Terminal::Retry;
-    case Kind::S_SUBTREE: return Terminal::SubTree;
-    case Kind::S_RUN: return Terminal::Run;
-    case Kind::S_LAMBDA: return Terminal::Lambda;
-    case Kind::S_IDENTIFIER: return Terminal::Identifier;
-    case Kind::S_LAMBDA_VAR: return Terminal::LambdaVar;
-    case Kind::S_PLACEHOLDER: return Terminal::Placeholder;
-    case Kind::S_INTEGER: return Terminal::Integer;
-    case Kind::S_DECIMAL: return Terminal::Decimal;
-    case Kind::S_STRING: return Terminal::String;
-    case Kind::S_YYEOF: return Terminal::EndOfInput;
-    default: return Terminal::Invalid;
+Terminal terminal_of(Parser::symbol_kind_type kind) { return TokenTables::terminal_of(kind); }
+
+int counts_after(Terminal terminal) {
+  if (terminal == Terminal::Repeat || terminal == Terminal::Retry) return 1;
+  const ControlNodeSpec* spec = control_node(terminal);
+  if (spec == nullptr) return 0;
+  int counts = 0;
+  for (const ArgSpec& arg : spec->arguments()) {
+    if (arg.kind != ArgKind::Count) break;
+    ++counts;
   }
+  return counts;
 }
 
 void Parser::report_syntax_error(const context& context) const { driver.syntax_error(context); }

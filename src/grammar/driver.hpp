@@ -32,10 +32,28 @@ class TokenSource {
 
 Terminal terminal_of(Parser::symbol_kind_type kind);
 
+// How many count arguments (INTEGER tokens range-checked as counts) follow
+// the keyword `terminal`: 1 after repeat/retry, a control node's leading
+// Count arguments, else 0. The prefix analyses check them token by token.
+int counts_after(Terminal terminal);
+
 // The grammar collects a list's children last first (right recursion).
 inline std::vector<ast::NodePtr> in_order(std::vector<ast::NodePtr> children) {
   std::reverse(children.begin(), children.end());
   return children;
+}
+
+template <typename... Nodes>
+std::vector<ast::NodePtr> nodes(Nodes&... node) {
+  std::vector<ast::NodePtr> out;
+  (out.push_back(std::move(node)), ...);
+  return out;
+}
+template <typename... Values>
+std::vector<ast::Value> values(Values&... value) {
+  std::vector<ast::Value> out;
+  (out.push_back(std::move(value)), ...);
+  return out;
 }
 
 // A token's spelling in double quotes for a message, shortened when long.
@@ -67,6 +85,11 @@ class Driver {
     return std::make_unique<ast::Node>(ast::Node{std::forward<Kind>(kind), range});
   }
   long long count(const std::string& spelling, const SourceRange& range);
+  // A control node of kControlNodes, by its keyword.
+  ast::NodePtr control(std::string_view keyword, std::vector<ast::Value> args, std::vector<ast::NodePtr> children,
+                       const SourceRange& range);
+  // A count argument: range-checked like a repeat count, kept as a number with its spelling.
+  ast::Value count_value(std::string spelling, const SourceRange& range);
   ast::Value number(std::string spelling, const SourceRange& range);
 
   // Prefix analysis: the parse has consumed the given number of tokens and
@@ -90,6 +113,14 @@ class Driver {
   // is where bison's error recovery will resume, so the driver skips to it.
   std::vector<int> open_lists_;
   bool list_pending_ = false;  // "( seq" just sent; entered once the parser asks for more
+  int list_countdown_ = 0;     // count tokens still to come before a control list opens
+  // Control nodes open around the current token, innermost last: for hints.
+  struct OpenControl {
+    const ControlNodeSpec* spec = nullptr;
+    int depth = 0;
+  };
+  std::vector<OpenControl> open_controls_;
+  std::optional<OpenControl> just_closed_;  // closed by the last token, a ")"
   Parser::symbol_kind_type previous_kind_ = Parser::symbol_kind::S_YYEOF;
   int skip_to_depth_ = 0;
   std::size_t error_count_ = 0;

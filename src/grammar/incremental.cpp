@@ -5,6 +5,7 @@
 // checks the driver and the token list add (token classes, index and count
 // ranges, nesting depth) are repeated here in the same order.
 #include "driver.hpp"
+#include "token_tables.hpp"
 
 namespace nlbtc::lf {
 
@@ -39,28 +40,7 @@ class Automaton {
     }
   }
 
-  static Kind kind_of(Terminal terminal) {
-    switch (terminal) {
-      case Terminal::LParen: return Kind::S_LPAREN;
-      case Terminal::RParen: return Kind::S_RPAREN;
-      case Terminal::Seq: return Kind::S_SEQ;
-      case Terminal::Fallback: return Kind::S_FALLBACK;
-      case Terminal::Repeat: return Kind::S_REPEAT;
-      case Terminal::Retry: return Kind::S_RETRY;
-      case Terminal::SubTree: return Kind::S_SUBTREE;
-      case Terminal::Run: return Kind::S_RUN;
-      case Terminal::Lambda: return Kind::S_LAMBDA;
-      case Terminal::Identifier: return Kind::S_IDENTIFIER;
-      case Terminal::LambdaVar: return Kind::S_LAMBDA_VAR;
-      case Terminal::Placeholder: return Kind::S_PLACEHOLDER;
-      case Terminal::Integer: return Kind::S_INTEGER;
-      case Terminal::Decimal: return Kind::S_DECIMAL;
-      case Terminal::String: return Kind::S_STRING;
-      case Terminal::EndOfInput: return Kind::S_YYEOF;
-      case Terminal::Invalid: break;
-    }
-    return Kind::S_YYerror;
-  }
+  static Kind kind_of(Terminal terminal) { return TokenTables::symbol_of(terminal); }
 };
 
 }  // namespace nlbtc::lf
@@ -83,8 +63,8 @@ void LfPrefixState::fail() {
 void LfPrefixState::push(std::string_view token) {
   if (!viable_) return;
   const Terminal terminal = classify_lf_token(token);
-  const bool count = count_follows_;
-  count_follows_ = terminal == Terminal::Repeat || terminal == Terminal::Retry;
+  const int counts_left = counts_left_;
+  counts_left_ = lf::counts_after(terminal);
   switch (terminal) {
     case Terminal::Invalid:
     case Terminal::EndOfInput:
@@ -104,7 +84,10 @@ void LfPrefixState::push(std::string_view token) {
     case Terminal::Integer:
       // parse_lf range-checks a count when it reduces the rule; the prefix
       // is non-viable as soon as that would fail.
-      if (count && !lf::parse_count(token)) return fail();
+      if (counts_left > 0) {
+        if (!lf::parse_count(token)) return fail();
+        counts_left_ = counts_left - 1;
+      }
       break;
     default:
       break;
@@ -123,14 +106,14 @@ void LfPrefixState::push_expected() {
     const auto kind = static_cast<Automaton::Kind>(k);
     if (kind == Automaton::Kind::S_YYerror || kind == Automaton::Kind::S_YYUNDEF) continue;
     scratch.assign(stack_.begin(), stack_.end());
-    if (Automaton::shift(scratch, kind)) expected_ |= 1u << static_cast<unsigned>(lf::terminal_of(kind));
+    if (Automaton::shift(scratch, kind)) expected_ |= std::uint64_t{1} << static_cast<unsigned>(lf::terminal_of(kind));
   }
 }
 
 PrefixAnalysis LfPrefixState::analysis() const {
   PrefixAnalysis analysis;
   analysis.viable = viable_;
-  for (unsigned t = 0; t <= static_cast<unsigned>(Terminal::Invalid); ++t) {
+  for (unsigned t = 0; t < kTerminalCount; ++t) {
     if (expected_ >> t & 1u) analysis.expected.push_back(static_cast<Terminal>(t));
   }
   return analysis;

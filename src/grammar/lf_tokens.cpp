@@ -68,16 +68,29 @@ Terminal classify_lf_token(std::string_view token) {
 
 namespace lf {
 
+Terminal control_terminal(const ControlNodeSpec& spec) {
+  return static_cast<Terminal>(static_cast<std::size_t>(Terminal::FirstControl) +
+                               static_cast<std::size_t>(&spec - kControlNodes.data()));
+}
+
+const ControlNodeSpec* control_node(Terminal terminal) {
+  const auto t = static_cast<std::size_t>(terminal);
+  const auto first = static_cast<std::size_t>(Terminal::FirstControl);
+  return t >= first && t < kTerminalCount ? &kControlNodes[t - first] : nullptr;
+}
+
 std::optional<Terminal> keyword(std::string_view token) {
   for (const Keyword& k : kKeywords) {
     if (token == k.spelling) return k.terminal;
   }
+  if (const ControlNodeSpec* spec = find_control_node(token)) return control_terminal(*spec);
   return std::nullopt;
 }
 
 std::string_view spelling(Terminal terminal) {
   if (terminal == Terminal::LParen) return "(";
   if (terminal == Terminal::RParen) return ")";
+  if (const ControlNodeSpec* spec = control_node(terminal)) return spec->keyword;
   for (const Keyword& k : kKeywords) {
     if (k.terminal == terminal) return k.spelling;
   }

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "driver.hpp"
+#include "token_tables.hpp"
 
 namespace nlbtc::lf {
 namespace {
@@ -22,33 +23,28 @@ class TokenListSource final : public TokenSource {
     }
     if (next_ > tokens_.size()) return Parser::make_END(range);
     const std::string& token = tokens_[next_++];
-    switch (classify_lf_token(token)) {
-      case Terminal::LParen: return Parser::make_LPAREN(range);
-      case Terminal::RParen: return Parser::make_RPAREN(range);
-      case Terminal::Seq: return Parser::make_SEQ(range);
-      case Terminal::Fallback: return Parser::make_FALLBACK(range);
-      case Terminal::Repeat: return Parser::make_REPEAT(range);
-      case Terminal::Retry: return Parser::make_RETRY(range);
-      case Terminal::SubTree: return Parser::make_SUBTREE(range);
-      case Terminal::Run: return Parser::make_RUN(range);
-      case Terminal::Lambda: return Parser::make_LAMBDA(range);
+    const Terminal terminal = classify_lf_token(token);
+    // A repeat/retry/parallel count is range-checked only when its rule is
+    // reduced, after the next token: check it here so the prefix is
+    // non-viable as soon as parse_lf would reject the form.
+    const int counts_left = counts_left_;
+    counts_left_ = counts_after(terminal);
+    if (terminal == Terminal::Integer && counts_left > 0) {
+      driver_.count(token, range);
+      counts_left_ = counts_left - 1;
+    }
+    switch (terminal) {
       case Terminal::Identifier: return Parser::make_IDENTIFIER(token, range);
       case Terminal::LambdaVar: return Parser::make_LAMBDA_VAR(index(parse_lambda_var(token), range), range);
       case Terminal::Placeholder: return Parser::make_PLACEHOLDER(index(parse_placeholder(token), range), range);
-      case Terminal::Integer:
-        // A repeat/retry count is range-checked only when its rule is reduced,
-        // after the closing ')': check it here so the prefix is non-viable as
-        // soon as parse_lf would reject the form.
-        if (next_ >= 2 && (tokens_[next_ - 2] == spelling(Terminal::Repeat) ||
-                           tokens_[next_ - 2] == spelling(Terminal::Retry))) {
-          driver_.count(token, range);
-        }
-        return Parser::make_INTEGER(token, range);
+      case Terminal::Integer: return Parser::make_INTEGER(token, range);
       case Terminal::Decimal: return Parser::make_DECIMAL(token, range);
       // The value is never used: prefix analysis builds no program.
       case Terminal::String: return Parser::make_STRING(std::string(), range);
       case Terminal::EndOfInput:
       case Terminal::Invalid: break;
+      default:  // "(", ")" and keywords
+        return TokenTables::make(terminal, range);
     }
     driver_.error(range, "invalid token");
     return Parser::make_YYerror(range);
@@ -67,6 +63,7 @@ class TokenListSource final : public TokenSource {
   std::span<const std::string> tokens_;
   Driver& driver_;
   std::size_t next_ = 0;
+  int counts_left_ = 0;  // count arguments still to come (after "repeat", "parallel", ...)
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "scanner.hpp"
+#include "token_tables.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -43,6 +44,7 @@ Parser::symbol_type FlexTokenSource::token(Parser::symbol_type (*make)(SourceRan
 }
 
 Parser::symbol_type FlexTokenSource::identifier() {
+  if (const auto terminal = keyword(lexeme())) return note_token_end(TokenTables::make(*terminal, range_));
   return note_token_end(Parser::make_IDENTIFIER(std::string(lexeme()), range_));
 }
 

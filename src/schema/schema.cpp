@@ -9,6 +9,8 @@
 #include <map>
 #include <set>
 
+#include "nlbtc/lf_tokens.hpp"
+
 namespace nlbtc {
 
 const PortSpec* ActionSpec::find_port_by_lf_name(const std::string& lf) const {
@@ -341,7 +343,7 @@ struct Loader {
     ActionSpec action;
     const char* id = e.Attribute("ID");
     if (id == nullptr || *id == '\0') {
-      error(locate.element(e), "<Action> has no ID attribute");
+      error(locate.element(e), "<" + std::string(e.Name()) + "> has no ID attribute");
       return std::nullopt;
     }
     action.node_id = id;
@@ -455,14 +457,22 @@ struct Loader {
     std::map<std::string, int> lf_lines;
     for (const tinyxml2::XMLElement* e = model->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
       const std::string_view kind = e->Name();
-      if (kind != "Action") {
+      // A <Condition> is an action that answers success or failure (issue 11):
+      // used the same way in the LF, written as a condition in the XML.
+      if (kind != "Action" && kind != "Condition") {
         const std::string tag(kind);
         error(locate.element(*e), "<" + tag +
-                                      "> is not supported: LF actions are declared as <Action>");
+                                      "> is not supported: LF actions are declared as <Action> or <Condition>");
         continue;
       }
       auto action = load_action(*e);
       if (!action) continue;
+      action->is_condition = kind == "Condition";
+      if (lf::keyword(action->lf_name)) {
+        error(locate.element(*e), "LF action name \"" + action->lf_name +
+                                      "\" is an LF keyword; give the action another nlbtc_lf");
+        continue;
+      }
       if (const auto [it, fresh] = id_lines.emplace(action->node_id, e->GetLineNum()); !fresh) {
         error(locate.attribute(*e, "ID"), "duplicate node ID \"" + action->node_id + "\" (first declared on line " +
                                               std::to_string(it->second) + ")");

@@ -171,8 +171,9 @@ class Validator {
 
   void check_decorator(long long count, SourceRange count_range, const ast::NodePtr& child, const ast::Node& node,
                        const char* keyword) {
-    if (count <= 0) {
-      diagnostics_.error(count_range, std::string(keyword) + " count must be a positive integer, got " +
+    // -1 is BT.CPP's "forever" (Repeat) / "until it succeeds" (RetryUntilSuccessful).
+    if (count <= 0 && count != -1) {
+      diagnostics_.error(count_range, std::string(keyword) + " count must be a positive integer or -1 (forever), got " +
                                           std::to_string(count));
     }
     if (child) {
@@ -194,8 +195,92 @@ class Validator {
                    },
                    [&](const ast::SubTreeCall& call) { check_call(call); },
                    [&](const ast::Action& action) { check_action(action); },
+                   [&](const ast::Control& control) { check_control(control, node); },
                },
                node.data);
+  }
+
+  // Everything about a control node comes from its table row: child count,
+  // count arguments (against the children) and durations.
+  void check_control(const ast::Control& control, const ast::Node& node) {
+    const ControlNodeSpec& spec = *control.spec;
+    const int children = static_cast<int>(control.children.size());
+    if (!spec.takes_children(children)) {
+      diagnostics_.error(node.range, std::string(spec.keyword) + " takes " + spec.children_text() + ", got " +
+                                         std::to_string(children) + "; write " + std::string(spec.usage));
+    }
+    const std::span<const ArgSpec> args = spec.arguments();
+    if (control.args.size() != args.size()) {
+      diagnostics_.error(node.range, std::string(spec.keyword) + " takes " + std::to_string(args.size()) +
+                                         " arguments, got " + std::to_string(control.args.size()));
+    }
+    for (std::size_t i = 0; i < std::min(args.size(), control.args.size()); ++i) {
+      if (args[i].kind == ArgKind::Count) {
+        check_count_arg(spec, args[i], control.args[i], children);
+      } else {
+        check_duration(spec, args[i], control.args[i]);
+      }
+    }
+    for (const ast::NodePtr& child : control.children) {
+      if (child) check_node(*child);
+    }
+  }
+
+  void check_count_arg(const ControlNodeSpec& spec, const ArgSpec& arg, const ast::Value& value, int children) {
+    const auto* number = std::get_if<ast::Number>(&value.data);
+    if (number == nullptr || !is_integer_spelling(*number)) {
+      diagnostics_.error(value.range, std::string(spec.keyword) + " " + std::string(arg.name) +
+                                          " must be an integer, got " + describe_value(value));
+      return;
+    }
+    const auto count = static_cast<long long>(number->value);
+    switch (arg.count_rule) {
+      case CountRule::AllOrAtMostChildren:
+        if (count == -1) return;
+        if (count <= 0) {
+          diagnostics_.error(value.range, std::string(spec.keyword) + " " + std::string(arg.name) +
+                                              " must be -1 (all children) or at least 1, got " + std::to_string(count));
+        } else if (count > children) {
+          diagnostics_.error(value.range, std::string(spec.keyword) + " " + std::string(arg.name) + " " +
+                                              std::to_string(count) + " can never be met: it has " +
+                                              std::to_string(children) + (children == 1 ? " child" : " children"));
+        }
+        return;
+    }
+  }
+
+  void check_duration(const ControlNodeSpec& spec, const ArgSpec& arg, const ast::Value& value) {
+    const std::string what = std::string(spec.keyword) + " " + std::string(arg.name);
+    if (std::holds_alternative<ast::Placeholder>(value.data)) return;  // bound later, checked then
+    const auto* number = std::get_if<ast::Number>(&value.data);
+    if (number == nullptr) {
+      diagnostics_.error(value.range, what + " must be a duration (a number with ms, s or min), got " +
+                                          describe_value(value));
+      return;
+    }
+    if (!number->unit.empty() && find_time_unit(number->unit) == nullptr) {
+      const SourceRange at = value.unit_range.begin == value.unit_range.end ? value.range : value.unit_range;
+      if (const Unit* unit = find_unit(number->unit)) {
+        diagnostics_.error(at, what + " needs a time unit (ms, s or min), got " + quoted(number->unit) + ", a unit of " +
+                                   to_string(unit->dimension));
+      } else {
+        std::vector<std::string> names;
+        for (const TimeUnit& t : time_units()) names.emplace_back(t.name);
+        std::string hint = did_you_mean(number->unit, names);
+        if (hint.empty()) hint = "; time units: " + joined(names);
+        diagnostics_.error(at, "unknown time unit " + quoted(number->unit) + hint);
+      }
+      return;
+    }
+    if (number->value <= 0) {
+      std::string given = describe_value(value);
+      if (!number->unit.empty()) given += " " + number->unit;
+      diagnostics_.error(value.range, what + " must be positive, got " + given);
+      return;
+    }
+    if (!duration_msec(number->value, number->unit)) {
+      diagnostics_.error(value.range, what + " " + describe_value(value) + " is not a whole number of milliseconds");
+    }
   }
 
   void check_call(const ast::SubTreeCall& call) {
@@ -301,6 +386,11 @@ class Validator {
     const SourceRange& unit_range = param.value.unit_range;
     const SourceRange where = unit_range.begin != unit_range.end ? unit_range : param.value.range;
     const Unit* unit = find_unit(number->unit);
+    if (unit == nullptr && find_time_unit(number->unit) != nullptr) {
+      diagnostics_.error(where, quoted(number->unit) + " is a time unit, which only a duration takes (sleep, timeout, "
+                                "delay); this parameter takes " + joined(unit_names()));
+      return;
+    }
     if (unit == nullptr) {
       std::string hint = did_you_mean(number->unit, unit_names());
       if (hint.empty()) hint = "; known units: " + joined(unit_names());
@@ -430,26 +520,27 @@ class Validator {
 
 void bind_node(ast::Node& node, std::span<const BoundValue> values, DiagnosticList& diagnostics);
 
-void bind_action(ast::Action& action, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
-  for (ast::Param& param : action.params) {
-    const auto* placeholder = std::get_if<ast::Placeholder>(&param.value.data);
-    if (placeholder == nullptr) continue;
-    const int index = placeholder->index;
-    if (index < 0 || static_cast<std::size_t>(index) >= values.size()) {
-      std::string message = "placeholder s";
-      message += std::to_string(index);
-      diagnostics.error(param.value.range, message + " has no value (" +
-                                               std::to_string(values.size()) + " value" +
-                                               (values.size() == 1 ? " was" : "s were") + " extracted)");
-      continue;
-    }
-    const BoundValue& bound = values[static_cast<std::size_t>(index)];
-    if (const auto* number = std::get_if<ast::Number>(&bound)) {
-      param.value.data = *number;
-    } else {
-      param.value.data = std::get<ast::String>(bound);
-    }
+void bind_value(ast::Value& value, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
+  const auto* placeholder = std::get_if<ast::Placeholder>(&value.data);
+  if (placeholder == nullptr) return;
+  const int index = placeholder->index;
+  if (index < 0 || static_cast<std::size_t>(index) >= values.size()) {
+    std::string message = "placeholder s";
+    message += std::to_string(index);
+    diagnostics.error(value.range, message + " has no value (" + std::to_string(values.size()) + " value" +
+                                       (values.size() == 1 ? " was" : "s were") + " extracted)");
+    return;
   }
+  const BoundValue& bound = values[static_cast<std::size_t>(index)];
+  if (const auto* number = std::get_if<ast::Number>(&bound)) {
+    value.data = *number;
+  } else {
+    value.data = std::get<ast::String>(bound);
+  }
+}
+
+void bind_action(ast::Action& action, std::span<const BoundValue> values, DiagnosticList& diagnostics) {
+  for (ast::Param& param : action.params) bind_value(param.value, values, diagnostics);
 }
 
 void bind_children(std::vector<ast::NodePtr>& children, std::span<const BoundValue> values,
@@ -471,6 +562,10 @@ void bind_node(ast::Node& node, std::span<const BoundValue> values, DiagnosticLi
                  },
                  [](ast::SubTreeCall&) {},  // a call holds no values: the routine's own tree is bound
                  [&](ast::Action& action) { bind_action(action, values, diagnostics); },
+                 [&](ast::Control& control) {
+                   for (ast::Value& arg : control.args) bind_value(arg, values, diagnostics);
+                   bind_children(control.children, values, diagnostics);
+                 },
              },
              node.data);
 }
@@ -528,6 +623,8 @@ class MotionResolver {
                    },
                    [](ast::SubTreeCall&) {},  // no parameters: the routine's own tree is resolved
                    [&](ast::Action& action) { this->action(action); },
+                   // Durations stay as written: the writers convert them with duration_msec().
+                   [&](ast::Control& control) { children(control.children); },
                },
                node.data);
   }

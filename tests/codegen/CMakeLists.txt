@@ -13,3 +13,5 @@ nlbtc_add_test(codegen_robustness_test SOURCES robustness_test.cpp
                LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
 nlbtc_add_test(golden_test SOURCES golden_test.cpp
                LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)
+nlbtc_add_test(control_nodes_test SOURCES control_nodes_test.cpp
+               LIBS nlbtc_grammar nlbtc_sema nlbtc_codegen nlbtc_btcpp_rules)

@@ -20,7 +20,10 @@ const std::set<std::string, std::less<>> kControls = {"Sequence", "Fallback", "S
 // Decorator -> its integer port (empty when it has none).
 const std::map<std::string, std::string, std::less<>> kDecorators = {
     {"Repeat", "num_cycles"}, {"RetryUntilSuccessful", "num_attempts"}, {"Inverter", ""},
-    {"ForceSuccess", ""},     {"ForceFailure", ""},                      {"KeepRunningUntilFailure", ""}};
+    {"ForceSuccess", ""},     {"ForceFailure", ""},                      {"KeepRunningUntilFailure", ""},
+    {"Timeout", "msec"},      {"Delay", "delay_msec"},                   {"RunOnce", ""}};
+// Controls with a fixed number of children (2 or 3: condition, then, else).
+const std::set<std::string, std::less<>> kConditionals = {"IfThenElse", "WhileDoElse"};
 
 // BT.CPP treats these attributes as ports; the rest it keeps silently.
 bool looks_like_port(std::string_view name) {
@@ -160,6 +163,7 @@ class RuleChecker {
       children(e);
     } else if (const auto d = kDecorators.find(tag); d != kDecorators.end()) {
       if (count_children(e) != 1) fail(where(e) + ": decorator needs exactly 1 child");
+      if (tag == "RunOnce" && options_.format == "3") fail(where(e) + ": BT.CPP 3.8 has no RunOnce");
       std::set<std::string> ports;
       if (!d->second.empty()) {
         ports.insert(d->second);
@@ -172,6 +176,30 @@ class RuleChecker {
       }
       check_ports(e, ports);
       children(e);
+    } else if (kConditionals.contains(tag)) {
+      if (count_children(e) < 2 || count_children(e) > 3) fail(where(e) + ": needs 2 or 3 children");
+      check_ports(e, {});
+      children(e);
+    } else if (tag == "Parallel") {
+      const bool v3 = options_.format == "3";
+      const std::string success = v3 ? "success_threshold" : "success_count";
+      const std::string failure = v3 ? "failure_threshold" : "failure_count";
+      if (count_children(e) < 1) fail(where(e) + ": Parallel needs 1 or more children");
+      for (const std::string& port : {success, failure}) {
+        const char* count = e.Attribute(port.c_str());
+        if (count != nullptr && !is_integer(count)) fail(where(e) + ": " + port + " is not an integer");
+        if (count != nullptr && is_integer(count) && std::stoi(count) > count_children(e)) {
+          fail(where(e) + ": " + port + " exceeds the number of children");
+        }
+      }
+      check_ports(e, {success, failure});
+      children(e);
+    } else if (tag == "Sleep") {
+      if (options_.format == "3") fail(where(e) + ": BT.CPP 3.8 has no Sleep");
+      if (count_children(e) != 0) fail(where(e) + ": Sleep has children");
+      const char* msec = e.Attribute("msec");
+      if (msec == nullptr || !is_integer(msec)) fail(where(e) + ": Sleep needs an integer msec");
+      check_ports(e, {"msec"});
     } else if (tag == "SubTree") {
       const char* id = e.Attribute("ID");
       if (id == nullptr) {
@@ -258,6 +286,15 @@ class MockTicker {
     return false;
   }
 
+  // A loop that runs forever (repeat -1, retry -1, until_failure) is stopped
+  // before its round `round`, once it has run kForeverRounds.
+  bool stop_forever_loop(int round) {
+    if (round < kForeverRounds) return false;
+    error(" (a loop that runs forever stopped after " + std::to_string(kForeverRounds) + " rounds)");
+    return true;
+  }
+  static constexpr int kForeverRounds = 3;
+
   int count_attribute(const XMLElement& e, const char* name) {
     const char* text = e.Attribute(name);
     return text != nullptr && is_integer(text) ? std::stoi(text) : 0;
@@ -281,18 +318,65 @@ class MockTicker {
     if (tag == "Repeat") {
       const XMLElement* child = e.FirstChildElement();
       if (child == nullptr) return error("Repeat without child");
-      for (int i = count_attribute(e, "num_cycles"); i > 0; --i) {
+      const int cycles = count_attribute(e, "num_cycles");
+      for (int i = 0; cycles < 0 ? !stop_forever_loop(i) : i < cycles; ++i) {
         if (!tick(*child, depth + 1)) return false;
       }
-      return true;
+      return cycles >= 0;
     }
     if (tag == "RetryUntilSuccessful") {
       const XMLElement* child = e.FirstChildElement();
       if (child == nullptr) return error("RetryUntilSuccessful without child");
-      for (int i = count_attribute(e, "num_attempts"); i > 0; --i) {
+      const int attempts = count_attribute(e, "num_attempts");
+      for (int i = 0; attempts < 0 ? !stop_forever_loop(i) : i < attempts; ++i) {
         if (tick(*child, depth + 1)) return true;
       }
       return false;
+    }
+    // Leaves finish at once here, so a Timeout never fires and a Delay only
+    // passes its child on; WhileDoElse returns its DO child's result.
+    if (tag == "IfThenElse" || tag == "WhileDoElse") {
+      const XMLElement* condition = e.FirstChildElement();
+      const XMLElement* then = condition != nullptr ? condition->NextSiblingElement() : nullptr;
+      if (then == nullptr) return error(std::string(tag) + " with fewer than 2 children");
+      if (tick(*condition, depth + 1)) return tick(*then, depth + 1);
+      const XMLElement* otherwise = then->NextSiblingElement();
+      return otherwise != nullptr && tick(*otherwise, depth + 1);
+    }
+    if (tag == "Parallel") {
+      int children = 0;
+      for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) ++children;
+      const auto threshold = [&](const char* port, int fallback) {
+        const char* text = e.Attribute(port);
+        const int n = text != nullptr && is_integer(text) ? std::stoi(text) : fallback;
+        return n < 0 ? children + n + 1 : n;
+      };
+      const int need_success = threshold("success_count", -1);
+      const int need_failure = threshold("failure_count", 1);
+      int successes = 0;
+      int failures = 0;
+      for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+        (tick(*c, depth + 1) ? successes : failures) += 1;
+        if (successes >= need_success) return true;
+        if (failures >= need_failure || children - failures < need_success) return false;
+      }
+      return false;
+    }
+    if (tag == "Inverter" || tag == "ForceSuccess" || tag == "ForceFailure" || tag == "Timeout" || tag == "Delay" ||
+        tag == "RunOnce" || tag == "KeepRunningUntilFailure") {
+      const XMLElement* child = e.FirstChildElement();
+      if (child == nullptr) return error(std::string(tag) + " without child");
+      if (tag == "KeepRunningUntilFailure") {
+        for (int i = 0; !stop_forever_loop(i); ++i) {
+          if (!tick(*child, depth + 1)) return false;
+        }
+        return false;
+      }
+      const bool result = tick(*child, depth + 1);
+      if (tag == "Inverter") return !result;
+      if (tag == "ForceSuccess") return true;
+      if (tag == "ForceFailure") return false;
+      return result;
     }
     if (tag == "SubTree") {
       const char* id = e.Attribute("ID");

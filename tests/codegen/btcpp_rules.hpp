@@ -33,8 +33,10 @@ struct TickResult {
 };
 
 // Ticks the tree named by main_tree_to_execute (or the only tree) once to
-// completion with Sequence, Fallback, Repeat, RetryUntilSuccessful and SubTree
-// semantics.
+// completion with Sequence, Fallback, Repeat, RetryUntilSuccessful, SubTree and
+// the control nodes of issue 11 (leaves finish at once: a Timeout never fires);
+// a tree that would run forever is stopped after a few leaf ticks, with a note
+// in `error`.
 TickResult mock_tick(const std::string& xml, const MockBehaviour& behaviour = {});
 
 }  // namespace nlbtc::testing

@@ -64,6 +64,8 @@ std::set<std::string> leaf_ids(const ast::Program& program, const Schema& schema
             for (const auto& child : n.children) self(self, *child);
           } else if constexpr (std::is_same_v<T, ast::Repeat> || std::is_same_v<T, ast::Retry>) {
             self(self, *n.child);
+          } else if constexpr (std::is_same_v<T, ast::Control>) {
+            for (const auto& child : n.children) self(self, *child);
           } else if constexpr (std::is_same_v<T, ast::Action>) {
             ids.insert(schema.find_by_lf_name(n.name)->node_id);
           }
@@ -115,11 +117,21 @@ TEST(Golden, EveryCaseMatchesItsExpectedOutputs) {
     const ast::Program program = compile(source, schema);
 
     const std::string xml = emit_xml(program, schema);
-    const std::string v3 = emit_xml(program, schema, {.format = XmlFormat::V3});
     EXPECT_EQ(check_btcpp_rules(xml), std::vector<std::string>{});
-    EXPECT_EQ(check_btcpp_rules(v3, {.format = "3"}), std::vector<std::string>{});
     compare_or_update(name + ".xml", xml);
-    compare_or_update(name + ".v3.xml", v3);
+    // A case with a node BT.CPP 3.8 lacks has the located errors of --format v3
+    // in <case>.v3.err instead of a <case>.v3.xml.
+    DiagnosticList v3_errors;
+    check_xml_format(program, XmlFormat::V3, v3_errors);
+    if (v3_errors.has_errors()) {
+      compare_or_update(name + ".v3.err", render_all(v3_errors, source));
+      EXPECT_FALSE(fs::exists(kGoldenDir / (name + ".v3.xml"))) << name << ".v3.xml must not exist";
+    } else {
+      const std::string v3 = emit_xml(program, schema, {.format = XmlFormat::V3});
+      EXPECT_EQ(check_btcpp_rules(v3, {.format = "3"}), std::vector<std::string>{});
+      compare_or_update(name + ".v3.xml", v3);
+      EXPECT_FALSE(fs::exists(kGoldenDir / (name + ".v3.err"))) << name << ".v3.err must not exist";
+    }
     compare_or_update(name + ".ast", emit_ast(program, source.name()));
     compare_or_update(name + ".canon.lf", emit_lf(program));
     compare_or_update(name + ".dot", emit_dot(program, schema));

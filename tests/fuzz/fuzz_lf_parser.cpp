@@ -38,13 +38,22 @@ std::vector<std::string> split_whitespace(std::string_view text) {
 }
 
 // One spelling per terminal class (EndOfInput and Invalid have none).
-constexpr std::array<std::pair<Terminal, std::string_view>, 15> kSamples{{
+constexpr std::array<std::pair<Terminal, std::string_view>, 15> kNamedSamples{{
     {Terminal::LParen, "("},         {Terminal::RParen, ")"},       {Terminal::Seq, "seq"},
     {Terminal::Fallback, "fallback"}, {Terminal::Repeat, "repeat"},  {Terminal::Retry, "retry"},
     {Terminal::SubTree, "subtree"},   {Terminal::Run, "run"},        {Terminal::Lambda, "lambda"},
     {Terminal::Identifier, "a"},      {Terminal::LambdaVar, "$0"},   {Terminal::Placeholder, "s0"},
     {Terminal::Integer, "1"},         {Terminal::Decimal, "1.5"},    {Terminal::String, "\"x\""},
 }};
+
+// ... and every control-node keyword.
+const std::vector<std::pair<Terminal, std::string_view>> kSamples = [] {
+  std::vector<std::pair<Terminal, std::string_view>> samples(kNamedSamples.begin(), kNamedSamples.end());
+  for (const nlbtc::ControlNodeSpec& spec : nlbtc::kControlNodes) {
+    samples.emplace_back(nlbtc::lf::control_terminal(spec), spec.keyword);
+  }
+  return samples;
+}();
 
 }  // namespace
 

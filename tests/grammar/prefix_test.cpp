@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "nlbtc/control_nodes.hpp"
 #include "nlbtc/parser.hpp"
 #include "test_support.hpp"
 
@@ -18,7 +19,16 @@ using T = Terminal;
 
 PrefixAnalysis analyze(const std::string& prefix) { return analyze_lf_prefix(test::split_whitespace(prefix)); }
 
-const std::vector<T> kNodeHeads{T::Seq, T::Fallback, T::Repeat, T::Retry, T::Run, T::Identifier};
+// The given terminals and every control-node keyword, in Terminal order.
+std::vector<T> with_controls(std::vector<T> terminals) {
+  for (const ControlNodeSpec& spec : kControlNodes) terminals.push_back(lf::control_terminal(spec));
+  std::sort(terminals.begin(), terminals.end());
+  return terminals;
+}
+
+const std::vector<T> kNodeHeads = with_controls({T::Seq, T::Fallback, T::Repeat, T::Retry, T::Run, T::Identifier});
+const std::vector<T> kFormHeads =
+    with_controls({T::Seq, T::Fallback, T::Repeat, T::Retry, T::SubTree, T::Run, T::Identifier});
 
 TEST(Prefix, ExpectedSetsAreExact) {
   const struct {
@@ -26,7 +36,7 @@ TEST(Prefix, ExpectedSetsAreExact) {
     std::vector<T> expected;
   } cases[] = {
       {"", {T::LParen}},
-      {"(", {T::Seq, T::Fallback, T::Repeat, T::Retry, T::SubTree, T::Run, T::Identifier}},
+      {"(", kFormHeads},
       {"( seq", {T::LParen, T::RParen}},
       {"( seq (", kNodeHeads},
       {"( seq ( move", {T::LParen, T::RParen}},
@@ -50,7 +60,33 @@ TEST(Prefix, ExpectedSetsAreExact) {
       {"( subtree a ( run", {T::Identifier}},
       {"( subtree a ( run b", {T::RParen}},
       {"( subtree a ( run b )", {T::RParen}},
-      {"( subtree a ( run b ) ) (", {T::Seq, T::Fallback, T::Repeat, T::Retry, T::SubTree, T::Run, T::Identifier}},
+      {"( subtree a ( run b ) ) (", kFormHeads},
+      // Control nodes: the LR tables know each form's exact shape.
+      {"( if", {T::LParen}},
+      {"( if (", kNodeHeads},
+      {"( if ( gate )", {T::LParen}},
+      {"( if ( gate ) ( gate )", {T::LParen, T::RParen}},
+      {"( if ( gate ) ( gate ) ( gate )", {T::RParen}},
+      {"( while ( gate ) ( gate )", {T::LParen, T::RParen}},
+      {"( reactive_seq", {T::LParen, T::RParen}},
+      {"( reactive_fallback ( gate )", {T::LParen, T::RParen}},
+      {"( parallel", {T::Integer}},
+      {"( parallel -1", {T::Integer}},
+      {"( parallel -1 1", {T::LParen, T::RParen}},
+      {"( timeout", {T::LParen}},
+      {"( timeout (", {T::Placeholder, T::Integer, T::Decimal, T::String}},
+      {"( timeout ( 5", {T::RParen, T::Identifier}},
+      {"( timeout ( 5 s", {T::RParen}},
+      {"( timeout ( s0 )", {T::LParen}},
+      {"( timeout ( s0 ) ( gate )", {T::RParen}},
+      {"( delay ( 1.5 min ) ( gate )", {T::RParen}},
+      {"( sleep ( 5 s )", {T::RParen}},
+      {"( sleep ( 5 s ) )", {T::LParen, T::EndOfInput}},
+      {"( invert", {T::LParen}},
+      {"( force_success ( gate )", {T::RParen}},
+      {"( seq ( once ( gate ) )", {T::LParen, T::RParen}},
+      {"( seq ( until_failure (", kNodeHeads},
+      {"( force_failure ( invert ( gate )", {T::RParen}},
   };
   for (const auto& c : cases) {
     const PrefixAnalysis analysis = analyze(c.prefix);
@@ -63,7 +99,9 @@ TEST(Prefix, ErrorsInsideThePrefixAreNotViable) {
   for (const char* prefix : {")", "( )", "( seq ( x lambda", "( seq (s0", "( seq # )", "( repeat 2.5",
                              "( seq ( subtree", "( gate ) )", "( repeat 99999999999999999999 ( gate ) )",
                              "( repeat 999999999999999999999 ( gate )", "( retry 99999999999999999999",
-                             "( move ( x lambda ( $99999999999"}) {
+                             "( move ( x lambda ( $99999999999", "( parallel 99999999999999999999",
+                             "( parallel 1 99999999999999999999", "( if ( gate ) )", "( invert ( gate ) ( gate )",
+                             "( sleep 5", "( sleep ( 5 ) ( gate )", "( timeout ( 5 ) )", "( seq ( if ) )"}) {
     const PrefixAnalysis analysis = analyze(prefix);
     EXPECT_FALSE(analysis.viable) << prefix;
     EXPECT_TRUE(analysis.expected.empty()) << prefix;

@@ -95,7 +95,7 @@ TEST(Schema, BrokenSchemaGivesLocatedErrors) {
       "    <input_port name=\"ID\" type=\"int\" nlbtc_required=\"yes\"/>\n"
       "  </Action>\n"
       "  <Action ID=\"Sequence\"/>\n"
-      "  <Condition ID=\"IsReady\"/>\n"
+      "  <Decorator ID=\"Twice\"/>\n"
       "</TreeNodesModel>\n"
       "</root>\n";
   EXPECT_EQ(load_errors(xml),
@@ -132,8 +132,8 @@ TEST(Schema, BrokenSchemaGivesLocatedErrors) {
             "bad.xml:16:11: error: node ID \"Sequence\" is a BehaviorTree.CPP built-in\n"
             "  <Action ID=\"Sequence\"/>\n"
             "          ^~\n"
-            "bad.xml:17:4: error: <Condition> is not supported: LF actions are declared as <Action>\n"
-            "  <Condition ID=\"IsReady\"/>\n"
+            "bad.xml:17:4: error: <Decorator> is not supported: LF actions are declared as <Action> or <Condition>\n"
+            "  <Decorator ID=\"Twice\"/>\n"
             "   ^~~~~~~~~\n");
 }
 

@@ -2,6 +2,7 @@
 // (file:line:col, message, source line, caret), every error of a file together.
 #include <gtest/gtest.h>
 
+#include "diagnose.hpp"
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
 #include "schema_fixture.hpp"
@@ -15,14 +16,7 @@ struct SemaCase {
   const char* expected;  // render_all of every diagnostic
 };
 
-std::string diagnose(const std::string& lf, const Schema& schema) {
-  SourceFile source("case.lf", lf);
-  DiagnosticList diagnostics;
-  const ast::Program program = parse_lf(source, diagnostics);
-  EXPECT_FALSE(diagnostics.has_errors()) << "must parse: " << render_all(diagnostics, source);
-  validate(program, schema, diagnostics);
-  return render_all(diagnostics, source);
-}
+using testing::diagnose;
 
 const SemaCase kCases[] = {
     {"unknown_action",
@@ -128,12 +122,12 @@ const SemaCase kCases[] = {
          "                                                                                                ^~~~~\n"},
     {"repeat_zero",
      "( repeat 0 ( gate ) )",
-     "case.lf:1:10: error: repeat count must be a positive integer, got 0\n"
+     "case.lf:1:10: error: repeat count must be a positive integer or -1 (forever), got 0\n"
          "( repeat 0 ( gate ) )\n"
          "         ^\n"},
     {"retry_negative",
      "( retry -2 ( gate ) )",
-     "case.lf:1:9: error: retry count must be a positive integer, got -2\n"
+     "case.lf:1:9: error: retry count must be a positive integer or -1 (forever), got -2\n"
          "( retry -2 ( gate ) )\n"
          "        ^~\n"},
     {"lambda_mismatch",
@@ -173,7 +167,7 @@ const SemaCase kCases[] = {
          "case.lf:1:83: error: action \"say\" is missing required parameter \"words\"\n"
          "( seq ( mvoe ) ( move ( x lambda ( $0 ( \"far\" ) ) ) ( q lambda ( $1 ( 1 ) ) ) ) ( say ) ( repeat 0 ( run nowhere ) ) )\n"
          "                                                                                  ^~~\n"
-         "case.lf:1:98: error: repeat count must be a positive integer, got 0\n"
+         "case.lf:1:98: error: repeat count must be a positive integer or -1 (forever), got 0\n"
          "( seq ( mvoe ) ( move ( x lambda ( $0 ( \"far\" ) ) ) ( q lambda ( $1 ( 1 ) ) ) ) ( say ) ( repeat 0 ( run nowhere ) ) )\n"
          "                                                                                                 ^\n"
          "case.lf:1:106: error: run of undefined subtree \"nowhere\"\n"
