@@ -845,7 +845,9 @@ class Parser {
         break;
       }
     }
+    const std::size_t errors_before = errors.size();
     std::vector<Node> then_nodes = sequence(slice(w, k, else_pos));
+    if (then_nodes.empty() && errors.size() > errors_before) return std::vector<Node>{};
     if (then_nodes.empty()) {
       error(offset, "expected what to do after the condition of \"" + text_of(slice(w, 0, cut)) + "\"");
       return std::vector<Node>{};
