@@ -3,4 +3,4 @@
 nlbtc_add_test(control_words_test SOURCES control_words_test.cpp LIBS nlbtc_frontend nlbtc_text)
 target_include_directories(control_words_test PRIVATE ${PROJECT_SOURCE_DIR}/src/frontend)
 nlbtc_add_test(control_end_to_end_test SOURCES control_end_to_end_test.cpp
-  LIBS nlbtc_frontend nlbtc_nn nlbtc_schema nlbtc_codegen nlbtc_io)
+  LIBS nlbtc_compiler nlbtc_io)

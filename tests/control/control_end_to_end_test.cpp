@@ -5,39 +5,24 @@
 
 #include <cstdlib>
 
-#include "nlbtc/codegen.hpp"
-#include "nlbtc/frontend.hpp"
+#include "nlbtc/compiler.hpp"
 #include "nlbtc/io.hpp"
 
-namespace nlbtc::frontend {
+namespace nlbtc {
 namespace {
 
 const std::string kRoot = NLBTC_SOURCE_DIR;
 
-class ControlEndToEnd : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    model_ = new nn::Model(nn::Model::load(kRoot + "/model/robot.nlbtc"));
-    SourceFile source("robot.xml", read_file(kRoot + "/data/schema/robot.xml"));
-    DiagnosticList diagnostics;
-    schema_ = new Schema(*load_schema(source, diagnostics));
-  }
-  static void TearDownTestSuite() {
-    delete model_;
-    delete schema_;
-  }
-  static nn::Model* model_;
-  static Schema* schema_;
-};
-nn::Model* ControlEndToEnd::model_ = nullptr;
-Schema* ControlEndToEnd::schema_ = nullptr;
+const Compiler& shipped() {
+  static const Compiler compiler = Compiler::load();  // the shipped model and schema
+  return compiler;
+}
 
-TEST_F(ControlEndToEnd, EachConstructHasTheLogicalFormItsWordsSay) {
-  const SourceFile file("tests/control/commands.txt", read_file(kRoot + "/tests/control/commands.txt"));
-  DiagnosticList diagnostics;
-  const ast::Program program = compile_commands(file, *model_, *schema_, Options{}, diagnostics);
-  ASSERT_FALSE(diagnostics.has_errors()) << render_all(diagnostics, file);
-  EXPECT_EQ(emit_lf(program),
+TEST(ControlEndToEnd, EachConstructHasTheLogicalFormItsWordsSay) {
+  const CompileResult result =
+      shipped().compile_text(read_file(kRoot + "/tests/control/commands.txt"), "tests/control/commands.txt");
+  ASSERT_TRUE(result.ok()) << result.rendered_diagnostics();
+  EXPECT_EQ(result.lf,
             "( seq ( sleep ( 3 s ) ) ( move ( down lambda ( $0 ( 1 m ) ) ) ) )\n"
             "( seq ( delay ( 10 s ) ( grab ( val lambda ( $0 ( \"sample\" ) ) ) ) ) )\n"
             "( seq ( timeout ( 20 s ) ( find ( val lambda ( $0 ( \"flare\" ) ) ) ) ) )\n"
@@ -56,24 +41,22 @@ TEST_F(ControlEndToEnd, EachConstructHasTheLogicalFormItsWordsSay) {
             "( seq ( retry -1 ( seq ( move ( turn_right lambda ( $0 ( 30 deg ) ) ) ) "
             "( find ( val lambda ( $1 ( \"gate\" ) ) ) ) ) ) )\n");
   // NLBTC_UPDATE_GOLDEN=1 rewrites the golden file after a deliberate change.
-  const std::string xml = emit_xml(program, *schema_);
   const std::string golden = kRoot + "/tests/control/commands.xml";
-  if (std::getenv("NLBTC_UPDATE_GOLDEN")) write_file_atomically(golden, xml);
-  EXPECT_EQ(xml, read_file(golden));
+  if (std::getenv("NLBTC_UPDATE_GOLDEN")) write_file_atomically(golden, result.xml);
+  EXPECT_EQ(result.xml, read_file(golden));
 }
 
 // Nonsense in a construct is refused with an error at the words, never guessed.
-TEST_F(ControlEndToEnd, BadControlWordingIsRefusedAtTheWords) {
-  const SourceFile file("bad.txt",
-                        "if banana, wait\n"
-                        "wait 5 meters\n"
-                        "if you see the gate, stop\n"
-                        "find the flare within 0 seconds\n"
-                        "if banana, say hi\n");
-  DiagnosticList diagnostics;
-  const ast::Program program = compile_commands(file, *model_, *schema_, Options{}, diagnostics);
-  EXPECT_TRUE(program.forms.empty());
-  EXPECT_EQ(render_all(diagnostics, file),
+TEST(ControlEndToEnd, BadControlWordingIsRefusedAtTheWords) {
+  const CompileResult result = shipped().compile_text(
+      "if banana, wait\n"
+      "wait 5 meters\n"
+      "if you see the gate, stop\n"
+      "find the flare within 0 seconds\n"
+      "if banana, say hi\n",
+      "bad.txt");
+  EXPECT_FALSE(result.has_output());
+  EXPECT_EQ(result.rendered_diagnostics(),
             "bad.txt:1:12: error: \"wait\": expected how long to wait (for example \"wait 5 seconds\")\n"
             "if banana, wait\n"
             "           ^\n"
@@ -94,4 +77,4 @@ TEST_F(ControlEndToEnd, BadControlWordingIsRefusedAtTheWords) {
 }
 
 }  // namespace
-}  // namespace nlbtc::frontend
+}  // namespace nlbtc
