@@ -248,7 +248,8 @@ constexpr auto kRegardless = std::to_array<std::string_view>({
     "even if it does not succeed", "no matter what happens", "ignore failure", "ignore failures",
     "ignoring failure", "ignoring failures", "ignore any failure", "ignore errors", "whether or not it works",
     "whether it works or not", "even if unsuccessful", "and ignore failure", "and ignore any failure",
-    "whatever the result", "pass or fail", "success or not"});
+    "whatever the result", "pass or fail", "success or not", "if you can", "if possible", "if you are able",
+    "if you're able", "as best you can"});
 
 constexpr auto kCarryOn = std::to_array<std::string_view>({"carry on", "continue", "proceed", "move on", "go on",
                                                       "keep going", "do it", "do that", "do this", "do so"});
@@ -482,6 +483,14 @@ class Parser {
       if (at(w, i, "and") || at(w, i, "but") || at(w, i, "so") || at(w, i, "also")) {
         ++i;
         continue;
+      }
+      // "..., then turn left 90 degrees, repeat forever": the whole sentence so far loops
+      if (!nodes.empty() && is_repeat_tail(w, i)) {
+        saw_control = true;
+        Node body = sequence_of(std::move(nodes));
+        nodes.clear();
+        nodes.push_back(wrap("repeat", {"-1"}, std::move(body)));
+        return nodes;
       }
       // a leading construct takes the rest of the words
       if (auto rest = leading(w, i)) {
@@ -779,6 +788,19 @@ class Parser {
     return std::nullopt;
   }
 
+  static bool is_repeat_tail(const Words& w, std::size_t from) {
+    std::string rest;
+    for (std::size_t k = from; k < w.size(); ++k)
+      if (w[k].kind == Kind::Word) rest += (rest.empty() ? "" : " ") + w[k].text;
+    static constexpr auto tails = std::to_array<std::string_view>(
+        {"repeat", "repeat forever", "repeat indefinitely", "keep repeating", "repeat that forever",
+         "repeat this forever", "repeat it forever", "loop", "loop forever", "do it forever", "do that forever",
+         "do this forever", "repeat endlessly", "repeat over and over", "and repeat", "and repeat forever",
+         "then repeat", "then repeat forever", "repeat the whole thing forever", "keep doing that",
+         "keep doing this", "keep doing it"});
+    return std::find(tails.begin(), tails.end(), rest) != tails.end();
+  }
+
   static bool nothing_after_words(const Words& w, std::size_t from) {
     for (std::size_t k = from; k < w.size(); ++k)
       if (w[k].kind == Kind::Word || w[k].kind == Kind::Quoted) return false;
@@ -886,7 +908,13 @@ class Parser {
       return std::vector<Node>{};
     }
     // "dive 3 meters, and while diving look for the red buoy": beside the step before
-    if (!always_condition && first.size() == 1 && !base_of_gerund(first.front().text).empty()) {
+    const Words doer = strip_subject(first);
+    const bool same_action = doer.size() == (at(doer, 0, "do") && doer.size() > 1 ? 2u : 1u) &&
+                             (at(doer, 0, "do") || at(doer, 0, "doing")) &&
+                             (doer.size() == 1 || at(doer, 1, "so") || at(doer, 1, "that") || at(doer, 1, "it") ||
+                              at(doer, 1, "this"));
+    if (!always_condition &&
+        (same_action || (first.size() == 1 && !base_of_gerund(first.front().text).empty()))) {
       Node beside = wrap("parallel", {"-1", "1"}, std::move(rest.front()));
       beside.with_previous = true;
       std::vector<Node> out;
@@ -1168,7 +1196,20 @@ class Parser {
       modifiers_ = std::move(mods);
       return std::nullopt;
     }
-    Node node = leaf(body);
+    // "keep searching until you find the gate" / "... until you find it": what is looked for
+    const bool bare_search = body.size() == 1 && (at(body, 0, "searching") || at(body, 0, "looking") ||
+                                                  at(body, 0, "search") || at(body, 0, "look") ||
+                                                  at(body, 0, "hunting") || at(body, 0, "seeking"));
+    if (bare_search && !until_find) {
+      Word for_word = body.front(), it_word = body.front();
+      for_word.text = "for";
+      it_word.text = "it";
+      for_word.begin = for_word.end = it_word.begin = it_word.end = body.front().end;
+      body.push_back(for_word);
+      body.push_back(it_word);
+    }
+    Node node = bare_search && until_find ? std::move(*until_find) : leaf(body);
+    if (bare_search && until_find) until_find.reset();
     if (until_find) {
       const bool body_finds = one_of(body.front().text, kSeeVerbs) || at(body, 0, "look") || at(body, 0, "search") ||
                               at(body, 0, "seek") || at(body, 0, "looking") || at(body, 0, "searching");
