@@ -213,8 +213,13 @@ constexpr auto kIfNot = std::to_array<std::string_view>({
     "if you did not", "if you couldn't", "and if you don't", "and if you can't", "and if not", "if it doesn't",
     "if it does not", "if that doesn't", "if you fail", "if you don't manage", "if unable"});
 
+std::size_t if_not_at(const Words& w, std::size_t k);
+
 std::size_t else_at(const Words& w, std::size_t k) {
   if (std::size_t n = match_any(w, k, kElse)) return n;
+  return if_not_at(w, k);
+}
+std::size_t if_not_at(const Words& w, std::size_t k) {
   const std::size_t n = match_any(w, k, kIfNot);
   if (n == 0) return 0;
   std::size_t e = k + n;
@@ -459,6 +464,7 @@ class Parser {
 
   std::vector<text::TextError> errors;
   bool saw_control = false;
+  bool own_else = false;
 
   // A sentence or the rest of one: steps joined by sequence and fallback connectors.
   std::vector<Node> sequence(const Words& w) {
@@ -472,6 +478,8 @@ class Parser {
       std::size_t n = 0;
       if (w[i].kind != Kind::Word) { ++i; continue; }
       if ((n = else_at(w, i)) > 0) {
+        // "grab the net, if you fail, say help": a fallback the text stage has no word for
+        if (if_not_at(w, i) > 0 && match_any(w, i, kElse) == 0) own_else = true;
         pending_fallback = true;
         i += n;
         continue;
@@ -480,7 +488,9 @@ class Parser {
         i += n;
         continue;
       }
-      if (at(w, i, "and") || at(w, i, "but") || at(w, i, "so") || at(w, i, "also")) {
+      static constexpr auto openers = std::to_array<std::string_view>(
+          {"and", "but", "so", "also", "first", "firstly", "now", "finally", "lastly", "ok", "okay", "robot"});
+      if (one_of(w[i].text, openers)) {
         ++i;
         continue;
       }
@@ -835,7 +845,7 @@ class Parser {
       const bool aux = match_any(w, k, kNegations) > 0 || match_any(w, k, kModals) > 0;
       if (aux) continue;
       const bool verb = is_clause_verb(w[k]) || one_of(w[k].text, kSeeVerbs);
-      if (verb && have_verb) return k;
+      if ((verb || starts_construct(w, k)) && have_verb) return k;
       if (verb || match_any(w, k, kPresentWords) > 0) have_verb = true;
     }
     return w.size();
@@ -933,6 +943,11 @@ class Parser {
       kind = "parallel";
     }
     if (!head) return std::vector<Node>{};
+    // "while the buoy is visible keep going forward 1 meter": the loop is the while's own
+    if (kind == "while" && rest.front().head == "repeat" && rest.front().args == std::vector<std::string>{"-1"}) {
+      Node body = std::move(rest.front().children.front());
+      rest.front() = std::move(body);
+    }
     std::vector<Node> kids;
     kids.push_back(std::move(*head));
     kids.push_back(std::move(rest.front()));
@@ -1428,14 +1443,14 @@ Result structure(std::string_view line, const text::AnonymizeOptions& options) {
       s = k + 1;
     }
   }
-  if (!parser.saw_control) return result;
+  if (!parser.saw_control && !parser.own_else) return result;
   if (!parser.errors.empty()) {
     result.errors = std::move(parser.errors);
     return result;
   }
   Structure out;
   out.root = form("seq", {}, std::move(nodes));
-  if (!is_control(out.root)) return result;
+  if (!is_control(out.root) && !parser.own_else) return result;
 
   // The leaves written out as one plain command, "A then B then C".
   std::vector<Node*> leaves;
