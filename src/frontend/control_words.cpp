@@ -845,7 +845,11 @@ class Parser {
       const bool aux = match_any(w, k, kNegations) > 0 || match_any(w, k, kModals) > 0;
       if (aux) continue;
       const bool verb = is_clause_verb(w[k]) || one_of(w[k].text, kSeeVerbs);
-      if ((verb || starts_construct(w, k)) && have_verb) return k;
+      // "while the buoy is visible keep going": a step of its own starts (a time limit
+      // such as "within 30 seconds" stays with the condition)
+      const bool step_word = at(w, k, "keep") || at(w, k, "wait") || at(w, k, "pause") || at(w, k, "try") ||
+                             at(w, k, "repeat");
+      if ((verb || step_word) && have_verb) return k;
       if (verb || match_any(w, k, kPresentWords) > 0) have_verb = true;
     }
     return w.size();

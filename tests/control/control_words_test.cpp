@@ -172,7 +172,7 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"while turning right 90 degrees look for the gate",
          "( seq ( parallel -1 1 [yaw s0 degrees] [look for the s1] ) )"},
     Case{"unless you find the gate within 20 seconds, come up 1 meter",
-         "( seq ( if ( invert [find the s0] ) ( timeout ( 20 s ) [move s1 in the z direction] ) ) )"},
+         "( seq ( if ( invert ( timeout ( 20 s ) [find the s0] ) ) [move s1 in the z direction] ) )"},
     Case{"if you cannot find the gate, turn around",
          "( seq ( if ( invert [find the s0] ) [yaw s1 degrees] ) )"},
     Case{"grab the wrench, and do it only once",
@@ -322,7 +322,9 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"after you find the buoy, wait 2 seconds and grab it",
          "( seq [find the s0] ( sleep ( 2 s ) ) [grab s1] )"},
     Case{"find the buoy and then grab it, but do it within 20 seconds",
-         "( seq [find the s0] ( timeout ( 20 s ) [grab s1] ) )"}));
+         "( seq [find the s0] ( timeout ( 20 s ) [grab s1] ) )"},
+    Case{"if you don't find the red buoy within 30 seconds, come up 2 meters",
+         "( seq ( if ( invert ( timeout ( 30 s ) [find the s0] ) ) [move s1 in the z direction] ) )"}));
 
 // Without a control word the command goes the way it went before (the text
 // stage's own sequence, fallback and "once you" handling).
