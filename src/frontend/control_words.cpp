@@ -494,6 +494,16 @@ class Parser {
         ++i;
         continue;
       }
+      // "pick up the net, even if that fails head to the goal": the step before may fail
+      if (!nodes.empty() && at(w, i, "even if") && match_any(w, i, kRegardless) > 0 &&
+          !nothing_after_words(w, i + match_any(w, i, kRegardless))) {
+        saw_control = true;
+        Node inner = std::move(nodes.back());
+        nodes.back() = wrap("force_success", {}, std::move(inner));
+        i += match_any(w, i, kRegardless);
+        pending_fallback = false;
+        continue;
+      }
       // "..., then turn left 90 degrees, repeat forever": the whole sentence so far loops
       if (!nodes.empty() && is_repeat_tail(w, i)) {
         saw_control = true;
@@ -617,7 +627,8 @@ class Parser {
       if (else_at(w, k) > 0 || match_any(w, k, kSeqConnectors) > 0) return k;
       if (at(w, k, "before you") || at(w, k, "before u")) return k;
       if ((at(w, k, "and") || at(w, k, "but")) && k + 1 < w.size() &&
-          (is_clause_verb(w[k + 1]) || starts_construct(w, k + 1)))
+          (is_clause_verb(w[k + 1]) || starts_construct(w, k + 1) ||
+           (match_any(w, k + 1, kSameTime) > 0 && k + 1 + match_any(w, k + 1, kSameTime) < w.size())))
         return k;
     }
     return w.size();
@@ -666,6 +677,21 @@ class Parser {
       auto body = body_of(slice(w, next, w.size()), offset);
       if (!body) return std::vector<Node>{};
       return std::vector<Node>{wrap("timeout", {d.duration.spelling}, std::move(*body))};
+    }
+    // "give up on finding the buoy after 20 seconds"
+    if (at(w, i, "give up on")) {
+      for (std::size_t k = i + 3; k < w.size() && w[k].kind == Kind::Word; ++k) {
+        if (!at(w, k, "after") && !at(w, k, "in")) continue;
+        const DurationParse d = duration_at(w, k + 1, false);
+        if (d.status != DurationStatus::Ok) continue;
+        saw_control = true;
+        auto body = body_of(slice(w, i + 3, k), offset);
+        if (!body) return std::vector<Node>{};
+        std::vector<Node> out;
+        out.push_back(wrap("timeout", {d.duration.spelling}, std::move(*body)));
+        for (Node& node : sequence(slice(w, d.duration.next, w.size()))) out.push_back(std::move(node));
+        return out;
+      }
     }
     // "after waiting 5 seconds, grab the net": the wait, then the rest
     for (std::string_view opening : {"after waiting", "after a wait of", "after pausing for", "after pausing",
@@ -1026,6 +1052,16 @@ class Parser {
       c = std::move(rewritten);
       break;
     }
+    // "if you grabbed the net": the action it names
+    if (const std::string& v = c.front().text; v.size() > 4 && v.substr(v.size() - 2) == "ed") {
+      const std::string stem = v.substr(0, v.size() - 2);
+      for (const std::string& base : {stem, stem + "e", stem.substr(0, stem.size() - 1)})
+        if (is_verb(base)) {
+          c.front().text = base;
+          break;
+        }
+    }
+    if (c.front().text == "got" || c.front().text == "brought") c.front().text = c.front().text == "got" ? "get" : "bring";
     if (one_of(c.front().text, kSeeVerbs)) {
       c.front().text = "find";
     } else if (c.front().text != "find") {
@@ -1138,7 +1174,8 @@ class Parser {
       if (match_any(w, j, kSameTime) == n) {
         same_time = true;
       } else if (match_any(w, j, kForever) == n) {
-        if (loop != Loop::Retry) mods.push_back({"repeat", {"-1"}});  // "retry grabbing the net forever"
+        // "retry grabbing the net forever", "keep going forward forever": the loop is already forever
+        if (loop == Loop::None) mods.push_back({"repeat", {"-1"}});
       } else if (match_any(w, j, kOnce) == n || (n == 1 && w[j].text == "once")) {
         mods.push_back({"once", {}});
       } else if (match_any(w, j, kRegardless) == n) {
