@@ -1182,6 +1182,10 @@ class Parser {
         mods.push_back({"force_success", {}});
       } else if (one_of(w[j].text, kUntil)) {
         const Words what = slice(w, j + 1, w.size());
+        if (what.empty()) {
+          error(w[j].begin, "expected when to stop after \"" + w[j].text + "\"");
+          return std::nullopt;
+        }
         if (match_any(what, 0, kUntilFailure) == what.size()) {
           mods.push_back({"until_failure", {}});
         } else if (match_any(what, 0, kUntilSuccess) == what.size()) {
@@ -1263,6 +1267,14 @@ class Parser {
       for_word.begin = for_word.end = it_word.begin = it_word.end = body.front().end;
       body.push_back(for_word);
       body.push_back(it_word);
+    }
+    // "keep until ...": a loop word with no action in it
+    if (std::all_of(body.begin(), body.end(), [](const Word& word) {
+          return word.text == "keep" || word.text == "try" || word.text == "repeat" || word.text == "retry" ||
+                 word.text == "on" || word.text == "it" || word.text == "to";
+        })) {
+      error(body.front().begin, "expected an action in \"" + text_of(w) + "\"");
+      return std::nullopt;
     }
     Node node = bare_search && until_find ? std::move(*until_find) : leaf(body);
     if (bare_search && until_find) until_find.reset();

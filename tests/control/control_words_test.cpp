@@ -422,7 +422,15 @@ INSTANTIATE_TEST_SUITE_P(BadControlWords, Refused, ::testing::Values(
     Refusal{"if banana, wait", 12,
             "\"wait\": expected how long to wait (for example \"wait 5 seconds\")"},
     Refusal{"wait 5 seconds and dance", 16,
-            "cannot understand \"and dance\" after \"wait 5 seconds\""}));
+            "cannot understand \"and dance\" after \"wait 5 seconds\""},
+    Refusal{"otherwise keep until", 16,
+            "expected when to stop after \"until\""},
+    Refusal{"keep until it fails", 1,
+            "expected an action in \"keep until it fails\""},
+    Refusal{"grab the net until", 14,
+            "expected when to stop after \"until\""},
+    Refusal{"keep forever", 1,
+            "expected an action in \"keep forever\""}));
 
 // The leaves' words keep the bytes of the line they came from, so an error in a
 // leaf points at what the operator typed (a rewritten word at the word it replaces).
