@@ -505,7 +505,9 @@ class Parser {
         continue;
       }
       // "..., then turn left 90 degrees, repeat forever": the whole sentence so far loops
-      if (!nodes.empty() && is_repeat_tail(w, i)) {
+      if (!nodes.empty() && (is_repeat_tail(w, i) || (nodes.size() > 1 && i > 0 && w[i - 1].kind == Kind::Comma &&
+                                                       match_any(w, i, kForever) > 0 &&
+                                                       nothing_after_words(w, i + match_any(w, i, kForever))))) {
         saw_control = true;
         Node body = sequence_of(std::move(nodes));
         nodes.clear();
@@ -677,6 +679,20 @@ class Parser {
       auto body = body_of(slice(w, next, w.size()), offset);
       if (!body) return std::vector<Node>{};
       return std::vector<Node>{wrap("timeout", {d.duration.spelling}, std::move(*body))};
+    }
+    // "every 5 seconds, say ping": say it, wait, and again
+    if (at(w, i, "every") || at(w, i, "once every")) {
+      const std::size_t skip = at(w, i, "every") ? 1 : 2;
+      const DurationParse d = duration_at(w, i + skip, false);
+      if (d.status == DurationStatus::Ok) {
+        saw_control = true;
+        auto body = body_of(slice(w, d.duration.next, w.size()), offset);
+        if (!body) return std::vector<Node>{};
+        std::vector<Node> kids;
+        kids.push_back(std::move(*body));
+        kids.push_back(form("sleep", {d.duration.spelling}, {}));
+        return std::vector<Node>{wrap("repeat", {"-1"}, form("seq", {}, std::move(kids)))};
+      }
     }
     // "give up on finding the buoy after 20 seconds"
     if (at(w, i, "give up on")) {
@@ -1173,6 +1189,9 @@ class Parser {
       saw_control = true;
       if (match_any(w, j, kSameTime) == n) {
         same_time = true;
+      } else if (at(w, j, "every") && n > 1) {
+        const DurationParse d = duration_at(w, j + 1, false);
+        mods.push_back({"every", {d.duration.spelling}});
       } else if (match_any(w, j, kForever) == n) {
         // "retry grabbing the net forever", "keep going forward forever": the loop is already forever
         if (loop == Loop::None) mods.push_back({"repeat", {"-1"}});
@@ -1300,6 +1319,11 @@ class Parser {
         kids.push_back(std::move(node));
         kids.push_back(std::move(*parallel_with));
         node = form("parallel", args, std::move(kids));
+      } else if (head == "every") {
+        std::vector<Node> kids;
+        kids.push_back(std::move(node));
+        kids.push_back(form("sleep", args, {}));
+        node = wrap("repeat", {"-1"}, form("seq", {}, std::move(kids)));
       } else if (head == "while" || head == "if") {
         std::vector<Node> kids;
         kids.push_back(std::move(*condition_node));
@@ -1377,6 +1401,10 @@ class Parser {
     if (std::size_t n = match_any(w, j, kForever)) return n;
     if (std::size_t n = match_any(w, j, kOnce)) return n;
     if (std::size_t n = match_any(w, j, kRegardless)) return n;
+    if (w[j].text == "every") {  // "say ping every 10 seconds"
+      const DurationParse d = duration_at(w, j + 1, false);
+      if (d.status == DurationStatus::Ok) return d.duration.next - j;
+    }
     // "once" closing a step ("go forward once" is not "once you ...")
     if (w[j].text == "once" && (j + 1 == w.size() || modifier_at(w, j + 1) > 0)) return 1;
     if (one_of(w[j].text, kUntil)) return 1;

@@ -374,7 +374,25 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"give up on finding the buoy after 20 seconds",
          "( seq ( timeout ( 20 s ) [find the s0] ) )"},
     Case{"look for the gate for at most 45 seconds",
-         "( seq ( timeout ( 45 s ) [look for the s0] ) )"}));
+         "( seq ( timeout ( 45 s ) [look for the s0] ) )"},
+    Case{"go to the gate, and if you can't get through it within 30 seconds, come up 1 meter",
+         "( seq [do the gate task] ( if ( invert ( timeout ( 30 s ) [do the gate task] ) ) [move s0 in the z direction] ) )"},
+    Case{"keep turning left 45 degrees until you see the buoy, then grab it",
+         "( seq ( retry -1 ( seq [yaw s0 degrees] [find the s1] ) ) [grab s2] )"},
+    Case{"after 5 seconds, keep going forward 1 meter forever",
+         "( seq ( delay ( 5 s ) ( repeat -1 [move s0 in the x direction] ) ) )"},
+    Case{"while going forward 10 meters, look for the buoy, and if you find it, grab it",
+         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) ( if [find s2] [grab s3] ) )"},
+    Case{"only once, if you see the gate, go through it",
+         "( seq ( once ( if [find the s0] [do the gate task] ) ) )"},
+    Case{"every 5 seconds, say ping",
+         "( seq ( repeat -1 ( seq [say s0] ( sleep ( 5 s ) ) ) ) )"},
+    Case{"say ping every 10 seconds",
+         "( seq ( repeat -1 ( seq [say s0] ( sleep ( 10 s ) ) ) ) )"},
+    Case{"dive 2 meters, wait 5 seconds, come up 2 meters, forever",
+         "( seq ( repeat -1 ( seq [move s0 in the z direction] ( sleep ( 5 s ) ) [move s1 in the z direction] ) ) )"},
+    Case{"if you find the sample within a minute bring it back, otherwise head to the goal",
+         "( seq ( if ( timeout ( 1 min ) [find the s0] ) [bring s1] [do the goal task] ) )"}));
 
 // Without a control word the command goes the way it went before (the text
 // stage's own sequence, fallback and "once you" handling).
