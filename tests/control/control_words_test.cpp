@@ -207,8 +207,8 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
          "( seq ( if [find the s0] ( seq [grab s1] [bring s2] ) ( seq [yaw s3 degrees] [move s4 in the x direction] ) ) )"},
     Case{"do the gate task only once",
          "( seq ( once [do the gate task] ) )"},
-    Case{"complete the goal task within 2 minutes",
-         "( seq ( timeout ( 2 min ) [complete the goal task] ) )"},
+    Case{"do the goal task within 2 minutes",
+         "( seq ( timeout ( 2 min ) [do the goal task] ) )"},
     Case{"keep on turning left 10 degrees until you see the buoy",
          "( seq ( retry -1 ( seq [yaw s0 degrees] [find the s1] ) ) )"},
     Case{"turn right 45 degrees until you find the gate",
@@ -374,7 +374,25 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
     Case{"give up on finding the buoy after 20 seconds",
          "( seq ( timeout ( 20 s ) [find the s0] ) )"},
     Case{"look for the gate for at most 45 seconds",
-         "( seq ( timeout ( 45 s ) [look for the s0] ) )"}));
+         "( seq ( timeout ( 45 s ) [look for the s0] ) )"},
+    Case{"go to the gate, and if you can't get through it within 30 seconds, come up 1 meter",
+         "( seq [do the gate task] ( if ( invert ( timeout ( 30 s ) [do the gate task] ) ) [move s0 in the z direction] ) )"},
+    Case{"keep turning left 45 degrees until you see the buoy, then grab it",
+         "( seq ( retry -1 ( seq [yaw s0 degrees] [find the s1] ) ) [grab s2] )"},
+    Case{"after 5 seconds, keep going forward 1 meter forever",
+         "( seq ( delay ( 5 s ) ( repeat -1 [move s0 in the x direction] ) ) )"},
+    Case{"while going forward 10 meters, look for the buoy, and if you find it, grab it",
+         "( seq ( parallel -1 1 [move s0 in the x direction] [look for the s1] ) ( if [find s2] [grab s3] ) )"},
+    Case{"only once, if you see the gate, go through it",
+         "( seq ( once ( if [find the s0] [do the gate task] ) ) )"},
+    Case{"every 5 seconds, say ping",
+         "( seq ( repeat -1 ( seq [say s0] ( sleep ( 5 s ) ) ) ) )"},
+    Case{"say ping every 10 seconds",
+         "( seq ( repeat -1 ( seq [say s0] ( sleep ( 10 s ) ) ) ) )"},
+    Case{"dive 2 meters, wait 5 seconds, come up 2 meters, forever",
+         "( seq ( repeat -1 ( seq [move s0 in the z direction] ( sleep ( 5 s ) ) [move s1 in the z direction] ) ) )"},
+    Case{"if you find the sample within a minute bring it back, otherwise head to the goal",
+         "( seq ( if ( timeout ( 1 min ) [find the s0] ) [bring s1] [do the goal task] ) )"}));
 
 // Without a control word the command goes the way it went before (the text
 // stage's own sequence, fallback and "once you" handling).
@@ -422,7 +440,15 @@ INSTANTIATE_TEST_SUITE_P(BadControlWords, Refused, ::testing::Values(
     Refusal{"if banana, wait", 12,
             "\"wait\": expected how long to wait (for example \"wait 5 seconds\")"},
     Refusal{"wait 5 seconds and dance", 16,
-            "cannot understand \"and dance\" after \"wait 5 seconds\""}));
+            "cannot understand \"and dance\" after \"wait 5 seconds\""},
+    Refusal{"otherwise keep until", 16,
+            "expected when to stop after \"until\""},
+    Refusal{"keep until it fails", 1,
+            "expected an action in \"keep until it fails\""},
+    Refusal{"grab the net until", 14,
+            "expected when to stop after \"until\""},
+    Refusal{"keep forever", 1,
+            "expected an action in \"keep forever\""}));
 
 // The leaves' words keep the bytes of the line they came from, so an error in a
 // leaf points at what the operator typed (a rewritten word at the word it replaces).
