@@ -14,6 +14,9 @@ struct Case {
   const char* line;
   const char* skeleton;
 };
+// The command names the test in ctest's list (gtest would print the bytes of the
+// struct, pointers included, so the name would change from run to run).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.line; }
 
 std::string skeleton_of(const std::string& line) {
   const Result result = structure(line, {});
@@ -409,6 +412,7 @@ struct Refusal {
   int column;
   const char* message;
 };
+void PrintTo(const Refusal& r, std::ostream* os) { *os << r.line; }
 
 class Refused : public ::testing::TestWithParam<Refusal> {};
 
