@@ -22,12 +22,19 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes
   qemu-user                  # CI runs the CLI on an emulated CPU without AVX2 (and aarch64 programs)
+  # nlbtc serve (src/server): the HTTP server and JSON; chromium and node run the page's browser
+  # test (tests/web/setup.sh installs puppeteer-core from its package-lock.json; no browser download)
+  libcpp-httplib-dev nlohmann-json3-dev
+  chromium nodejs
 )
+# Debian's npm, unless a nodejs that bundles its own npm (NodeSource's conflicts with Debian's) is there.
+if ! command -v npm > /dev/null; then packages+=(npm); fi
 if [ "$cross_aarch64" = 1 ]; then
   # The target's libraries come from Debian's arm64 packages (multiarch);
   # Eigen and CLI11 are header-only and architecture-independent.
   packages+=(g++-aarch64-linux-gnu libtinyxml2-dev:arm64 zlib1g-dev:arm64 libfl-dev:arm64 libedit-dev:arm64
-             libgtest-dev:arm64 libgmock-dev:arm64)
+             libgtest-dev:arm64 libgmock-dev:arm64
+             libcpp-httplib-dev:arm64)  # nlbtc serve; nlohmann-json is header-only (all architectures)
 fi
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

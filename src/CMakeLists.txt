@@ -16,7 +16,8 @@
 #   frontend -> nn, text, grammar, sema, schema
 #   compiler -> frontend, grammar, sema, codegen, nn, io, resources  (include/nlbtc/compiler.hpp)
 #   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
-#   cli      -> compiler, eval and every stage its subcommands drive
-foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
+#   server   -> compiler     `nlbtc serve`: HTTP API and the web page (include/nlbtc/server.hpp)
+#   cli      -> compiler, server, eval and every stage its subcommands drive
+foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval server cli)
   add_subdirectory(${stage})
 endforeach()

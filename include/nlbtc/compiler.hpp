@@ -84,12 +84,20 @@ class Compiler {
   // Hand-written logical forms, one mission.
   CompileResult compile_lf(std::string_view lf, std::string_view source_name = "<input>") const;
 
+  // The same loaded model and schema under other decoding and output options
+  // (beam, constrained, format, keep_going), without loading anything again:
+  // how a server honours per-request options. model_path, schema_path and
+  // load_model of `options` are ignored (the loaded ones stay). Rejects a
+  // beam outside kMinBeam..kMaxBeam with std::invalid_argument.
+  Compiler with_options(const CompilerOptions& options) const;
+
   const Schema& schema() const;
   const CompilerOptions& options() const;
   const std::string& schema_path() const;  // the file the schema was read from
   const std::string& model_path() const;   // the model file ("" when not loaded)
 
  private:
+  struct Resources;
   struct Loaded;
   explicit Compiler(std::shared_ptr<const Loaded> loaded) : loaded_(std::move(loaded)) {}
   std::shared_ptr<const Loaded> loaded_;

@@ -11,12 +11,17 @@
 
 namespace nlbtc {
 
-struct Compiler::Loaded {
-  CompilerOptions options;
+// What load() read, shared by every Compiler with_options() derives.
+struct Compiler::Resources {
   std::string schema_path;
   std::string model_path;
   Schema schema;
   std::optional<nn::Model> model;
+};
+
+struct Compiler::Loaded {
+  CompilerOptions options;
+  std::shared_ptr<const Resources> resources;
 };
 
 namespace {
@@ -88,31 +93,52 @@ void keep_valid_forms(ast::Program& program, const Schema& schema, const Diagnos
 
 std::string CompileResult::rendered_diagnostics() const { return render_all(diagnostics); }
 
-Compiler Compiler::load(const CompilerOptions& options) {
-  if (options.beam < CompilerOptions::kMinBeam || options.beam > CompilerOptions::kMaxBeam) {
-    throw std::invalid_argument("beam width " + std::to_string(options.beam) + " is not in " +
+namespace {
+
+void check_beam(int beam) {
+  if (beam < CompilerOptions::kMinBeam || beam > CompilerOptions::kMaxBeam) {
+    throw std::invalid_argument("beam width " + std::to_string(beam) + " is not in " +
                                 std::to_string(CompilerOptions::kMinBeam) + ".." +
                                 std::to_string(CompilerOptions::kMaxBeam));
   }
-  auto loaded = std::make_shared<Loaded>();
-  loaded->options = options;
-  loaded->schema_path = shipped_or(kDefaultSchema, options.schema_path);
-  loaded->schema = read_schema(loaded->schema_path);
+}
+
+}  // namespace
+
+Compiler Compiler::load(const CompilerOptions& options) {
+  check_beam(options.beam);
+  auto resources = std::make_shared<Resources>();
+  resources->schema_path = shipped_or(kDefaultSchema, options.schema_path);
+  resources->schema = read_schema(resources->schema_path);
   if (options.load_model) {
-    loaded->model_path = shipped_or(kDefaultModel, options.model_path);
+    resources->model_path = shipped_or(kDefaultModel, options.model_path);
     try {
-      loaded->model.emplace(nn::Model::load(loaded->model_path));
+      resources->model.emplace(nn::Model::load(resources->model_path));
     } catch (const nn::ModelError& e) {
       throw CompilerError(e.what());
     }
   }
+  auto loaded = std::make_shared<Loaded>();
+  loaded->options = options;
+  loaded->resources = std::move(resources);
   return Compiler(std::move(loaded));
 }
 
-const Schema& Compiler::schema() const { return loaded_->schema; }
+Compiler Compiler::with_options(const CompilerOptions& options) const {
+  check_beam(options.beam);
+  auto loaded = std::make_shared<Loaded>();
+  loaded->options = options;
+  loaded->options.model_path = loaded_->options.model_path;
+  loaded->options.schema_path = loaded_->options.schema_path;
+  loaded->options.load_model = loaded_->options.load_model;
+  loaded->resources = loaded_->resources;
+  return Compiler(std::move(loaded));
+}
+
+const Schema& Compiler::schema() const { return loaded_->resources->schema; }
 const CompilerOptions& Compiler::options() const { return loaded_->options; }
-const std::string& Compiler::schema_path() const { return loaded_->schema_path; }
-const std::string& Compiler::model_path() const { return loaded_->model_path; }
+const std::string& Compiler::schema_path() const { return loaded_->resources->schema_path; }
+const std::string& Compiler::model_path() const { return loaded_->resources->model_path; }
 
 namespace {
 
@@ -139,7 +165,8 @@ void finish(ast::Program& program, const Schema& schema, const CompilerOptions& 
 }  // namespace
 
 CompileResult Compiler::compile_text(std::string_view commands, std::string_view source_name) const {
-  if (!loaded_->model) {
+  const Resources& loaded = *loaded_->resources;
+  if (!loaded.model) {
     throw CompilerError("compile_text needs a model, and this compiler was loaded without one (load_model = false)");
   }
   const SourceFile source{std::string(source_name), std::string(commands)};
@@ -149,11 +176,11 @@ CompileResult Compiler::compile_text(std::string_view commands, std::string_view
   decoding.beam = loaded_->options.beam;
   decoding.constrained = loaded_->options.constrained;
   ast::Program program =
-      frontend::compile_commands(source, *loaded_->model, loaded_->schema, decoding, result.diagnostics);
+      frontend::compile_commands(source, *loaded.model, loaded.schema, decoding, result.diagnostics);
   if (program.forms.empty() && !result.diagnostics.has_errors()) {
     result.diagnostics.error(kWholeFile, "no commands: the input is empty or holds only blank lines and # comments");
   }
-  finish(program, loaded_->schema, loaded_->options, source.name(), result);
+  finish(program, loaded.schema, loaded_->options, source.name(), result);
   return result;
 }
 
@@ -166,7 +193,7 @@ CompileResult Compiler::compile_lf(std::string_view lf, std::string_view source_
   // The parser itself reports a file without forms ("the input holds no form").
   if (!program.forms.empty()) {
     DiagnosticList findings(source);
-    validate_and_resolve(program, loaded_->schema, findings);
+    validate_and_resolve(program, schema(), findings);
     for (const Diagnostic& d : findings.all()) {
       // A form that failed to parse is left out of the program; when it was
       // the main one, "no main tree" would only repeat the syntax error.
@@ -174,7 +201,7 @@ CompileResult Compiler::compile_lf(std::string_view lf, std::string_view source_
       result.diagnostics.add(d);
     }
   }
-  finish(program, loaded_->schema, loaded_->options, source.name(), result);
+  finish(program, schema(), loaded_->options, source.name(), result);
   return result;
 }
 

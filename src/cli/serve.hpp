@@ -1,0 +1,23 @@
+// `nlbtc serve`: the web page and the JSON API (src/server, include/nlbtc/server.hpp).
+#pragma once
+
+#include <string>
+
+#include "commands.hpp"
+
+namespace nlbtc::cli {
+
+struct ServeCommand {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  DecodingFlags decoding;
+  std::size_t max_body_bytes = std::size_t{1} << 20;
+  std::size_t max_commands = 200;
+  int time_limit_ms = 10'000;
+  int workers = 0;
+};
+
+void add_serve_command(CLI::App& app, ServeCommand& command);
+int run_serve(const ServeCommand& command);
+
+}  // namespace nlbtc::cli

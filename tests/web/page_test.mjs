@@ -1,0 +1,260 @@
+// The nlbtc serve page in Debian's headless chromium, used the way a new team
+// member would: type a mission, see the read-back and the tree (checked
+// against the XML), hit an error and click its fix, copy and download the XML
+// (compared with `nlbtc FILE --emit xml`), keyboard only, history, a tablet
+// width, a 30-node tree, and a quoted "<script>" that must stay text.
+//
+//   node tests/web/page_test.mjs --url http://127.0.0.1:PORT/ --nlbtc build/nlbtc --out DIR
+//
+// Screenshots go to DIR; exits 1 on the first failed check.
+import { execFileSync } from "node:child_process";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import puppeteer from "puppeteer-core";
+
+const args = Object.fromEntries(
+  process.argv.slice(2).reduce((pairs, a, i, all) => (a.startsWith("--") ? [...pairs, [a.slice(2), all[i + 1]]] : pairs), []));
+const url = args.url;
+const nlbtc = path.resolve(args.nlbtc || "build/nlbtc");
+const out = path.resolve(args.out || fs.mkdtempSync(path.join(os.tmpdir(), "nlbtc-web-")));
+const chromium = args.chromium || "/usr/bin/chromium";
+if (!url) {
+  console.error("usage: node page_test.mjs --url http://127.0.0.1:PORT/ [--nlbtc build/nlbtc] [--out DIR]");
+  process.exit(2);
+}
+fs.mkdirSync(out, { recursive: true });
+
+let checks = 0;
+function check(condition, what, detail = "") {
+  checks++;
+  if (!condition) {
+    console.error(`FAIL: ${what}${detail ? "\n  " + detail : ""}`);
+    throw new Error(what);
+  }
+  console.log(`ok ${checks} - ${what}`);
+}
+
+const MISSION = [
+  'say "starting the mission"',
+  "dive 2 m then go forward 6 feet",
+  'find the orange buoy, otherwise say "no orange buoy"',
+  "search: yaw 45 units then find the red buoy",
+  "run search twice",
+].join("\n");
+
+const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "nlbtc-chromium-"));
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: true,
+  userDataDir,
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--no-proxy-server", "--disable-dev-shm-usage"],
+});
+
+// Waits until the page shows the answer to the newest request.
+async function compiled(page) {
+  await page.waitForFunction(() => {
+    const c = document.body.dataset.compiled;
+    return c !== undefined && c === String(window.__expected ?? c);
+  }, { timeout: 15000 });
+  await page.waitForFunction(() => document.getElementById("status").textContent !== "compiling\u2026", { timeout: 15000 });
+}
+
+async function typeInto(page, text, { enter = true } = {}) {
+  await page.click("#commands", { clickCount: 3 });
+  await page.evaluate(() => { const b = document.getElementById("commands"); b.value = ""; b.dispatchEvent(new Event("input")); });
+  const before = await page.evaluate(() => Number(document.body.dataset.compiled || 0));
+  const lines = text.split("\n");
+  for (let k = 0; k < lines.length; k++) {
+    await page.keyboard.type(lines[k], { delay: 0 });
+    if (k + 1 < lines.length) await page.keyboard.down("Shift"), await page.keyboard.press("Enter"), await page.keyboard.up("Shift");
+  }
+  if (enter) await page.keyboard.down("Control"), await page.keyboard.press("Enter"), await page.keyboard.up("Control");
+  await page.waitForFunction((n) => Number(document.body.dataset.compiled || 0) > n, { timeout: 15000 }, before);
+  await compiled(page);
+}
+
+// Each drawn tree's nodes in pre-order against the XML's elements of that BehaviorTree.
+async function pictureMatchesXml(page) {
+  return page.evaluate(() => {
+    const xml = new DOMParser().parseFromString(document.getElementById("xml").textContent, "application/xml");
+    const problems = [];
+    const trees = [...xml.querySelectorAll("root > BehaviorTree")];
+    const svgs = [...document.querySelectorAll("#tree svg[data-tree]")];
+    if (trees.length !== svgs.length) problems.push(`${trees.length} trees in the XML, ${svgs.length} drawn`);
+    for (const tree of trees) {
+      const svg = document.querySelector(`#tree svg[data-tree="${tree.getAttribute("ID")}"]`);
+      if (!svg) { problems.push("tree " + tree.getAttribute("ID") + " not drawn"); continue; }
+      const want = [];
+      (function walk(e) {
+        const ports = [...e.attributes].filter((a) => a.name !== "ID" && !a.name.startsWith("_")).map((a) => a.name + " = " + a.value);
+        const name = ["Action", "Condition", "Control", "Decorator"].includes(e.tagName) ? e.getAttribute("ID")
+                   : e.tagName === "SubTree" ? e.getAttribute("ID") : e.tagName;
+        want.push(name + (ports.length ? " [" + ports.join(", ") + "]" : ""));
+        [...e.children].forEach(walk);
+      })(tree.firstElementChild);
+      const drawn = [...svg.querySelectorAll("g.node")].map((g) => {
+        const ports = [...g.querySelectorAll("text.port")].map((t) => t.textContent);
+        return g.dataset.name + (ports.length ? " [" + ports.join(", ") + "]" : "");
+      });
+      if (JSON.stringify(want) !== JSON.stringify(drawn))
+        problems.push(`tree ${tree.getAttribute("ID")}: XML ${JSON.stringify(want)} vs drawn ${JSON.stringify(drawn)}`);
+      const edges = svg.querySelectorAll("path.edge").length;
+      if (edges !== want.length - 1) problems.push(`tree ${tree.getAttribute("ID")}: ${edges} edges for ${want.length} nodes`);
+    }
+    return problems;
+  });
+}
+
+let failed = false;
+try {
+  const context = browser.defaultBrowserContext();
+  await context.overridePermissions(new URL(url).origin, ["clipboard-read", "clipboard-write", "clipboard-sanitized-write"]);
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1440, height: 1000 });
+  const pageErrors = [];
+  page.on("pageerror", (e) => pageErrors.push(String(e)));
+  page.on("console", (m) => { if (m.type() === "error") pageErrors.push(m.text()); });
+  const downloads = path.join(out, "downloads");
+  fs.rmSync(downloads, { recursive: true, force: true });
+  fs.mkdirSync(downloads, { recursive: true });
+  const cdp = await page.createCDPSession();
+  await cdp.send("Browser.setDownloadBehavior", { behavior: "allow", downloadPath: downloads });
+
+  // ---- first render ----
+  const started = Date.now();
+  await page.goto(url, { waitUntil: "load" });
+  await page.waitForSelector("body[data-ready='1']");
+  const readyMs = Date.now() - started;
+  const paint = await page.evaluate(() => {
+    const fcp = performance.getEntriesByName("first-contentful-paint")[0];
+    return { fcp: fcp ? fcp.startTime : null, dom: performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd };
+  });
+  console.log(`# first render: first-contentful-paint ${paint.fcp?.toFixed(0)} ms, DOMContentLoaded ${paint.dom.toFixed(0)} ms, ready ${readyMs} ms`);
+  check(paint.fcp !== null && paint.fcp < 1000, "the page's first render is under 1 s", `FCP ${paint.fcp}`);
+  check(await page.evaluate(() => document.activeElement.id) === "commands", "the command box has the focus at load");
+  await page.waitForFunction(() => document.querySelectorAll("#actions details").length > 0);
+  const schema = await (await fetch(new URL("api/schema", url))).json();
+  check(await page.$$eval("#actions details", (d) => d.length) === schema.actions.length,
+        "the side panel lists every action of the schema");
+  check((await page.$eval("#actions", (e) => e.textContent)).includes("Move"), "the side panel names Move and its ports");
+
+  // ---- a mission typed: read-back, tree, XML ----
+  const firstMs = Date.now();
+  await typeInto(page, MISSION);
+  const answer = await (await fetch(new URL("api/compile", url), {
+    method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify({ text: MISSION }) })).json();
+  console.log(`# typed mission compiled and drawn in ${Date.now() - firstMs} ms (typing included)`);
+  check(answer.ok, "the mission compiles", JSON.stringify(answer.diagnostics));
+  check(await page.$eval("#readback", (e) => e.textContent) === answer.text, "the read-back is the server's --emit text");
+  check((await page.$eval("#xml", (e) => e.textContent)) === answer.xml, "the XML panel shows the compiled XML");
+  const mismatch = await pictureMatchesXml(page);
+  check(mismatch.length === 0, "every drawn tree has the XML's nodes, in order, with their values", mismatch.join("\n  "));
+  check(await page.$$eval("#tree svg", (s) => s.length) === answer.tree.trees.length, "one diagram per BehaviorTree");
+  await page.screenshot({ path: path.join(out, "mission.png"), fullPage: true });
+
+  // ---- history: a mission that compiled on Enter is kept, and survives a reload ----
+  const stored = await page.evaluate(() => JSON.parse(localStorage.getItem("nlbtc.history") || "[]"));
+  check(stored.length >= 1 && stored[0].text === MISSION, "the compiled mission is in this session's history");
+
+  // ---- copy and download ----
+  await page.click("#copy");
+  const clipboard = await page.evaluate(() => navigator.clipboard.readText());
+  check(clipboard === answer.xml, "copy puts the XML on the clipboard");
+  await page.click("#download");
+  const file = path.join(downloads, "mission.xml");
+  for (let k = 0; k < 100 && !fs.existsSync(file); k++) await new Promise((r) => setTimeout(r, 50));
+  check(fs.existsSync(file), "download saves mission.xml");
+  const missionFile = path.join(out, "mission.txt");
+  fs.writeFileSync(missionFile, MISSION + "\n");
+  const cli = execFileSync(nlbtc, [missionFile, "--emit", "xml"], { encoding: "utf8" });
+  check(fs.readFileSync(file, "utf8") === cli, "the downloaded mission.xml is byte for byte `nlbtc FILE --emit xml`");
+
+  // ---- an error on its words, and its fix clicked ----
+  await typeInto(page, "fnd the red buoy then mvoe forward 2 m");
+  const marks = await page.$$eval("#backdrop mark", (m) => m.map((e) => [e.className, e.textContent]));
+  check(JSON.stringify(marks) === JSON.stringify([["error", "fnd"], ["warning", "mvoe"]]),
+        "the error and the warning underline their words", JSON.stringify(marks));
+  const problems = await page.$$eval("#diagnostics li", (l) => l.map((e) => e.textContent));
+  check(problems.some((p) => p.includes('cannot understand "fnd the red buoy"')), "the message is beside the words", problems.join(" | "));
+  check((await page.$eval("#readback", (e) => e.textContent)).startsWith("Nothing to read back"), "no blank page: the read-back says why");
+  await page.screenshot({ path: path.join(out, "error.png"), fullPage: true });
+  const before = await page.evaluate(() => Number(document.body.dataset.compiled));
+  await page.click('#diagnostics button.fix[aria-label="fix: fnd \u2192 find"]');
+  await page.waitForFunction((n) => Number(document.body.dataset.compiled) > n, {}, before);
+  await compiled(page);
+  check(await page.$eval("#commands", (b) => b.value) === "find the red buoy then mvoe forward 2 m", "clicking the fix rewrites the word");
+  check(await page.$eval("#status", (e) => e.textContent) === "compiled: 1 tree", "after the fix it compiles");
+  check((await page.$eval("#readback", (e) => e.textContent)) === '1. find "red buoy"\n2. move forward 2 m (x = +2)\n',
+        "the read-back of the fixed command");
+
+  // ---- keyboard only: Tab to the warning's fix, Enter applies it ----
+  await page.focus("#commands");
+  let reached = false;
+  for (let k = 0; k < 12 && !reached; k++) {
+    await page.keyboard.press("Tab");
+    reached = await page.evaluate(() => document.activeElement.classList.contains("fix"));
+  }
+  check(reached, "Tab from the box reaches the fix button");
+  const beforeKey = await page.evaluate(() => Number(document.body.dataset.compiled));
+  await page.keyboard.press("Enter");
+  await page.waitForFunction((n) => Number(document.body.dataset.compiled) > n, {}, beforeKey);
+  await compiled(page);
+  check(await page.$eval("#commands", (b) => b.value) === "find the red buoy then move forward 2 m", "Enter on the fix applies it");
+  check(await page.$$eval("#backdrop mark", (m) => m.length) === 0, "no underline is left once fixed");
+  await page.keyboard.down("Alt"); await page.keyboard.press("3"); await page.keyboard.up("Alt");
+  check(await page.evaluate(() => document.activeElement.id) === "tree-title", "Alt+3 jumps to the tree");
+
+  // ---- an example clicked; a quoted <script> stays text ----
+  await page.click("#examples button");
+  await compiled(page);
+  check((await page.$eval("#commands", (b) => b.value)) === 'find the red buoy then say "found it"', "an example fills the box");
+  await typeInto(page, 'say "<script>window.pwned=1</script><img src=x onerror=window.pwned=2>"');
+  check(await page.evaluate(() => window.pwned === undefined && document.querySelectorAll("#tree img, #readback script").length === 0),
+        "a quoted <script> is shown, never run");
+  check((await page.$eval("#readback", (e) => e.textContent)).includes("<script>window.pwned=1</script>"), "the read-back shows it as text");
+
+  // ---- 30 nodes stay readable ----
+  const long = Array.from({ length: 14 }, (_, k) => (k % 2 ? `say "step ${k}"` : `dive ${k + 1} m`)).join(" then ") +
+    ', otherwise say "abort"';
+  await typeInto(page, "find the red buoy then " + long.replace(", otherwise", " then find the gate, otherwise"));
+  const big = await page.evaluate(() => {
+    const svg = document.querySelector("#tree svg");
+    return svg ? { nodes: svg.querySelectorAll("g.node").length, layout: svg.getAttribute("class"),
+                   overlap: (() => { const r = [...svg.querySelectorAll("g.node > rect, g.node > polygon, g.node > a > rect")].map((e) => e.getBBox());
+                     for (let i = 0; i < r.length; i++) for (let j = i + 1; j < r.length; j++) {
+                       const a = r[i], b = r[j];
+                       if (a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height) return true; }
+                     return false; })() } : null;
+  });
+  check(big && big.nodes >= 18, "a long command draws every node", JSON.stringify(big));
+  check(big && !big.overlap, "no two boxes overlap", JSON.stringify(big));
+  check((await pictureMatchesXml(page)).length === 0, "the long tree matches its XML too");
+  await page.screenshot({ path: path.join(out, "long.png"), fullPage: true });
+
+  // ---- a tablet, and a reload keeps the history ----
+  await page.setViewport({ width: 820, height: 1180 });
+  await page.reload({ waitUntil: "load" });
+  await page.waitForSelector("body[data-ready='1']");
+  check(await page.$$eval("#history li button", (b, mission) => b.map((e) => e.textContent).includes(mission), MISSION) === true,
+        "after a reload the history lists the mission");
+  const beforeHistory = await page.evaluate(() => Number(document.body.dataset.compiled || 0));
+  await page.click("#history li button");
+  await page.waitForFunction((n) => Number(document.body.dataset.compiled || 0) > n, {}, beforeHistory);
+  await compiled(page);
+  check(await page.evaluate(() => document.scrollingElement.scrollWidth <= window.innerWidth + 1), "no sideways scrolling at tablet width");
+  check((await pictureMatchesXml(page)).length === 0, "the mission from history draws again");
+  await page.screenshot({ path: path.join(out, "tablet.png"), fullPage: true });
+
+  check(pageErrors.length === 0, "no script errors on the page", pageErrors.join("\n  "));
+  console.log(`# ${checks} checks passed; screenshots in ${out}`);
+} catch (e) {
+  failed = true;
+  console.error(e.stack || String(e));
+} finally {
+  await browser.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+}
+process.exit(failed ? 1 : 0);
