@@ -6,6 +6,8 @@
 #include <httplib.h>
 #include <pthread.h>
 #include <signal.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/socket.h>
 
 #include <atomic>
@@ -140,9 +142,13 @@ Server::Server(Compiler compiler, ServerOptions options)
   s.http.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which lets a
   // second server bind the same port and silently take half the connections.
+  // TCP_NODELAY (accepted sockets inherit it): httplib writes the headers and
+  // the body separately, and Nagle's algorithm against the client's delayed
+  // ACK held every answer back by about 40 ms.
   s.http.set_socket_options([](socket_t sock) {
     const int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
   });
   s.http.set_payload_max_length(o.max_body_bytes);
   s.http.set_keep_alive_max_count(1000);
