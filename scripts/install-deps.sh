@@ -22,6 +22,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes
   qemu-user                  # CI runs the CLI on an emulated CPU without AVX2 (and aarch64 programs)
+  # Speech input (issue 13, `nlbtc listen`): the PocketSphinx recognizer and its US English models (optional
+  # at build time: without them nlbtc builds and says so), and espeak-ng + sox, which the tests and
+  # bench/speech use to synthesize spoken commands.
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us espeak-ng sox
 )
 if [ "$cross_aarch64" = 1 ]; then
   # The target's libraries come from Debian's arm64 packages (multiarch);

@@ -16,7 +16,8 @@
 #   frontend -> nn, text, grammar, sema, schema
 #   compiler -> frontend, grammar, sema, codegen, nn, io, resources  (include/nlbtc/compiler.hpp)
 #   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
+#   speech   -> schema           speech LM generator (nlbtc_speech_model), WAV + PocketSphinx (nlbtc_speech)
 #   cli      -> compiler, eval and every stage its subcommands drive
-foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
+foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval speech cli)
   add_subdirectory(${stage})
 endforeach()

@@ -17,7 +17,7 @@ function(nlbtc_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
+foreach(suite diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval speech cli)
   add_subdirectory(${suite})
 endforeach()
 

@@ -6,12 +6,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 add_library(nlbtc_cli STATIC
-  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp)
+  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp listen.cpp)
 target_include_directories(nlbtc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_cli
   PUBLIC nlbtc_compiler CLI11::CLI11
   PRIVATE nlbtc_eval nlbtc_frontend nlbtc_nn nlbtc_text nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset
-          nlbtc_gen nlbtc_io nlbtc_resources nlbtc_diagnostics PkgConfig::LIBEDIT nlbtc_warnings)
+          nlbtc_gen nlbtc_speech nlbtc_speech_model nlbtc_io nlbtc_resources nlbtc_diagnostics PkgConfig::LIBEDIT nlbtc_warnings)
 
 add_executable(nlbtc main.cpp)
 target_link_libraries(nlbtc PRIVATE nlbtc_cli nlbtc_warnings)

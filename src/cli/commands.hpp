@@ -71,6 +71,8 @@ int run_score(const ScoreCommand& command);
 // terminal, line by line without them otherwise (scripts, tests).
 int run_prompt(const Compiler& compiler, bool terminal);
 
+// The output --emit names (xml, ast, lf, dot, text) of a compile result.
+const std::string& chosen_output(const CompileResult& result, const std::string& emit);
 // Reads an input file ("-": stdin); prints the I/O error and returns nullopt on failure.
 std::optional<std::string> read_input(const std::string& path);
 // Prints "nlbtc: error: MESSAGE" to stderr, each line of MESSAGE printable()

@@ -50,6 +50,8 @@ bool output_overwrites_an_input(const CompileCommand& command, const std::string
   return false;
 }
 
+}  // namespace
+
 const std::string& chosen_output(const CompileResult& result, const std::string& emit) {
   if (emit == "ast") return result.ast;
   if (emit == "lf") return result.lf;
@@ -57,8 +59,6 @@ const std::string& chosen_output(const CompileResult& result, const std::string&
   if (emit == "text") return result.text;
   return result.xml;
 }
-
-}  // namespace
 
 int run_compile(const CompileCommand& command) {
   if (command.lf_input && command.input) {

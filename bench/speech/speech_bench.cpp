@@ -1,0 +1,122 @@
+// Recognizes a list of WAV files with one Recognizer (loaded once) and reports
+// word error rate against the reference words, the real-time factor (CPU time
+// of recognition / audio duration, one thread) and peak memory.
+//
+//   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--out HEARD.tsv]
+//   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
+//
+// LIST: one "WAV<TAB>reference words<TAB>rest" line per recording; HEARD.tsv gets
+// "WAV<TAB>what was heard (digits)<TAB>hearing<TAB>confidence<TAB>words<TAB>rest" for run.sh to score.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "nlbtc/speech.hpp"
+#include "nlbtc/speech_model.hpp"
+
+namespace {
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::size_t edit_distance(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min<std::size_t>({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+const char* hearing_name(nlbtc::speech::Hearing h) {
+  switch (h) {
+    case nlbtc::speech::Hearing::Command: return "command";
+    case nlbtc::speech::Hearing::Silence: return "silence";
+    case nlbtc::speech::Hearing::NothingHeard: return "nothing";
+    case nlbtc::speech::Hearing::LowConfidence: return "unsure";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--spoken-form") {
+    for (std::string line; std::getline(std::cin, line);) std::cout << nlbtc::speech::spoken_form(line) << "\n";
+    return 0;
+  }
+  nlbtc::speech::RecognizerOptions options;
+  options.min_confidence = 0;
+  std::string list_path, out_path;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i], value = argv[i + 1];
+    if (flag == "--lm") options.language_model = value;
+    else if (flag == "--dict") options.dictionary = value;
+    else if (flag == "--list") list_path = value;
+    else if (flag == "--out") out_path = value;
+    else if (flag == "--min-confidence") options.min_confidence = std::stod(value);
+    else if (flag == "--setting") {
+      const std::size_t eq = value.find('=');
+      options.decoder_settings.emplace_back(value.substr(0, eq), value.substr(eq + 1));
+    } else {
+      std::cerr << "speech_bench: unknown flag " << flag << "\n";
+      return 2;
+    }
+  }
+  std::ifstream list(list_path);
+  if (!list) {
+    std::cerr << "speech_bench: cannot read --list " << list_path << "\n";
+    return 2;
+  }
+  const nlbtc::speech::Recognizer recognizer = nlbtc::speech::Recognizer::load(options);
+  std::ofstream out;
+  if (!out_path.empty()) out.open(out_path);
+  std::size_t errors = 0, reference_words = 0, utterances = 0, exact = 0, usable = 0;
+  double audio = 0, cpu = 0;
+  for (std::string line; std::getline(list, line);) {
+    if (line.empty()) continue;
+    const std::size_t tab = line.find('\t');
+    const std::size_t tab2 = line.find('\t', tab + 1);
+    const std::string wav = line.substr(0, tab);
+    const std::string reference = line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1);
+    const std::string rest = tab2 == std::string::npos ? "" : line.substr(tab2 + 1);
+    std::ifstream in(wav, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    const nlbtc::speech::Transcript heard = recognizer.transcribe_wav(bytes.str(), wav);
+    const std::vector<std::string> ref = words(reference), hyp = words(heard.words);
+    const std::size_t e = edit_distance(ref, hyp);
+    errors += e;
+    reference_words += ref.size();
+    exact += e == 0;
+    usable += heard.usable();
+    ++utterances;
+    audio += heard.audio_seconds;
+    cpu += heard.decode_seconds;
+    if (out) out << wav << '\t' << heard.command << '\t' << hearing_name(heard.hearing) << '\t' << heard.confidence << '\t' << heard.words << '\t' << rest << '\n';
+    if (e) std::cerr << wav << "\n  said:  " << reference << "\n  heard: " << heard.words << "\n";
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("utterances %zu  reference words %zu  word errors %zu  WER %.2f%%  sentences exact %.1f%%\n", utterances,
+              reference_words, errors, reference_words ? 100.0 * errors / reference_words : 0.0,
+              utterances ? 100.0 * exact / utterances : 0.0);
+  std::printf("usable (confidence >= %.2f) %zu  audio %.1f s  recognition CPU %.1f s  real-time factor %.3f  peak RSS %ld MB\n",
+              options.min_confidence, usable, audio, cpu, audio > 0 ? cpu / audio : 0.0, usage.ru_maxrss / 1024);
+  return 0;
+}

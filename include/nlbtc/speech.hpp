@@ -1,0 +1,102 @@
+// Speech input: WAV audio -> what was said, offline, with CMU PocketSphinx and
+// the domain language model of include/nlbtc/speech_model.hpp.
+//
+//   const nlbtc::speech::Recognizer recognizer = nlbtc::speech::Recognizer::load(options);  // throws SpeechError
+//   const nlbtc::speech::Transcript heard = recognizer.transcribe_wav(bytes, "command.wav"); // throws AudioError
+//   if (heard.usable()) compile(heard.command);  else show(heard.problem);
+//
+// PocketSphinx is optional at build time: without it recognizer_available() is
+// false and Recognizer::load throws SpeechError saying so; WAV decoding works
+// either way.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace nlbtc::speech {
+
+inline constexpr int kSampleRate = 16000;  // what the acoustic model was trained on
+inline constexpr double kMaxSeconds = 120;  // longer audio is refused, not recognized
+
+// 16 kHz mono 16-bit samples.
+struct Audio {
+  std::vector<std::int16_t> samples;
+  int source_rate = kSampleRate;  // the rate of the file it came from (resampled when not 16 kHz)
+  double seconds() const { return static_cast<double>(samples.size()) / kSampleRate; }
+};
+
+// The bytes are not a WAV nlbtc can read; what() names the input and says what
+// was expected and what was found ("command.wav: truncated WAV: ...").
+class AudioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// RIFF/WAVE with PCM 8/16/24/32-bit or 32-bit float samples, any channel count
+// (mixed down) and any rate from 8 to 48 kHz (resampled to 16 kHz). A data size
+// of 0 or 0xFFFFFFFF (a recorder writing to a pipe) means "up to the end".
+Audio decode_wav(std::string_view bytes, std::string_view name);
+// 16-bit mono 16 kHz WAV bytes of `audio` (tests, --mic recordings).
+std::string encode_wav(const Audio& audio);
+
+// Why nothing is compiled from some audio.
+enum class Hearing {
+  Command,        // words heard with enough confidence
+  Silence,        // no speech: the audio is (nearly) silent
+  NothingHeard,   // sound, but no word of the robot's language in it
+  LowConfidence,  // words, but too unsure to act on
+};
+
+struct Transcript {
+  Hearing hearing = Hearing::NothingHeard;
+  std::string words;      // what the recognizer heard, as it wrote it ("dive two point five meters")
+  std::string command;    // the same with numbers as digits, ready for the compiler ("dive 2.5 meters")
+  double confidence = 0;  // 0..1: the posterior probability of `words` given the audio
+  std::string problem;    // why it is not usable (empty for Hearing::Command)
+  double audio_seconds = 0;
+  double decode_seconds = 0;  // CPU time spent recognizing
+  bool usable() const { return hearing == Hearing::Command; }
+};
+
+class SpeechError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RecognizerOptions {
+  std::string acoustic_model;  // empty: PocketSphinx's en-us model (Debian: pocketsphinx-en-us)
+  std::string language_model;  // ARPA file (nlbtc speech-model); required
+  std::string dictionary;      // its pronunciations; required
+  double min_confidence = 0.2; // below it a transcript is Hearing::LowConfidence
+  // PocketSphinx settings on top of nlbtc's ({"-lw", "8"}), for tuning.
+  std::vector<std::pair<std::string, std::string>> decoder_settings;
+};
+
+// Whether this build has PocketSphinx.
+bool recognizer_available();
+// The en-us acoustic model directory of the Debian package.
+std::string default_acoustic_model();
+
+// Loads the acoustic model, the LM and the dictionary once. transcribe* may be
+// called from several threads: a decoder is not reentrant, so calls take turns.
+class Recognizer {
+ public:
+  static Recognizer load(const RecognizerOptions& options);
+  Transcript transcribe(const Audio& audio) const;
+  // decode_wav, then transcribe: the one call a server needs (throws AudioError).
+  Transcript transcribe_wav(std::string_view bytes, std::string_view name) const;
+
+ private:
+  struct Decoder;
+  explicit Recognizer(std::shared_ptr<Decoder> decoder, RecognizerOptions options)
+      : decoder_(std::move(decoder)), options_(std::move(options)) {}
+  std::shared_ptr<Decoder> decoder_;
+  RecognizerOptions options_;
+};
+
+}  // namespace nlbtc::speech

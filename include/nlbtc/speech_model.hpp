@@ -1,0 +1,114 @@
+// The speech recognizer's domain language model, generated from the robot's own
+// language: the training corpora (utterance<TAB>LF, placeholders s0.. filled
+// with values of the right kind), operator phrase patterns, and value classes
+// (numbers said as words, units, objects, messages, routine names). Needs no
+// recognizer: it writes an ARPA n-gram model and a pronunciation dictionary
+// that PocketSphinx (include/nlbtc/speech.hpp) reads.
+//
+//   nlbtc::speech::SpeechModelSources sources = ...;       // files, read by the caller
+//   nlbtc::speech::SpeechModel model = nlbtc::speech::build_speech_model(sources, schema);
+//   write(model.arpa); write(model.dictionary);
+//
+// Deterministic: the same sources give byte-identical files.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nlbtc/schema.hpp"
+#include "nlbtc/source.hpp"
+
+namespace nlbtc::speech {
+
+// A sentence of the LM's training text with how often it counts.
+struct WeightedSentence {
+  std::vector<std::string> words;
+  std::uint32_t count = 1;
+};
+
+// An interpolated Witten-Bell n-gram model (order 1..4) over `sentences`,
+// written as ARPA text: every seen n-gram with its interpolated probability and
+// the back-off weight that makes the back-off form equal the interpolation.
+// <s> and </s> are added around each sentence. Sorted, fixed precision:
+// deterministic.
+std::string witten_bell_arpa(const std::vector<WeightedSentence>& sentences, int order = 3);
+
+// "250" -> "two hundred fifty", "2.5" -> "two point five", "-3" -> "minus three";
+// digits only (and one '.', a leading '-'); anything else is returned unchanged.
+std::string number_to_words(std::string_view number);
+// The inverse over a transcript: runs of number words become digits
+// ("dive two point five meters" -> "dive 2.5 meters", "a hundred" -> "100");
+// every other word is kept as it is.
+std::string words_to_numbers(std::string_view transcript);
+// What a person says for a typed command: lower case, punctuation and quotes
+// dropped, numbers as words, glued units split and spelled out ("250mm" ->
+// "two hundred fifty millimeters", "°" / "deg" -> "degrees").
+std::string spoken_form(std::string_view typed);
+
+// Pronunciations: a CMU-style dictionary ("word PH ON ES", "word(2) ..." variants).
+class PronouncingDictionary {
+ public:
+  // Adds every entry of `text` (lines "word PHONES..."; ';;;' and '#' lines skipped);
+  // an entry for a word already present adds a variant.
+  void add_entries(std::string_view text);
+  bool contains(const std::string& word) const { return entries_.count(word) != 0; }
+  const std::vector<std::string>* find(const std::string& word) const;
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  std::map<std::string, std::vector<std::string>> entries_;
+};
+
+// A pronunciation for a word no dictionary has: the word split into dictionary
+// words ("declutter" -> "de" + "clutter"), else spelled by letter-to-sound rules.
+std::string guess_pronunciation(const std::string& word, const PronouncingDictionary& dictionary);
+
+struct SpeechModelSources {
+  std::vector<SourceFile> corpora;  // utterance<TAB>LF lines (seed, generated); '#' lines skipped
+  SourceFile phrases;               // operator phrase patterns with $CLASS slots, one per line
+  SourceFile values;                // "CLASS: value | value" lines ($CLASS allowed inside values)
+  std::vector<SourceFile> dictionaries;  // team dictionaries first (they win), then PocketSphinx's cmudict
+  int order = 3;
+  int samples_per_corpus_line = 2;   // placeholder fillings drawn per corpus utterance
+  int samples_per_phrase = 200;      // fillings drawn per phrase pattern
+  std::uint64_t seed = 13;
+};
+
+struct SpeechModel {
+  std::string arpa;
+  std::string dictionary;                  // one line per pronunciation of every LM word
+  std::vector<std::string> guessed_words;  // words pronounced by guess_pronunciation (add them to a team dictionary)
+  std::size_t vocabulary_size = 0;
+  std::size_t sentences = 0;
+  std::size_t dropped_utterances = 0;      // corpus utterances with a word no dictionary has
+};
+
+// A malformed phrase or values line; what() names FILE:LINE:COL.
+class SpeechModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Builds the LM text from the sources (each placeholder of a corpus utterance
+// filled by the kind of its LF parameter in `schema`: a number port -> $NUMBER,
+// the say action's string -> $MESSAGE, any other string -> $OBJECT; r0.. ->
+// $ROUTINE), then the model and the dictionary. With `known`, a corpus utterance
+// holding a word it lacks is left out (the seed's typos: "foward", "pelase") and
+// counted in `*dropped`; words of the phrases and values are always kept.
+std::vector<WeightedSentence> speech_training_text(const SpeechModelSources& sources, const Schema& schema,
+                                                   const PronouncingDictionary* known = nullptr,
+                                                   std::size_t* dropped = nullptr);
+SpeechModel build_speech_model(const SpeechModelSources& sources, const Schema& schema);
+
+// The files of a speech model beside a model file: robot.nlbtc -> robot.lm / robot.dic.
+struct SpeechModelPaths {
+  std::string language_model;
+  std::string dictionary;
+};
+SpeechModelPaths speech_model_paths(const std::string& model_path);
+
+}  // namespace nlbtc::speech

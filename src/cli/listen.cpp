@@ -1,0 +1,222 @@
+// `nlbtc listen FILE.wav|-`: what was said, shown first, then compiled like a
+// typed line. `nlbtc speech-model`: the recognizer's language model, generated
+// from the robot's own language and written beside the model.
+#include "listen.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "nlbtc/io.hpp"
+#include "nlbtc/resources.hpp"
+#include "nlbtc/schema.hpp"
+#include "nlbtc/speech.hpp"
+#include "nlbtc/speech_model.hpp"
+
+namespace nlbtc::cli {
+
+void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
+  ListenCommand& l = commands.listen;
+  CLI::App* listen = app.add_subcommand("listen", "Hear a spoken command (16 kHz mono WAV) and compile it");
+  listen->add_option("input", l.input, "WAV file ('-': standard input)")->required();
+  listen->add_option("--emit", l.emit, "what to write")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"xml", "ast", "lf", "dot", "text"}));
+  listen->add_option("--format", l.format, "BehaviorTree.CPP XML flavour")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"v4", "v3"}));
+  listen->add_option("-o,--output", l.output, "output file, written atomically ('-': stdout)")->capture_default_str();
+  add_decoding_options(*listen, l.decoding);
+  listen->add_option("--speech-lm", l.language_model, "speech language model (default: beside the model, robot.lm)");
+  listen->add_option("--speech-dict", l.dictionary, "pronunciations (default: beside the model, robot.dic)");
+  listen->add_option("--acoustic-model", l.acoustic_model, "PocketSphinx acoustic model directory (default: en-us)");
+  listen->add_option("--min-confidence", l.min_confidence, "below this confidence (0-1) nothing is compiled")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  listen->add_option("--decoder-setting", l.decoder_settings,
+                     "a PocketSphinx setting NAME=VALUE, for tuning (--decoder-setting -lw=8); repeatable");
+  listen->add_flag("--heard-only", l.heard_only, "print what was heard (numbers as digits) and compile nothing");
+  commands.listen_app = listen;
+
+  SpeechModelCommand& m = commands.model;
+  CLI::App* model = app.add_subcommand(
+      "speech-model", "Write the speech recognizer's language model (ARPA) and dictionary beside the model");
+  model->add_option("--corpus", m.corpora, "utterance<TAB>LF corpora (placeholders filled by kind)")->capture_default_str();
+  model->add_option("--phrases", m.phrases, "operator phrase patterns")->capture_default_str();
+  model->add_option("--values", m.values, "value classes")->capture_default_str();
+  model->add_option("--dict", m.dictionaries, "pronouncing dictionaries, the first that has a word wins")
+      ->capture_default_str();
+  add_schema_option(*model, m.schema);
+  model->add_option("-m,--model", m.model, "the model the speech model goes beside (default: the shipped model)");
+  model->add_option("-o,--output", m.output, "path stem of the files written: STEM.lm and STEM.dic");
+  model->add_option("--order", m.order, "n-gram order")->capture_default_str()->check(CLI::Range(1, 4));
+  commands.model_app = model;
+}
+
+std::optional<int> run_speech_command(const SpeechCommands& commands) {
+  if (commands.listen_app && commands.listen_app->parsed()) return run_listen(commands.listen);
+  if (commands.model_app && commands.model_app->parsed()) return run_speech_model(commands.model);
+  return std::nullopt;
+}
+
+namespace {
+
+std::optional<std::string> default_model_path(const std::string& given) {
+  try {
+    return find_resource(kDefaultModel, given);
+  } catch (const ResourceError& e) {
+    report_error(e.what());
+    return std::nullopt;
+  }
+}
+
+std::string percent(double confidence) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.0f%%", confidence * 100);
+  return text;
+}
+
+}  // namespace
+
+int run_listen(const ListenCommand& command) {
+  if (!speech::recognizer_available()) {
+    try {
+      (void)speech::Recognizer::load({});
+    } catch (const speech::SpeechError& e) {
+      report_error(e.what());
+    }
+    return kExitUsage;
+  }
+  const std::string name = display_name(command.input);
+  const std::optional<std::string> bytes = read_input(command.input);
+  if (!bytes) return kExitUsage;
+  speech::Audio audio;
+  try {
+    audio = speech::decode_wav(*bytes, name);
+  } catch (const speech::AudioError& e) {
+    report_error(std::string(e.what()) + "; nothing compiled");
+    return kExitInputErrors;
+  }
+  speech::RecognizerOptions options;
+  options.acoustic_model = command.acoustic_model;
+  options.min_confidence = command.min_confidence;
+  options.language_model = command.language_model;
+  options.dictionary = command.dictionary;
+  for (const std::string& setting : command.decoder_settings) {
+    const std::size_t equals = setting.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      report_error("--decoder-setting " + setting + ": expected NAME=VALUE (e.g. -lw=8)");
+      return kExitUsage;
+    }
+    options.decoder_settings.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+  }
+  if (options.language_model.empty() || options.dictionary.empty()) {
+    const std::optional<std::string> model = default_model_path(command.decoding.model);
+    if (!model) return kExitUsage;
+    const speech::SpeechModelPaths beside = speech::speech_model_paths(*model);
+    if (options.language_model.empty()) options.language_model = beside.language_model;
+    if (options.dictionary.empty()) options.dictionary = beside.dictionary;
+  }
+  speech::Transcript heard;
+  try {
+    heard = speech::Recognizer::load(options).transcribe(audio);
+  } catch (const speech::SpeechError& e) {
+    report_error(e.what());
+    return kExitUsage;
+  }
+  if (audio.source_rate != speech::kSampleRate)
+    std::cerr << "nlbtc: note: " << name << ": resampled from " << audio.source_rate << " Hz to 16000 Hz\n";
+  if (!heard.words.empty())
+    std::cerr << (heard.usable() ? "heard: " : "heard (unsure): ") << printable(heard.words) << "  ("
+              << percent(heard.confidence) << " confident)\n";
+  if (!heard.usable()) {
+    report_error(name + ": " + heard.problem + "; nothing compiled");
+    return kExitInputErrors;
+  }
+  if (command.heard_only) {
+    std::cout << heard.command << "\n";
+    return kExitOk;
+  }
+  CompilerOptions compiler_opts = compiler_options(command.decoding);
+  compiler_opts.format = command.format == "v3" ? XmlFormat::V3 : XmlFormat::V4;
+  const std::optional<Compiler> compiler = load_compiler(compiler_opts);
+  if (!compiler) return kExitUsage;
+  const CompileResult result = compiler->compile_text(heard.command, name + " (heard)");
+  std::cerr << result.rendered_diagnostics();
+  if (!result.ok() || !result.has_output()) {
+    std::cerr << "nlbtc: " << result.diagnostics.error_count() << " error(s); nothing written\n";
+    return kExitInputErrors;
+  }
+  try {
+    write_file_atomically(command.output, chosen_output(result, command.emit));
+  } catch (const IoError& e) {
+    report_error(e.what());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+int run_speech_model(const SpeechModelCommand& command) {
+  speech::SpeechModelSources sources;
+  try {
+    for (const std::string& path : command.corpora) sources.corpora.emplace_back(path, read_file(path));
+    sources.phrases = SourceFile(command.phrases, read_file(command.phrases));
+    sources.values = SourceFile(command.values, read_file(command.values));
+    for (const std::string& path : command.dictionaries) sources.dictionaries.emplace_back(path, read_file(path));
+  } catch (const IoError& e) {
+    report_error(std::string(e.what()) +
+                 "\n(the defaults are paths in the source tree: run from there, or name the files)");
+    return kExitUsage;
+  }
+  sources.order = command.order;
+  std::string schema_path;
+  try {
+    schema_path = find_resource(kDefaultSchema, command.schema);
+  } catch (const ResourceError& e) {
+    report_error(e.what());
+    return kExitUsage;
+  }
+  const std::optional<std::string> schema_text = read_input(schema_path);
+  if (!schema_text) return kExitUsage;
+  DiagnosticList diagnostics;
+  const SourceFile schema_file(schema_path, *schema_text);
+  const std::optional<Schema> schema = load_schema(schema_file, diagnostics);
+  if (!schema || diagnostics.has_errors()) {
+    std::cerr << render_all(diagnostics);
+    return kExitInputErrors;
+  }
+  std::string stem = command.output;
+  if (stem.empty()) {
+    const std::optional<std::string> model = default_model_path(command.model);
+    if (!model) return kExitUsage;
+    stem = *model;
+  }
+  const speech::SpeechModelPaths paths = command.output.empty()
+                                             ? speech::speech_model_paths(stem)
+                                             : speech::SpeechModelPaths{stem + ".lm", stem + ".dic"};
+  speech::SpeechModel model;
+  try {
+    model = speech::build_speech_model(sources, *schema);
+  } catch (const speech::SpeechModelError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInputErrors;
+  }
+  try {
+    write_file_atomically(paths.language_model, model.arpa);
+    write_file_atomically(paths.dictionary, model.dictionary);
+  } catch (const IoError& e) {
+    report_error(e.what());
+    return kExitUsage;
+  }
+  std::cerr << "nlbtc: wrote " << paths.language_model << " (" << model.sentences << " sentences, "
+            << model.vocabulary_size << " words, order " << command.order << ") and " << paths.dictionary << "\n";
+  if (model.dropped_utterances)
+    std::cerr << "nlbtc: note: " << model.dropped_utterances
+              << " corpus utterance(s) left out: they hold a word no dictionary has (a typo of the corpus)\n";
+  for (const std::string& word : model.guessed_words)
+    std::cerr << "nlbtc: warning: no dictionary has '" << printable(word)
+              << "'; its pronunciation is a guess (put the right one in data/speech/names.dict)\n";
+  return kExitOk;
+}
+
+}  // namespace nlbtc::cli

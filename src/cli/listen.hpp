@@ -1,0 +1,57 @@
+// Speech subcommands (issue 13): `nlbtc listen` hears a WAV and compiles what was
+// said; `nlbtc speech-model` writes the domain language model beside the model.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace nlbtc::cli {
+
+struct ListenCommand {
+  std::string input;  // WAV file, "-": stdin
+  std::string emit = "xml";
+  std::string format = "v4";
+  std::string output = "-";
+  DecodingFlags decoding;
+  std::string language_model;  // empty: beside the model (robot.lm)
+  std::string dictionary;      // empty: beside the model (robot.dic)
+  std::string acoustic_model;  // empty: PocketSphinx's en-us
+  double min_confidence = 0.2;
+  std::vector<std::string> decoder_settings;  // NAME=VALUE
+  bool heard_only = false;  // print the transcript, compile nothing
+};
+
+struct SpeechModelCommand {
+  std::vector<std::string> corpora = {"data/seed/train_data.txt", "data/generated/train.tsv"};
+  std::string phrases = "data/speech/phrases.txt";
+  std::string values = "data/speech/values.txt";
+  std::vector<std::string> dictionaries = {"data/speech/names.dict",
+                                           "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"};
+  std::string schema;
+  std::string model;  // the model the LM goes beside (empty: the default model)
+  std::string output;  // path stem (empty: beside the model): STEM.lm, STEM.dic
+  int order = 3;
+};
+
+struct SpeechCommands {
+  CLI::App* listen_app = nullptr;
+  CLI::App* model_app = nullptr;
+  ListenCommand listen;
+  SpeechModelCommand model;
+};
+
+void add_speech_commands(CLI::App& app, SpeechCommands& commands);
+// The exit status when one of the speech subcommands was given, else nullopt.
+std::optional<int> run_speech_command(const SpeechCommands& commands);
+
+int run_listen(const ListenCommand& command);
+int run_speech_model(const SpeechModelCommand& command);
+
+}  // namespace nlbtc::cli

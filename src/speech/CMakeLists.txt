@@ -1,0 +1,38 @@
+# Speech input (issue 13), two libraries:
+#   nlbtc_speech_model  the domain language model and its pronunciations (include/nlbtc/speech_model.hpp);
+#                       plain C++, always built
+#   nlbtc_speech        WAV decoding and the PocketSphinx recognizer (include/nlbtc/speech.hpp). PocketSphinx
+#                       is optional (Debian: libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us): without
+#                       it the library still builds and Recognizer::load says what to install.
+add_library(nlbtc_speech_model language_model.cpp numbers.cpp pronounce.cpp training_text.cpp)
+target_include_directories(nlbtc_speech_model PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(nlbtc_speech_model PUBLIC nlbtc_schema nlbtc_diagnostics PRIVATE nlbtc_warnings)
+
+option(NLBTC_SPEECH "Recognize speech (nlbtc listen) when PocketSphinx is installed" ON)
+find_package(PkgConfig REQUIRED)
+if(NLBTC_SPEECH)
+  pkg_check_modules(POCKETSPHINX pocketsphinx sphinxbase)
+else()
+  set(POCKETSPHINX_FOUND FALSE)
+endif()
+if(POCKETSPHINX_FOUND)
+  message(STATUS "PocketSphinx ${POCKETSPHINX_pocketsphinx_VERSION}: nlbtc listen recognizes speech")
+  add_library(nlbtc_speech wav.cpp speech.cpp recognizer.cpp)
+  # Debian 12's sphinxbase.pc names /usr/include/sphinxbase, which the package does not ship (its headers are
+  # under the multiarch directory), and CMake refuses an imported target with a missing path: keep the ones
+  # that exist.
+  set(pocketsphinx_includes "")
+  foreach(dir ${POCKETSPHINX_INCLUDE_DIRS})
+    if(IS_DIRECTORY "${dir}")
+      list(APPEND pocketsphinx_includes "${dir}")
+    endif()
+  endforeach()
+  target_include_directories(nlbtc_speech SYSTEM PRIVATE ${pocketsphinx_includes})
+  target_link_libraries(nlbtc_speech PRIVATE ${POCKETSPHINX_LINK_LIBRARIES})
+else()
+  message(STATUS "PocketSphinx not found: nlbtc listen will say it was built without speech recognition")
+  add_library(nlbtc_speech wav.cpp speech.cpp no_recognizer.cpp)
+endif()
+set(NLBTC_HAVE_POCKETSPHINX "${POCKETSPHINX_FOUND}" CACHE INTERNAL "whether PocketSphinx was found (tests/speech)")
+target_include_directories(nlbtc_speech PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(nlbtc_speech PRIVATE nlbtc_speech_model nlbtc_warnings)

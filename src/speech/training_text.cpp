@@ -1,0 +1,266 @@
+// The LM's training text: corpus utterances with their placeholders filled by
+// values of the right kind, plus the operator phrase patterns, each filled
+// several times. A seeded generator of our own (not <random>'s distributions,
+// whose output differs between standard libraries) keeps it deterministic.
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <sstream>
+
+#include "nlbtc/speech_model.hpp"
+
+namespace nlbtc::speech {
+namespace {
+
+// splitmix64: small, fast, the same everywhere.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+
+ private:
+  std::uint64_t state_;
+};
+
+std::vector<std::string> split_words(std::string_view text) {
+  std::vector<std::string> out;
+  std::istringstream in{std::string(text)};
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::string located(const SourceFile& file, int line, int column, const std::string& message) {
+  return file.name() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message;
+}
+
+bool is_class_name(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isupper(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+bool is_index_token(std::string_view w, char prefix) {
+  if (w.size() < 2 || w[0] != prefix) return false;
+  for (std::size_t i = 1; i < w.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(w[i]))) return false;
+  return true;
+}
+
+// A value class is a list of alternatives, each a list of words and $CLASS references.
+using Alternatives = std::vector<std::vector<std::string>>;
+
+class Filler {
+ public:
+  Filler(const SourceFile& values, std::uint64_t seed) : rng_(seed) {
+    std::istringstream in(values.text());
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      const std::size_t first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      const std::size_t colon = line.find(':');
+      const std::string name = colon == std::string::npos ? "" : line.substr(first, colon - first);
+      if (!is_class_name(name))
+        throw SpeechModelError(located(values, number, static_cast<int>(first) + 1,
+                                       "expected 'CLASS: value | value' with CLASS in capitals, found '" + line + "'"));
+      Alternatives& alternatives = classes_[name];
+      std::string rest = line.substr(colon + 1);
+      std::size_t at = 0;
+      while (at <= rest.size()) {
+        const std::size_t bar = std::min(rest.find('|', at), rest.size());
+        std::vector<std::string> words = split_words(std::string_view(rest).substr(at, bar - at));
+        if (words.empty())
+          throw SpeechModelError(located(values, number, static_cast<int>(colon + 2 + at), "empty value in class " + name));
+        alternatives.push_back(std::move(words));
+        at = bar + 1;
+      }
+    }
+  }
+
+  bool defines(const std::string& name) const { return name == "NUMBER" || classes_.count(name) != 0; }
+
+  // Appends one filling of `pattern` (words and $CLASS) to `out`.
+  void fill(const std::vector<std::string>& pattern, std::vector<std::string>& out, int depth = 0) {
+    for (const std::string& token : pattern) {
+      if (token.size() < 2 || token[0] != '$') {
+        out.push_back(token);
+        continue;
+      }
+      const std::string name = token.substr(1);
+      if (name == "NUMBER") {
+        for (std::string& w : split_words(random_number())) out.push_back(std::move(w));
+        continue;
+      }
+      const auto found = classes_.find(name);
+      if (found == classes_.end() || depth > 8) throw SpeechModelError("value class $" + name + " is " +
+                                                        (depth > 8 ? "defined in terms of itself" : "not defined"));
+      fill(found->second[rng_.below(found->second.size())], out, depth + 1);
+    }
+  }
+
+ private:
+  // Numbers as operators say them: mostly small, some round tens, some larger, some decimals.
+  std::string random_number() {
+    const std::size_t kind = rng_.below(100);
+    std::string digits;
+    if (kind < 45) {
+      digits = std::to_string(1 + rng_.below(12));
+    } else if (kind < 65) {
+      digits = std::to_string(10 * (1 + rng_.below(18)));
+    } else if (kind < 75) {
+      digits = std::to_string(13 + rng_.below(90));
+    } else if (kind < 80) {
+      digits = std::to_string(100 + 5 * rng_.below(60));
+    } else if (kind < 95) {
+      digits = std::to_string(rng_.below(10)) + "." + std::to_string(1 + rng_.below(9));
+    } else {
+      digits = "-" + std::to_string(1 + rng_.below(10));
+    }
+    return number_to_words(digits);
+  }
+
+  std::map<std::string, Alternatives> classes_;
+  Rng rng_;
+};
+
+// The class of placeholder `placeholder` (s0, s1 ...) in a logical form, from the
+// schema port it fills: ( ACTION ( PARAM lambda ( $k ( sN ) ) ) ).
+std::string placeholder_class(const std::vector<std::string>& lf, const std::string& placeholder, const Schema& schema) {
+  for (std::size_t i = 0; i < lf.size(); ++i) {
+    if (lf[i] != placeholder) continue;
+    std::size_t lambda = i;
+    while (lambda > 0 && lf[lambda] != "lambda") --lambda;
+    if (lambda < 3) break;
+    const std::string& param = lf[lambda - 1];
+    const ActionSpec* action = schema.find_by_lf_name(lf[lambda - 3]);
+    if (!action) break;
+    const PortSpec* port = action->find_port_by_lf_name(param);
+    if (action->find_direction_param(param) || (port && port->type != PortType::String)) return "$NUMBER";
+    // The say action's words are messages; every other string names an object.
+    return action->lf_name == "say" ? "$MESSAGE" : "$OBJECT";
+  }
+  return "$OBJECT";
+}
+
+bool is_plain_word(std::string_view w) {
+  for (char c : w)
+    if (!((c >= 'a' && c <= 'z') || c == '\'')) return false;
+  return !w.empty();
+}
+
+std::vector<std::string> normalized_words(std::string_view utterance) {
+  std::string text;
+  for (char c : utterance) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    text += std::isalnum(u) || c == '\'' || c == '.' ? static_cast<char>(std::tolower(u)) : ' ';
+  }
+  return split_words(text);
+}
+
+void add_filled(Filler& filler, const std::vector<std::string>& pattern, int samples, std::vector<WeightedSentence>& out) {
+  const bool has_slot = std::any_of(pattern.begin(), pattern.end(), [](const std::string& w) { return w[0] == '$'; });
+  if (!has_slot) {
+    std::vector<std::string> words;
+    filler.fill(pattern, words);
+    out.push_back({std::move(words), static_cast<std::uint32_t>(samples)});
+    return;
+  }
+  for (int k = 0; k < samples; ++k) {
+    WeightedSentence sentence;
+    filler.fill(pattern, sentence.words);
+    out.push_back(std::move(sentence));
+  }
+}
+
+}  // namespace
+
+std::vector<WeightedSentence> speech_training_text(const SpeechModelSources& sources, const Schema& schema,
+                                                   const PronouncingDictionary* known, std::size_t* dropped) {
+  Filler filler(sources.values, sources.seed);
+  for (const char* needed : {"MESSAGE", "OBJECT", "ROUTINE"})
+    if (!filler.defines(needed))
+      throw SpeechModelError(sources.values.name() + ": error: the value class " + needed +
+                             " is not defined (corpus placeholders are filled from it)");
+  std::vector<WeightedSentence> out;
+  for (const SourceFile& corpus : sources.corpora) {
+    std::istringstream in(corpus.text());
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      const std::size_t tab = line.find('\t');
+      const std::vector<std::string> lf = split_words(tab == std::string::npos ? "" : line.substr(tab + 1));
+      std::vector<std::string> pattern;
+      for (const std::string& w : normalized_words(line.substr(0, tab))) {
+        if (is_index_token(w, 's')) {
+          pattern.push_back(placeholder_class(lf, w, schema));
+        } else if (is_index_token(w, 'r')) {
+          pattern.push_back("$ROUTINE");
+        } else if (std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '.') {
+          for (std::string& spoken : split_words(spoken_form(w))) pattern.push_back(std::move(spoken));
+        } else {
+          pattern.push_back(w);
+        }
+      }
+      const bool unknown_word = known && std::any_of(pattern.begin(), pattern.end(), [known](const std::string& w) {
+                                  return w[0] != '$' && !known->contains(w);
+                                });
+      if (unknown_word && dropped) ++*dropped;
+      if (!pattern.empty() && !unknown_word) add_filled(filler, pattern, sources.samples_per_corpus_line, out);
+    }
+  }
+  std::istringstream in(sources.phrases.text());
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const std::vector<std::string> pattern = split_words(line);
+    if (pattern.empty() || pattern[0][0] == '#') continue;
+    for (const std::string& w : pattern) {
+      if (w[0] == '$' ? filler.defines(w.substr(1)) : is_plain_word(w)) continue;
+      throw SpeechModelError(located(sources.phrases, number, static_cast<int>(line.find(w)) + 1,
+                                     w[0] == '$' ? "the value class " + w + " is not defined in " + sources.values.name()
+                                                 : "expected a lower-case word or $CLASS, found '" + w + "'"));
+    }
+    add_filled(filler, pattern, sources.samples_per_phrase, out);
+  }
+  return out;
+}
+
+SpeechModel build_speech_model(const SpeechModelSources& sources, const Schema& schema) {
+  SpeechModel model;
+  PronouncingDictionary dictionary;
+  for (const SourceFile& file : sources.dictionaries) dictionary.add_entries(file.text());
+  const std::vector<WeightedSentence> text =
+      speech_training_text(sources, schema, &dictionary, &model.dropped_utterances);
+  model.sentences = text.size();
+  model.arpa = witten_bell_arpa(text, sources.order);
+  std::map<std::string, int> vocabulary;
+  for (const WeightedSentence& s : text)
+    for (const std::string& w : s.words) vocabulary[w] = 1;
+  model.vocabulary_size = vocabulary.size();
+  for (const auto& [word, unused] : vocabulary) {
+    if (const std::vector<std::string>* pronunciations = dictionary.find(word)) {
+      for (std::size_t k = 0; k < pronunciations->size(); ++k)
+        model.dictionary += word + (k ? "(" + std::to_string(k + 1) + ")" : "") + " " + (*pronunciations)[k] + "\n";
+    } else {
+      model.guessed_words.push_back(word);
+      model.dictionary += word + " " + guess_pronunciation(word, dictionary) + "\n";
+    }
+  }
+  return model;
+}
+
+SpeechModelPaths speech_model_paths(const std::string& model_path) {
+  std::string stem = model_path;
+  const std::size_t slash = stem.find_last_of('/');
+  const std::size_t dot = stem.find_last_of('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) stem.erase(dot);
+  return {stem + ".lm", stem + ".dic"};
+}
+
+}  // namespace nlbtc::speech

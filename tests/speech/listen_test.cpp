@@ -1,0 +1,146 @@
+// `nlbtc listen` on real audio: commands synthesized at test time with espeak-ng
+// (two voices, two speeds, sox to 16 kHz mono), and the recordings that must
+// never give a tree: silence, noise, music, a truncated WAV, a file that is not
+// a WAV. A handful of recordings only; bench/speech/run.sh is the full set.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "nlbtc/io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+class Listen : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("nlbtc-listen-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Runs a shell command; the test fails if it does.
+  void shell(const std::string& command) const {
+    const int status = std::system((command + " 2>" + path("tool-stderr.txt")).c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << command << "\n" << nlbtc::read_file(path("tool-stderr.txt"));
+  }
+
+  // `words` said by espeak-ng `voice` at `speed` words per minute, as a 16 kHz mono 16-bit WAV.
+  std::string say(const std::string& words, const std::string& voice, int speed, int rate = 16000) const {
+    const std::string raw = path("raw.wav"), wav = path(voice + "-" + std::to_string(speed) + ".wav");
+    shell(std::string(ESPEAK_NG) + " -v " + voice + " -s " + std::to_string(speed) + " -w " + raw + " '" + words + "'");
+    shell(std::string(SOX) + " -q " + raw + " -r " + std::to_string(rate) + " -c 1 -b 16 " + wav + " pad 0.3 0.3");
+    return wav;
+  }
+
+  RunResult listen(const std::string& args) const {
+    const std::string command = std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc listen " + args +
+                                " </dev/null >" + path("stdout.txt") + " 2>" + path("stderr.txt");
+    const int status = std::system(command.c_str());
+    RunResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = nlbtc::read_file(path("stdout.txt"));
+    result.err = nlbtc::read_file(path("stderr.txt"));
+    return result;
+  }
+
+  void expect_heard(const std::string& wav, const std::string& words, const std::string& lf) const {
+    const RunResult r = listen(wav + " --emit lf");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard: " + words) << r.err;
+    EXPECT_EQ(r.out, lf);
+  }
+
+  void expect_refused(const std::string& args, const std::string& message) const {
+    const RunResult r = listen(args);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.out, "");  // never a tree
+    EXPECT_EQ(r.err, message);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Listen, CommandsInTwoVoicesAtTwoSpeeds) {
+  expect_heard(say("go forward five meters", "en-us+klatt2", 140), "go forward five meters",
+               "( seq ( move ( forward lambda ( $0 ( 5 m ) ) ) ) )\n");
+  expect_heard(say("dive two meters then turn left ninety degrees", "en-us+klatt2", 180),
+               "dive two meters then turn left ninety degrees",
+               "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");
+  expect_heard(say("find the orange buoy then grab it", "en-us+klatt3", 180), "find the orange buoy then grab it",
+               "( seq ( find ( val lambda ( $0 ( \"orange buoy\" ) ) ) ) ( grab ( val lambda ( $1 ( \"orange buoy\" ) ) ) ) )\n");
+  expect_heard(say("level off at one point five meters", "en-us+klatt3", 140), "level off at one point five meters",
+               "( seq ( flatten ( num lambda ( $0 ( 1.5 m ) ) ) ) )\n");
+}
+
+TEST_F(Listen, OtherRatesAreResampled) {
+  const std::string wav = say("go forward five meters", "en-us+klatt2", 140, 22050);
+  const RunResult r = listen(wav + " --emit lf");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "nlbtc: note: " + wav + ": resampled from 22050 Hz to 16000 Hz");
+  EXPECT_EQ(r.out, "( seq ( move ( forward lambda ( $0 ( 5 m ) ) ) ) )\n");
+}
+
+TEST_F(Listen, StandardInput) {
+  const std::string wav = say("go forward five meters", "en-us+klatt2", 140);
+  const std::string command = std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc listen - --emit lf <" + wav +
+                              " >" + path("stdout.txt") + " 2>/dev/null";
+  EXPECT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(nlbtc::read_file(path("stdout.txt")), "( seq ( move ( forward lambda ( $0 ( 5 m ) ) ) ) )\n");
+}
+
+TEST_F(Listen, LowConfidenceSaysSoInsteadOfCompilingAGuess) {
+  const std::string wav = say("go forward five meters", "en-us+klatt2", 140);
+  const RunResult r = listen(wav + " --min-confidence 1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard (unsure): go forward five meters") << r.err;
+  EXPECT_NE(r.err.find("nlbtc: error: " + wav + ": not sure what was said (confidence "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", below 100%); say it again; nothing compiled\n"), std::string::npos) << r.err;
+}
+
+TEST_F(Listen, SilenceNoiseAndMusicGiveNoTree) {
+  const std::string silence = path("silence.wav"), noise = path("noise.wav"), music = path("music.wav");
+  shell(std::string(SOX) + " -n -r 16000 -b 16 -c 1 " + silence + " trim 0 2");
+  shell(std::string(SOX) + " -n -r 16000 -b 16 -c 1 " + noise + " synth 3 whitenoise vol 0.3");
+  shell(std::string(SOX) + " -n -r 16000 -b 16 -c 1 " + music +
+        " synth 0.4 pluck C4 : synth 0.4 pluck E4 : synth 0.4 pluck G4 : synth 0.4 pluck C5 : synth 0.8 sine 440");
+  expect_refused(silence, "nlbtc: error: " + silence + ": no speech heard: the recording is silent; nothing compiled\n");
+  expect_refused(noise, "nlbtc: error: " + noise +
+                            ": no command heard (the audio has sound but no words the robot knows); nothing compiled\n");
+  expect_refused(music, "nlbtc: error: " + music +
+                            ": no command heard (the audio has sound but no words the robot knows); nothing compiled\n");
+}
+
+TEST_F(Listen, TruncatedAndNonWavFilesGiveClearErrors) {
+  const std::string wav = say("go forward five meters", "en-us+klatt2", 140);
+  const std::string bytes = nlbtc::read_file(wav);
+  const std::string cut = path("cut.wav");
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  expect_refused(cut, "nlbtc: error: " + cut + ": truncated WAV: the data chunk says " +
+                          std::to_string(bytes.size() - 44) + " bytes of audio, the file holds " +
+                          std::to_string(bytes.size() / 2 - 44) + "; nothing compiled\n");
+  const std::string text = path("command.txt");
+  std::ofstream(text) << "go forward five meters\n";
+  expect_refused(text, "nlbtc: error: " + text +
+                           ": not a WAV file (expected 'RIFF' ... 'WAVE' at the start, found 'go f'); nothing compiled\n");
+  const RunResult missing = listen(path("missing.wav"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.out, "");
+}
+
+}  // namespace

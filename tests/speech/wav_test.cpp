@@ -1,0 +1,142 @@
+// WAV decoding: what nlbtc listen accepts, resamples, and refuses (and how it says so).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+#include "nlbtc/speech.hpp"
+
+namespace nlbtc::speech {
+namespace {
+
+void put32(std::string& s, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+void put16(std::string& s, std::uint16_t v) {
+  s += static_cast<char>(v & 0xFF);
+  s += static_cast<char>(v >> 8);
+}
+
+// A WAV header (format, channels, rate, bits) and `data`, with the data size given or the true one.
+std::string wav(std::uint16_t format, std::uint16_t channels, std::uint32_t rate, std::uint16_t bits,
+                const std::string& data, std::optional<std::uint32_t> data_size = std::nullopt) {
+  std::string s = "RIFF";
+  put32(s, static_cast<std::uint32_t>(36 + data.size()));
+  s += "WAVEfmt ";
+  put32(s, 16);
+  put16(s, format);
+  put16(s, channels);
+  put32(s, rate);
+  put32(s, rate * channels * bits / 8);
+  put16(s, static_cast<std::uint16_t>(channels * bits / 8));
+  put16(s, bits);
+  s += "data";
+  put32(s, data_size.value_or(static_cast<std::uint32_t>(data.size())));
+  return s + data;
+}
+
+std::string pcm16(const std::vector<std::int16_t>& samples) {
+  std::string s;
+  for (std::int16_t v : samples) put16(s, static_cast<std::uint16_t>(v));
+  return s;
+}
+
+std::string message_of(std::string_view bytes) {
+  try {
+    (void)decode_wav(bytes, "in.wav");
+  } catch (const AudioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Wav, SixteenKilohertzMonoIsTakenAsItIs) {
+  const Audio audio = decode_wav(wav(1, 1, 16000, 16, pcm16({0, 1000, -1000, 32767, -32768})), "in.wav");
+  EXPECT_EQ(audio.samples, (std::vector<std::int16_t>{0, 1000, -1000, 32767, -32768}));
+  EXPECT_EQ(audio.source_rate, 16000);
+}
+
+TEST(Wav, EncodeDecodeRoundTrip) {
+  Audio audio;
+  for (int i = 0; i < 1600; ++i) audio.samples.push_back(static_cast<std::int16_t>(8000 * std::sin(i * 0.1)));
+  EXPECT_EQ(decode_wav(encode_wav(audio), "x.wav").samples, audio.samples);
+}
+
+TEST(Wav, StereoIsMixedDownAndOtherBitDepthsScaled) {
+  EXPECT_EQ(decode_wav(wav(1, 2, 16000, 16, pcm16({1000, 3000, -200, -400})), "s.wav").samples,
+            (std::vector<std::int16_t>{2000, -300}));
+  EXPECT_EQ(decode_wav(wav(1, 1, 16000, 8, std::string("\x80\xC0\x40", 3)), "8.wav").samples,
+            (std::vector<std::int16_t>{0, 16384, -16384}));
+  std::string floats;
+  for (float f : {0.5f, -0.25f}) {
+    std::uint32_t raw;
+    std::memcpy(&raw, &f, 4);
+    put32(floats, raw);
+  }
+  EXPECT_EQ(decode_wav(wav(3, 1, 16000, 32, floats), "f.wav").samples, (std::vector<std::int16_t>{16384, -8192}));
+}
+
+TEST(Wav, OtherRatesAreResampledToSixteenKilohertz) {
+  std::vector<std::int16_t> tone;
+  for (int i = 0; i < 8000; ++i) tone.push_back(static_cast<std::int16_t>(10000 * std::sin(2 * M_PI * 440 * i / 8000.0)));
+  const Audio up = decode_wav(wav(1, 1, 8000, 16, pcm16(tone)), "8k.wav");
+  EXPECT_EQ(up.source_rate, 8000);
+  EXPECT_EQ(up.samples.size(), 16000u);
+  // Still a 440 Hz tone of the same loudness (away from the edges).
+  double energy = 0;
+  for (std::size_t i = 1000; i < 15000; ++i) energy += static_cast<double>(up.samples[i]) * up.samples[i];
+  EXPECT_NEAR(std::sqrt(energy / 14000), 10000 / std::sqrt(2.0), 200);
+  std::vector<std::int16_t> long_tone(44100, 0);
+  EXPECT_EQ(decode_wav(wav(1, 1, 44100, 16, pcm16(long_tone)), "44k.wav").samples.size(), 16000u);
+}
+
+TEST(Wav, StreamedSizeMeansUpToTheEnd) {
+  // arecord writing to a pipe cannot go back to fill in the size.
+  EXPECT_EQ(decode_wav(wav(1, 1, 16000, 16, pcm16({1, 2, 3}), 0xFFFFFFFFu), "pipe").samples.size(), 3u);
+  EXPECT_EQ(decode_wav(wav(1, 1, 16000, 16, pcm16({1, 2, 3}), 0x7FFFFFFFu), "pipe").samples.size(), 3u);
+}
+
+TEST(Wav, WhatIsNotAWavSaysWhatItIs) {
+  EXPECT_EQ(message_of(""), "in.wav: empty input (expected a WAV file: 'RIFF' ... 'WAVE')");
+  EXPECT_EQ(message_of("find the red buoy\n"),
+            "in.wav: not a WAV file (expected 'RIFF' ... 'WAVE' at the start, found 'find')");
+  EXPECT_EQ(message_of(std::string("RIFF\x10\0\0\0AVI LIST", 16)),
+            "in.wav: not a WAV file: a RIFF file of type 'AVI ' (expected 'WAVE')");
+  EXPECT_EQ(message_of(std::string("\x89PNG\r\n\x1a\n....", 12)),
+            "in.wav: not a WAV file (expected 'RIFF' ... 'WAVE' at the start, found '?PNG')");
+}
+
+TEST(Wav, TruncatedAndMalformedFilesAreRefused) {
+  const std::string whole = wav(1, 1, 16000, 16, pcm16(std::vector<std::int16_t>(100, 7)));
+  EXPECT_EQ(message_of(whole.substr(0, whole.size() - 50)),
+            "in.wav: truncated WAV: the data chunk says 200 bytes of audio, the file holds 150");
+  EXPECT_EQ(message_of(whole.substr(0, 36)), "in.wav: truncated WAV: no 'data' chunk (the file ends after the header)");
+  EXPECT_EQ(message_of(whole.substr(0, 30)), "in.wav: truncated WAV: the 'fmt ' chunk says 16 bytes, the file holds 10");
+  EXPECT_EQ(message_of(whole.substr(0, 14)), "in.wav: truncated WAV: a chunk header is cut off at byte 12");
+  EXPECT_EQ(message_of(wav(2, 1, 16000, 4, "abcd")),
+            "in.wav: unsupported WAV encoding (format 2, 4 bits); expected PCM 16-bit (or 8/24/32-bit PCM, 32-bit float)");
+  EXPECT_EQ(message_of(wav(1, 1, 96000, 16, pcm16({1}))),
+            "in.wav: unsupported sample rate 96000 Hz (expected 16000 Hz; 8000 to 48000 are resampled)");
+  EXPECT_EQ(message_of(wav(1, 0, 16000, 16, pcm16({1}))), "in.wav: malformed WAV: 0 channels");
+  std::string no_format = "RIFF";
+  put32(no_format, 12);
+  no_format += "WAVEdata";
+  put32(no_format, 0);
+  EXPECT_EQ(message_of(no_format), "in.wav: malformed WAV: no 'fmt ' chunk before the audio");
+}
+
+TEST(Wav, OverlongRecordingsAreRefused) {
+  const std::string data(static_cast<std::size_t>(8000 * 2 * 121), '\0');
+  EXPECT_EQ(message_of(wav(1, 1, 8000, 16, data)), "in.wav: the recording is 121 s long; at most 120 s is recognized");
+}
+
+TEST(Recognizer, AvailableExactlyWhenBuiltWithPocketSphinx) {
+  EXPECT_EQ(recognizer_available(), NLBTC_EXPECT_POCKETSPHINX != 0);
+  if (!recognizer_available()) {
+    EXPECT_THROW((void)Recognizer::load({}), SpeechError);
+  }
+}
+
+}  // namespace
+}  // namespace nlbtc::speech
