@@ -20,6 +20,9 @@ bench="$build/bench/speech/speech_bench"
 grep -v -P '^(#|casual\t|refuse\t)' data/eval/operator_commands.tsv > "$out/typed.tsv"
 cut -f2 "$out/typed.tsv" | "$bench" --spoken-form > "$out/spoken.txt"
 paste <(cut -f1 "$out/typed.tsv") "$out/spoken.txt" <(cut -f3- "$out/typed.tsv") > "$out/spoken.tsv"
+# Perfect recognition: the spoken words as listen would compile them (numbers as digits).
+paste <(cut -f1 "$out/typed.tsv") <("$bench" --command-form < "$out/spoken.txt") <(cut -f3- "$out/typed.tsv") \
+  > "$out/perfect.tsv"
 echo "test set: $(wc -l < "$out/typed.tsv") commands x voices ($voices) x speeds ($speeds)"
 
 : > "$out/list.tsv"
@@ -31,7 +34,7 @@ while IFS=$'\t' read -r category spoken flu frd; do
       wav="$out/wav/$n-${voice//+/_}-$speed.wav"
       if [ ! -s "$wav" ]; then
         espeak-ng -v "$voice" -s "$speed" -w "$out/raw.wav" "$spoken"
-        sox -q "$out/raw.wav" -r 16000 -c 1 -b 16 "$wav" pad 0.3 0.3
+        sox -q -V1 "$out/raw.wav" -r 16000 -c 1 -b 16 "$wav" pad 0.3 0.3
       fi
       printf '%s\t%s\t%s\t%s\t%s\n' "$wav" "$spoken" "$category" "$flu" "$frd" >> "$out/list.tsv"
     done
@@ -40,20 +43,19 @@ done < "$out/spoken.tsv"
 
 echo "== recognition (speech_bench)"
 "$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" \
-  --min-confidence "${NLBTC_BENCH_MIN_CONFIDENCE:-0.5}" 2> "$out/misheard.txt" | tee "$out/recognition.txt"
+  --min-confidence "${NLBTC_BENCH_MIN_CONFIDENCE:-0.2}" 2> "$out/misheard.txt" | tee "$out/recognition.txt"
 
 # Heard rows as a score set: an unusable transcript (low confidence, nothing heard) compiles nothing,
-# which `nlbtc score` counts as a miss ("in-scope wrongly refused").
-awk -F'\t' -v OFS='\t' '{ u = ($3 == "command") ? $2 : "(nothing compiled)"; print $6, u, $7, $8 }' \
+# which `nlbtc score` counts as a miss ("in-scope wrongly refused": the words "nothing heard" are refused).
+awk -F'\t' -v OFS='\t' '{ u = ($3 == "command") ? $2 : "nothing heard"; print $6, u, $7, $8 }' \
   "$out/heard.tsv" > "$out/heard_score.tsv"
 for voice in $voices; do
   grep -F -- "-${voice//+/_}-" "$out/heard.tsv" | awk -F'\t' -v OFS='\t' \
-    '{ u = ($3 == "command") ? $2 : "(nothing compiled)"; print $6, u, $7, $8 }' > "$out/heard_${voice//+/_}.tsv"
+    '{ u = ($3 == "command") ? $2 : "nothing heard"; print $6, u, $7, $8 }' > "$out/heard_${voice//+/_}.tsv"
 done
-score() { "$nlbtc" score "$1" | grep -E '^\| \*\*all|^all|fully right' | head -1 || true; }
-echo "== trees, typed (the commands as written)";           "$nlbtc" score "$out/typed.tsv"  > "$out/score_typed.txt" || true;  tail -4 "$out/score_typed.txt"
-echo "== trees, spoken form typed (perfect recognition)";    "$nlbtc" score "$out/spoken.tsv" > "$out/score_spoken.txt" || true; tail -4 "$out/score_spoken.txt"
-echo "== trees, heard (all voices and speeds)";              "$nlbtc" score "$out/heard_score.tsv" > "$out/score_heard.txt" || true; tail -4 "$out/score_heard.txt"
+echo "== trees, typed (the commands as written)";           "$nlbtc" score "$out/typed.tsv"  > "$out/score_typed.txt" || true;  head -1 "$out/score_typed.txt"
+echo "== trees, perfect recognition (the spoken words, digits)"; "$nlbtc" score "$out/perfect.tsv" > "$out/score_perfect.txt" || true; head -1 "$out/score_perfect.txt"
+echo "== trees, heard (all voices and speeds)";              "$nlbtc" score "$out/heard_score.tsv" > "$out/score_heard.txt" || true; head -1 "$out/score_heard.txt"
 for voice in $voices; do
-  echo "== trees, heard ($voice)"; "$nlbtc" score "$out/heard_${voice//+/_}.tsv" > "$out/score_${voice//+/_}.txt" || true; tail -4 "$out/score_${voice//+/_}.txt"
+  echo "== trees, heard ($voice)"; "$nlbtc" score "$out/heard_${voice//+/_}.tsv" > "$out/score_${voice//+/_}.txt" || true; head -1 "$out/score_${voice//+/_}.txt"
 done

@@ -4,6 +4,7 @@
 //
 //   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--out HEARD.tsv]
 //   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
+//   speech_bench --command-form < spoken.txt    what listen compiles for it, numbers as digits
 //
 // LIST: one "WAV<TAB>reference words<TAB>rest" line per recording; HEARD.tsv gets
 // "WAV<TAB>what was heard (digits)<TAB>hearing<TAB>confidence<TAB>words<TAB>rest" for run.sh to score.
@@ -58,6 +59,10 @@ const char* hearing_name(nlbtc::speech::Hearing h) {
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--spoken-form") {
     for (std::string line; std::getline(std::cin, line);) std::cout << nlbtc::speech::spoken_form(line) << "\n";
+    return 0;
+  }
+  if (argc == 2 && std::string(argv[1]) == "--command-form") {  // what listen compiles for those words
+    for (std::string line; std::getline(std::cin, line);) std::cout << nlbtc::speech::words_to_numbers(line) << "\n";
     return 0;
   }
   nlbtc::speech::RecognizerOptions options;
