@@ -26,6 +26,10 @@ packages=(
   # test (tests/web/setup.sh installs puppeteer-core from its package-lock.json; no browser download)
   libcpp-httplib-dev nlohmann-json3-dev
   chromium nodejs
+  # Speech input (issue 13, `nlbtc listen`): the PocketSphinx recognizer and its US English models (optional
+  # at build time: without them nlbtc builds and says so), and espeak-ng + sox, which the tests and
+  # bench/speech use to synthesize spoken commands.
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us espeak-ng sox
 )
 # Debian's npm, unless a nodejs that bundles its own npm (NodeSource's conflicts with Debian's) is there.
 if ! command -v npm > /dev/null; then packages+=(npm); fi

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "gen_command.hpp"
 #include "serve.hpp"
+#include "listen.hpp"
 #include "train_eval.hpp"
 
 int main(int argc, char** argv) {
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
   add_gen_command(app, gen);
   ServeCommand serve;
   add_serve_command(app, serve);
+  SpeechCommands speech;  // listen, speech-model (listen.cpp)
+  add_speech_commands(app, speech);
 
   try {
     app.parse(argc, argv);
@@ -43,6 +46,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);
     if (app.got_subcommand("gen")) return run_gen(gen);
     if (app.got_subcommand("serve")) return run_serve(serve);
+    if (const std::optional<int> status = run_speech_command(speech)) return *status;
     return run_compile(compile);
   } catch (const std::exception& e) {
     // Stages report input problems as diagnostics; reaching here means an
