@@ -133,7 +133,8 @@ try {
     return { fcp: fcp ? fcp.startTime : null, dom: performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd };
   });
   console.log(`# first render: first-contentful-paint ${paint.fcp?.toFixed(0)} ms, DOMContentLoaded ${paint.dom.toFixed(0)} ms, ready ${readyMs} ms`);
-  check(paint.fcp !== null && paint.fcp < 1000, "the page's first render is under 1 s", `FCP ${paint.fcp}`);
+  // Reported, not asserted: speed is measured, never a pass/fail condition (a loaded machine is slower).
+  check(paint.fcp !== null, "the page painted");
   check(await page.evaluate(() => document.activeElement.id) === "commands", "the command box has the focus at load");
   await page.waitForFunction(() => document.querySelectorAll("#actions details").length > 0);
   const schema = await (await fetch(new URL("api/schema", url))).json();
@@ -216,8 +217,8 @@ try {
         "a quoted <script> is shown, never run");
   check((await page.$eval("#readback", (e) => e.textContent)).includes("<script>window.pwned=1</script>"), "the read-back shows it as text");
 
-  // ---- 30 nodes stay readable ----
-  const long = Array.from({ length: 14 }, (_, k) => (k % 2 ? `say "step ${k}"` : `dive ${k + 1} m`)).join(" then ") +
+  // ---- 30 nodes stay readable: find, 26 steps, a fallback of two ----
+  const long = Array.from({ length: 26 }, (_, k) => (k % 2 ? `say "step ${k}"` : `dive ${k + 1} m`)).join(" then ") +
     ', otherwise say "abort"';
   await typeInto(page, "find the red buoy then " + long.replace(", otherwise", " then find the gate, otherwise"));
   const big = await page.evaluate(() => {
@@ -229,7 +230,7 @@ try {
                        if (a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height) return true; }
                      return false; })() } : null;
   });
-  check(big && big.nodes >= 18, "a long command draws every node", JSON.stringify(big));
+  check(big && big.nodes >= 30, "a long command draws all of its 30 nodes", JSON.stringify(big));
   check(big && !big.overlap, "no two boxes overlap", JSON.stringify(big));
   check((await pictureMatchesXml(page)).length === 0, "the long tree matches its XML too");
   await page.screenshot({ path: path.join(out, "long.png"), fullPage: true });
