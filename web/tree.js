@@ -1,8 +1,9 @@
 // Draws the server's tree JSON ({main, trees: [{id, root}]}, root = {name, kind,
 // attributes, children}) as SVG boxes and edges, one diagram per BehaviorTree.
 // Tidy layout: every subtree gets the breadth its children need, a parent is
-// centred over its children, one row per depth. Top-down while it fits the
-// panel, else left-to-right (a 30-step sequence stays readable as a column).
+// centred over its children (level with the first one left-to-right), one
+// row per depth. Top-down while it fits the panel, else left-to-right (a
+// 30-step sequence stays readable as a column).
 "use strict";
 
 (function () {
@@ -61,9 +62,12 @@
         place(c, at, d + 1);
         at += c.span + GAP_BREADTH;
       }
-      const centre = b.children.length
-        ? (b.children[0].centre + b.children[b.children.length - 1].centre) / 2
-        : start + b.span / 2;
+      // Top-down: a parent is centred over its children. Left-to-right: level
+      // with its first child, so the root of a long sequence is in view at the top.
+      const first = b.children[0];
+      const centre = !first ? start + b.span / 2
+        : topDown ? (first.centre + b.children[b.children.length - 1].centre) / 2
+        : first.centre - breadthOf(first) / 2 + breadthOf(b) / 2;
       b.centre = centre;
       const along = centre - breadthOf(b) / 2;
       const across = rowStart[d];

@@ -71,17 +71,20 @@ TEST_P(ServerBinary, AnswersInFlightRequestsThenExitsZero) {
   EXPECT_EQ(child.first_line, "nlbtc serve: listening on http://127.0.0.1:" + std::to_string(child.port) +
                                   "/ (loopback only: reachable from this machine alone)\n");
   std::string mission;
-  for (int k = 0; k < 60; ++k) mission += "find the red buoy then say \"found " + std::to_string(k) + "\"\n";
-  httplib::Client ready("127.0.0.1", child.port);
-  auto health = ready.Get("/healthz");
+  for (int k = 0; k < 150; ++k) mission += "find the red buoy then say \"found " + std::to_string(k) + "\"\n";
+  // One keep-alive connection: after /healthz the server's worker is waiting on
+  // it, so the mission sent next is read from it even once the listener has
+  // stopped; the signal then comes while that request is in flight.
+  httplib::Client c("127.0.0.1", child.port);
+  c.set_keep_alive(true);
+  c.set_read_timeout(60, 0);
+  auto health = c.Get("/healthz");
   ASSERT_TRUE(health && health->status == 200);
   int status = 0;
   std::thread request([&] {
-    httplib::Client c("127.0.0.1", child.port);
-    c.set_read_timeout(60, 0);
     if (auto res = c.Post("/api/compile", text_request(mission).dump(), "application/json")) status = res->status;
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the request is in flight
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the request is sent and being compiled
   ::kill(child.pid, GetParam());
   request.join();
   EXPECT_EQ(status, 200) << "the in-flight request was not answered";
