@@ -33,12 +33,19 @@ bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
 // "units" means what no unit means (the port's own), so the model reads that.
 // Done here, on what the model reads, because the text stage's tokens are the
 // seed's wording (its coverage test) and the value already knows it has no unit.
+// The same for "yaw s0 degrees" (1 in the seed, against 194 "roll s0 degrees"):
+// the retrained model read it as roll. The unit is already on the value, so the
+// token only tells the model which axis; it reads the seed's commonest form.
 void add_port_unit_to_bare_rotations(std::vector<std::string>& tokens) {
   for (std::size_t k = 0; k + 1 < tokens.size(); ++k) {
     if ((tokens[k] != "yaw" && tokens[k] != "pitch") || !lf::parse_placeholder(tokens[k + 1])) continue;
-    const bool unit_follows = k + 2 < tokens.size() && (tokens[k + 2] == "units" || tokens[k + 2] == "degrees" ||
-                                                        tokens[k + 2] == "radians" || tokens[k + 2] == "degreess");
-    if (!unit_follows) tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(k + 2), "units");
+    const bool angle_word = k + 2 < tokens.size() && (tokens[k + 2] == "degrees" || tokens[k + 2] == "radians" ||
+                                                      tokens[k + 2] == "degreess");
+    if (angle_word) {
+      tokens[k + 2] = "units";
+    } else if (k + 2 >= tokens.size() || tokens[k + 2] != "units") {
+      tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(k + 2), "units");
+    }
   }
 }
 

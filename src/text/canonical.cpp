@@ -619,7 +619,10 @@ class Canonicalizer {
   std::optional<std::size_t> level_off_at(std::size_t i, std::vector<Item>& out) {
     static constexpr std::string_view phrases[] = {"level off", "level out", "stabilize", "stabilise",
                                                    "hold depth", "hold a depth", "maintain depth", "maintain a depth",
-                                                   "hold your depth", "stay level", "flatten out", "flatten"};
+                                                   "hold your depth", "stay level", "flatten out", "flatten",
+                                                   // an absolute depth: "go to depth 3 m", "stay at 2 meters depth"
+                                                   "go to depth", "go to a depth", "stay at", "hover at", "hold at",
+                                                   "stay", "hover"};
     std::size_t n = 0;
     for (std::string_view phrase : phrases)
       if ((n = match(i, phrase)) > 0) break;

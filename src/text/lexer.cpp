@@ -216,6 +216,15 @@ class Lexer {
       spelling.push_back(text_[pos_++]);
       while (digit_at(pos_)) spelling.push_back(text_[pos_++]);
     }
+    if (pos_ + 1 < text_.size() && text_[pos_] == '/' && digit_at(pos_ + 1)) {
+      // "1/4 turn": a fraction is no number the model can place; as one word it
+      // is refused with its own spelling instead of read as two numbers.
+      ++pos_;
+      while (digit_at(pos_)) ++pos_;
+      push(ItemKind::Word, std::string(usable_bytes(begin, pos_)), begin, pos_);
+      last_word_end_ = pos_;
+      return;
+    }
     const std::size_t number_end = pos_;
     std::size_t suffix_end = pos_;
     while (word_char_at(suffix_end)) suffix_end += at(suffix_end).length;

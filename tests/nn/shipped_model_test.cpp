@@ -18,9 +18,9 @@ namespace {
 
 // Measured with model/robot.nlbtc as trained by scripts/train-model.sh.
 constexpr int kTestExamples = 250;
-constexpr int kExactPublishedBeam5 = 200;  // 80.0% against the published gold
-constexpr int kExactAuditedBeam5 = 246;    // 98.4% against the audited labels
-constexpr int kExactAuditedGreedy = 246;
+constexpr int kExactPublishedBeam5 = 201;  // 80.4% against the published gold
+constexpr int kExactAuditedBeam5 = 245;    // 98.0% against the audited labels
+constexpr int kExactAuditedGreedy = 245;
 
 int exact_matches(const nn::Model& model, const Corpus& corpus, int beam) {
   nn::DecodeOptions options;
@@ -93,7 +93,7 @@ TEST(ShippedModel, EveryKernelAndArchitectureDecodesTheSameBits) {
   const std::uint64_t portable = decode_all("portable");
   EXPECT_EQ(decode_all("avx2"), portable);    // where the CPU lacks a kernel, the best one it has
   EXPECT_EQ(decode_all("avx512"), portable);
-  EXPECT_EQ(portable, 0x21503783d6930987ULL);  // model/robot.nlbtc as retrained for issue 10
+  EXPECT_EQ(portable, 0xf15f807baa2d67c3ULL);  // model/robot.nlbtc as retrained on the final issue-10 text stage
 }
 
 }  // namespace

@@ -72,6 +72,9 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       {"dive to a depth of 3 m", "move s0 in the z direction", 3, "m", "down"},
       {"move 1 meter to the starboard side", "move s0 in the y direction", 1, "m", "right"},
       {"move sideways 2 meters to the left", "move s0 in the y direction", 2, "m", "left"},
+      // an absolute depth is the flatten action
+      {"go to depth 3 m", "flatten s0", 3, "m", ""},
+      {"stay at 2 meters depth", "flatten s0", 2, "m", ""},
   };
   for (const MotionRow& row : rows) {
     SCOPED_TRACE("typed: " + row.typed);
@@ -140,6 +143,13 @@ TEST(Canonical, PronounsParticlesAndOnePhraseOneAction) {
     EXPECT_EQ(strings, row.strings);
   }
   EXPECT_TRUE(anonymize("find the red buoy then grab it").utterance.values[1].from_pronoun);
+}
+
+// "1/4 turn" is one word, so the clause is refused naming it, not read as yaw 1 and roll 4.
+TEST(Canonical, AFractionIsOneWordNotTwoNumbers) {
+  const AnonymizeResult result = anonymize("rotate 1/4 turn");
+  EXPECT_EQ(result.utterance.joined(), "rotate 1/4 turn");
+  EXPECT_TRUE(result.utterance.values.empty());
 }
 
 TEST(Canonical, TyposAreFixedWithANote) {
