@@ -30,7 +30,8 @@ struct XmlOptions {
 //     (BT.CPP 4 ignores __shared_blackboard: there a v3 subtree cannot see {s<k>}).
 // Leaf attributes follow the schema's port order; a missing parameter whose
 // port has a default is written with that default. Numbers keep their
-// spelling. 2-space indentation, UTF-8, XML declaration first.
+// spelling, less a leading "+" (BT.CPP 4.10's parser rejects it). 2-space
+// indentation, UTF-8, XML declaration first.
 // Control nodes (include/nlbtc/control_nodes.hpp) are written with their
 // table row's tag and ports: durations in whole milliseconds, counts as
 // given (v3: a -1 Parallel count as the number of children).

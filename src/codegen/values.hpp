@@ -43,10 +43,19 @@ inline std::string number_text(const ast::Number& number) {
   return buffer;
 }
 
+// A number as BT.CPP 4.10 parses it (std::from_chars): the user's digits,
+// without a leading '+', which from_chars rejects ("+2.5" fails to load;
+// found by loading the golden files in the real library).
+inline std::string xml_number_text(const ast::Number& number) {
+  std::string text = number_text(number);
+  if (!text.empty() && text.front() == '+') text.erase(0, 1);
+  return text;
+}
+
 // A port value as BT.CPP reads it: placeholders become blackboard entries.
 inline std::string attribute_text(const ast::Value& value) {
   if (const auto* s = std::get_if<ast::String>(&value.data)) return s->text;
-  if (const auto* n = std::get_if<ast::Number>(&value.data)) return number_text(*n);
+  if (const auto* n = std::get_if<ast::Number>(&value.data)) return xml_number_text(*n);
   return prefixed("{s", std::get<ast::Placeholder>(value.data).index) + "}";
 }
 
@@ -89,7 +98,7 @@ inline std::string control_arg_text(const ast::Control& control, std::size_t i, 
   if (number == nullptr) return attribute_text(value);
   if (control.spec->arguments()[i].kind == ArgKind::Count) {
     if (v3 && number->value == -1) return std::to_string(control.children.size());
-    return number_text(*number);
+    return xml_number_text(*number);
   }
   const std::optional<long long> msec = duration_msec(number->value, number->unit);
   return msec ? std::to_string(*msec) : number_text(*number);  // sema rejects what does not convert

@@ -60,10 +60,11 @@ TEST_F(Codegen, AttributesAreEscapedAndFollowSchemaPortOrder) {
                                        action("move", {param("yaw", number("-3")), param("x", number("+0.5"))}))));
   const std::string xml = emit_xml(p, schema);
   EXPECT_NE(xml.find("<Say words=\"a &quot;b&quot; &amp; &lt;c&gt; &apos;d&apos;\"/>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<Move x=\"+0.5\" yaw=\"-3\"/>"), std::string::npos) << xml;
+  // BT.CPP 4.10 parses numbers with std::from_chars, which rejects a leading "+": it is dropped.
+  EXPECT_NE(xml.find("<Move x=\"0.5\" yaw=\"-3\"/>"), std::string::npos) << xml;
   const TickResult run = mock_tick(xml);
   EXPECT_TRUE(run.success);
-  EXPECT_EQ(run.ticks, (std::vector<std::string>{"Say words=a \"b\" & <c> 'd'", "Move x=+0.5 yaw=-3"}));
+  EXPECT_EQ(run.ticks, (std::vector<std::string>{"Say words=a \"b\" & <c> 'd'", "Move x=0.5 yaw=-3"}));
 }
 
 TEST_F(Codegen, UnboundPlaceholderBecomesBlackboardEntry) {

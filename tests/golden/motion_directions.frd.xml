@@ -5,7 +5,7 @@
       <Move x="3"/>
       <Move x="-2.5"/>
       <Move y="-1"/>
-      <Move y="+4"/>
+      <Move y="4"/>
       <Move z="-1"/>
       <Move z="2"/>
       <Move yaw="-90"/>

@@ -2,7 +2,7 @@
 <root BTCPP_format="3" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
     <Sequence>
-      <Action ID="Move" x="+2.5" y="-3" z=".5"/>
+      <Action ID="Move" x="2.5" y="-3" z=".5"/>
       <Action ID="Move" roll="007" pitch="1.000" yaw="-0.25"/>
       <Action ID="Flatten" num="0"/>
     </Sequence>

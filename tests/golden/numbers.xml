@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <BehaviorTree ID="MainTree">
     <Sequence>
-      <Move x="+2.5" y="-3" z=".5"/>
+      <Move x="2.5" y="-3" z=".5"/>
       <Move roll="007" pitch="1.000" yaw="-0.25"/>
       <Flatten num="0"/>
     </Sequence>
