@@ -290,7 +290,8 @@ class MockTicker {
   // before its round `round`, once it has run kForeverRounds.
   bool stop_forever_loop(int round) {
     if (round < kForeverRounds) return false;
-    error(" (a loop that runs forever stopped after " + std::to_string(kForeverRounds) + " rounds)");
+    error(" (a loop that runs forever stopped after " + std::to_string(kForeverRounds) + " rounds, at leaf tick " +
+          std::to_string(result_.ticks.size()) + ")");
     return true;
   }
   static constexpr int kForeverRounds = 3;

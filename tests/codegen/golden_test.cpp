@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "btcpp_rules.hpp"
+#include "compile_fixture.hpp"
 #include "nlbtc/codegen.hpp"
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
@@ -97,14 +98,7 @@ Schema frd_schema() {
   return *schema;
 }
 
-// Parsed, validated and resolved as every compile path does it.
-ast::Program compile(const SourceFile& source, const Schema& schema) {
-  DiagnosticList diagnostics;
-  ast::Program program = parse_lf(source, diagnostics);
-  validate_and_resolve(program, schema, diagnostics);
-  EXPECT_FALSE(diagnostics.has_errors()) << render_all(diagnostics, source);
-  return program;
-}
+ast::Program compile(const SourceFile& source, const Schema& schema) { return testing::compile_lf(source, schema); }
 
 TEST(Golden, EveryCaseMatchesItsExpectedOutputs) {
   const Schema schema = default_schema();
