@@ -32,6 +32,19 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# Optional (issue 11): the real BehaviorTree.CPP 4, for `nlbtc run` and the tests
+# that load and tick nlbtc's XML in it. Not a Debian package: ROS 2's
+# ros-<distro>-behaviortree-cpp or a source build; point CMAKE_PREFIX_PATH at it.
+# (4.x installs no version file, so no version is asked for; the package name
+# itself is 4's: 3.x was behaviortree_cpp_v3.)
+find_package(behaviortree_cpp QUIET)
+if(behaviortree_cpp_FOUND AND TARGET BT::behaviortree_cpp)
+  set(NLBTC_HAVE_BTCPP ON)
+  message(STATUS "BehaviorTree.CPP found (${behaviortree_cpp_DIR}): building nlbtc run and its tests")
+else()
+  set(NLBTC_HAVE_BTCPP OFF)
+  message(STATUS "BehaviorTree.CPP not found: nlbtc run and the real-library tests are left out")
+endif()
 
 if(NLBTC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -16,7 +16,13 @@
 #   frontend -> nn, text, grammar, sema, schema
 #   compiler -> frontend, grammar, sema, codegen, nn, io, resources  (include/nlbtc/compiler.hpp)
 #   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
+#   run      -> schema, BehaviorTree.CPP   the dry run (include/nlbtc/run.hpp); only where BT.CPP was found
 #   cli      -> compiler, eval and every stage its subcommands drive
-foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
+set(nlbtc_optional_stages)
+if(NLBTC_HAVE_BTCPP)
+  list(APPEND nlbtc_optional_stages run)
+endif()
+foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval
+              ${nlbtc_optional_stages} cli)
   add_subdirectory(${stage})
 endforeach()

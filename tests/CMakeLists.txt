@@ -20,6 +20,10 @@ endfunction()
 foreach(suite diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval cli)
   add_subdirectory(${suite})
 endforeach()
+# The real BehaviorTree.CPP (issue 11): built and run only where it was found.
+if(NLBTC_HAVE_BTCPP)
+  add_subdirectory(run)
+endif()
 
 if(NLBTC_BUILD_FUZZ)
   add_subdirectory(fuzz)

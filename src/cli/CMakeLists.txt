@@ -6,12 +6,18 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 add_library(nlbtc_cli STATIC
-  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp)
+  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp run.cpp)
 target_include_directories(nlbtc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_cli
   PUBLIC nlbtc_compiler CLI11::CLI11
   PRIVATE nlbtc_eval nlbtc_frontend nlbtc_nn nlbtc_text nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset
           nlbtc_gen nlbtc_io nlbtc_resources nlbtc_diagnostics PkgConfig::LIBEDIT nlbtc_warnings)
+
+# `nlbtc run` needs BehaviorTree.CPP; without it the subcommand explains that.
+if(NLBTC_HAVE_BTCPP)
+  target_link_libraries(nlbtc_cli PRIVATE nlbtc_run)
+  target_compile_definitions(nlbtc_cli PRIVATE NLBTC_HAVE_BTCPP)
+endif()
 
 add_executable(nlbtc main.cpp)
 target_link_libraries(nlbtc PRIVATE nlbtc_cli nlbtc_warnings)

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "gen_command.hpp"
+#include "run_command.hpp"
 #include "train_eval.hpp"
 
 int main(int argc, char** argv) {
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   nlbtc::add_eval_command(app, eval);
   GenCommand gen;
   add_gen_command(app, gen);
+  RunCommand run;
+  add_run_command(app, run);
 
   try {
     app.parse(argc, argv);
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("train")) return nlbtc::run_train(train);
     if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);
     if (app.got_subcommand("gen")) return run_gen(gen);
+    if (app.got_subcommand("run")) return run_run(run);
     return run_compile(compile);
   } catch (const std::exception& e) {
     // Stages report input problems as diagnostics; reaching here means an
