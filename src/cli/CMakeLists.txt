@@ -23,3 +23,7 @@ add_executable(nlbtc main.cpp)
 target_link_libraries(nlbtc PRIVATE nlbtc_cli nlbtc_warnings)
 # Put the binary at the top of the build tree so README commands stay short.
 set_target_properties(nlbtc PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+# An installed nlbtc must still find a BehaviorTree.CPP outside the system paths (/opt/..., a ROS prefix).
+if(NLBTC_HAVE_BTCPP)
+  set_target_properties(nlbtc PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
+endif()
