@@ -18,7 +18,13 @@
 #   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
 #   server   -> compiler         `nlbtc serve`: HTTP API and the web page (include/nlbtc/server.hpp)
 #   speech   -> schema           speech LM generator (nlbtc_speech_model), WAV + PocketSphinx (nlbtc_speech)
+#   run      -> schema, BehaviorTree.CPP   the dry run (include/nlbtc/run.hpp); only where BT.CPP was found
 #   cli      -> compiler, server, speech, eval and every stage its subcommands drive
-foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval server speech cli)
+set(nlbtc_optional_stages)
+if(NLBTC_HAVE_BTCPP)
+  list(APPEND nlbtc_optional_stages run)
+endif()
+foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval server speech
+              ${nlbtc_optional_stages} cli)
   add_subdirectory(${stage})
 endforeach()

@@ -8,6 +8,7 @@
 #include "gen_command.hpp"
 #include "serve.hpp"
 #include "listen.hpp"
+#include "run_command.hpp"
 #include "train_eval.hpp"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   add_serve_command(app, serve);
   SpeechCommands speech;  // listen, speech-model (listen.cpp)
   add_speech_commands(app, speech);
+  RunCommand run;
+  add_run_command(app, run);
 
   try {
     app.parse(argc, argv);
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("gen")) return run_gen(gen);
     if (app.got_subcommand("serve")) return run_serve(serve);
     if (const std::optional<int> status = run_speech_command(speech)) return *status;
+    if (app.got_subcommand("run")) return run_run(run);
     return run_compile(compile);
   } catch (const std::exception& e) {
     // Stages report input problems as diagnostics; reaching here means an
