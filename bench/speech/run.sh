@@ -19,27 +19,29 @@ bench="$build/bench/speech/speech_bench"
 # category<TAB>typed<TAB>FLU<TAB>FRD of the test set.
 grep -v -P '^(#|casual\t|refuse\t)' data/eval/operator_commands.tsv > "$out/typed.tsv"
 cut -f2 "$out/typed.tsv" | "$bench" --spoken-form > "$out/spoken.txt"
+# espeak-ng is given the commas (it pauses there, as a person does); the reference words have none.
+cut -f2 "$out/typed.tsv" | "$bench" --spoken-form-with-pauses > "$out/said.txt"
 paste <(cut -f1 "$out/typed.tsv") "$out/spoken.txt" <(cut -f3- "$out/typed.tsv") > "$out/spoken.tsv"
-# Perfect recognition: the spoken words as listen would compile them (numbers as digits).
-paste <(cut -f1 "$out/typed.tsv") <("$bench" --command-form < "$out/spoken.txt") <(cut -f3- "$out/typed.tsv") \
+# Perfect recognition: the spoken words as listen would compile them (numbers as digits, pauses as commas).
+paste <(cut -f1 "$out/typed.tsv") <("$bench" --command-form < "$out/said.txt") <(cut -f3- "$out/typed.tsv") \
   > "$out/perfect.tsv"
 echo "test set: $(wc -l < "$out/typed.tsv") commands x voices ($voices) x speeds ($speeds)"
 
 : > "$out/list.tsv"
 n=0
-while IFS=$'\t' read -r category spoken flu frd; do
+while IFS=$'\t' read -r said category spoken flu frd; do
   n=$((n + 1))
   for voice in $voices; do
     for speed in $speeds; do
       wav="$out/wav/$n-${voice//+/_}-$speed.wav"
       if [ ! -s "$wav" ]; then
-        espeak-ng -v "$voice" -s "$speed" -w "$out/raw.wav" "$spoken"
+        espeak-ng -v "$voice" -s "$speed" -w "$out/raw.wav" "$said"
         sox -q -V1 "$out/raw.wav" -r 16000 -c 1 -b 16 "$wav" pad 0.3 0.3
       fi
       printf '%s\t%s\t%s\t%s\t%s\n' "$wav" "$spoken" "$category" "$flu" "$frd" >> "$out/list.tsv"
     done
   done
-done < "$out/spoken.tsv"
+done < <(paste "$out/said.txt" "$out/spoken.tsv")
 
 echo "== recognition (speech_bench)"
 "$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" \

@@ -4,6 +4,7 @@
 //
 //   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--out HEARD.tsv]
 //   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
+//   speech_bench --spoken-form-with-pauses      the same with "," where a speaker pauses (commas, semicolons)
 //   speech_bench --command-form < spoken.txt    what listen compiles for it, numbers as digits
 //
 // LIST: one "WAV<TAB>reference words<TAB>rest" line per recording; HEARD.tsv gets
@@ -59,6 +60,10 @@ const char* hearing_name(nlbtc::speech::Hearing h) {
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--spoken-form") {
     for (std::string line; std::getline(std::cin, line);) std::cout << nlbtc::speech::spoken_form(line) << "\n";
+    return 0;
+  }
+  if (argc == 2 && std::string(argv[1]) == "--spoken-form-with-pauses") {  // what espeak-ng is given
+    for (std::string line; std::getline(std::cin, line);) std::cout << nlbtc::speech::spoken_form(line, true) << "\n";
     return 0;
   }
   if (argc == 2 && std::string(argv[1]) == "--command-form") {  // what listen compiles for those words

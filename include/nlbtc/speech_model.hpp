@@ -42,12 +42,13 @@ std::string witten_bell_arpa(const std::vector<WeightedSentence>& sentences, int
 std::string number_to_words(std::string_view number);
 // The inverse over a transcript: runs of number words become digits
 // ("dive two point five meters" -> "dive 2.5 meters", "a hundred" -> "100");
-// every other word is kept as it is.
+// every other word (and a "," for a pause) is kept as it is.
 std::string words_to_numbers(std::string_view transcript);
 // What a person says for a typed command: lower case, punctuation and quotes
 // dropped, numbers as words, glued units split and spelled out ("250mm" ->
-// "two hundred fifty millimeters", "°" / "deg" -> "degrees").
-std::string spoken_form(std::string_view typed);
+// "two hundred fifty millimeters", "°" / "deg" -> "degrees"). With `keep_pauses`,
+// a comma or semicolon stays as a "," word: where a speaker pauses.
+std::string spoken_form(std::string_view typed, bool keep_pauses = false);
 
 // Pronunciations: a CMU-style dictionary ("word PH ON ES", "word(2) ..." variants).
 class PronouncingDictionary {

@@ -180,7 +180,7 @@ std::string words_to_numbers(std::string_view transcript) {
   return joined;
 }
 
-std::string spoken_form(std::string_view typed) {
+std::string spoken_form(std::string_view typed, bool keep_pauses) {
   // Separate what people type around words; keep '.' and '-' inside numbers and '°' (two bytes in UTF-8).
   std::string spaced;
   for (std::size_t i = 0; i < typed.size(); ++i) {
@@ -195,6 +195,8 @@ std::string spoken_form(std::string_view typed) {
       spaced += '-';
     } else if (c == '&') {
       spaced += " and ";
+    } else if (keep_pauses && (c == ',' || c == ';')) {
+      spaced += " , ";
     } else {
       spaced += ' ';
     }
@@ -205,6 +207,11 @@ std::string spoken_form(std::string_view typed) {
     while (!word.empty() && word.front() == '\'') word.erase(word.begin());
     while (!word.empty() && word.back() == '\'') word.pop_back();
     if (word.empty()) continue;
+    if (word == ",") {
+      if (!out.empty() && out.back() != ",") out.push_back(word);
+      after_number = false;
+      continue;
+    }
     // A number, perhaps with a glued unit: "250mm", "2.5m", "30°".
     std::size_t end = 0;
     if (word[0] == '-' || word[0] == '.') end = 1;

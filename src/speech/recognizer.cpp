@@ -3,6 +3,7 @@
 #include <sphinxbase/err.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <mutex>
@@ -39,6 +40,10 @@ void require_file(const std::string& path, const std::string& what, const std::s
     throw SpeechError(path + ": cannot open the " + what + " (no such file" + (hint.empty() ? "" : "; " + hint) + ")");
 }
 
+// A silence of this many 10 ms frames between two words is a comma (espeak-ng
+// pauses about 230 ms at a comma and at most about 140 ms between other words).
+constexpr int kPauseFrames = 18;
+
 // Settings for whole recordings (not a live stream); bench/speech/README.md says how they were chosen.
 const std::vector<std::pair<std::string, std::string>> kDecoderSettings = {};
 
@@ -58,6 +63,28 @@ double word_confidence(ps_decoder_t* ps) {
     any = true;
   }
   return any ? lowest : 0.0;
+}
+
+// The best hypothesis with a comma where the speaker paused between two words:
+// people pause where they would type one ("go forward two meters, turn around"),
+// and the text stage reads a comma as the end of a step.
+std::string with_pauses(ps_decoder_t* ps) {
+  std::string text;
+  int pause_frames = 0;
+  for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
+    const std::string word = ps_seg_word(seg);
+    int start = 0, end = 0;
+    ps_seg_frames(seg, &start, &end);
+    if (word.empty() || word[0] == '<' || word[0] == '[') {
+      pause_frames += end - start + 1;
+      continue;
+    }
+    if (!text.empty() && pause_frames >= kPauseFrames) text += " ,";
+    // ps_seg_word spells alternative pronunciations "word(2)".
+    text += (text.empty() ? "" : " ") + word.substr(0, word.find('('));
+    pause_frames = 0;
+  }
+  return text;
 }
 
 }  // namespace
@@ -111,7 +138,7 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   out.words = hypothesis ? hypothesis : "";
   out.confidence = out.words.empty() ? 0.0 : word_confidence(ps);
   out.decode_seconds = thread_cpu_seconds() - started;
-  out.command = words_to_numbers(out.words);
+  out.command = words_to_numbers(with_pauses(ps));
   if (out.words.empty()) {
     out.hearing = Hearing::NothingHeard;
     out.problem = "no command heard (the audio has sound but no words the robot knows)";

@@ -126,6 +126,7 @@ TEST(Numbers, WordsToDigits) {
   EXPECT_EQ(words_to_numbers("level off at point five"), "level off at 0.5");
   EXPECT_EQ(words_to_numbers("find the buoy and say done"), "find the buoy and say done");
   EXPECT_EQ(words_to_numbers("repeat three times"), "repeat 3 times");
+  EXPECT_EQ(words_to_numbers("go forward two , turn around"), "go forward 2 , turn around");
 }
 
 TEST(Numbers, SpokenFormOfTypedCommands) {
@@ -137,6 +138,9 @@ TEST(Numbers, SpokenFormOfTypedCommands) {
   EXPECT_EQ(spoken_form("move 4 in the z direction"), "move four in the z direction");
   EXPECT_EQ(spoken_form("pitch -10 deg"), "pitch minus ten degrees");
   EXPECT_EQ(spoken_form("find the buoy & grab it"), "find the buoy and grab it");
+  EXPECT_EQ(spoken_form("go forward 2 m, turn around; dive 1.5 m", true),
+            "go forward two meters , turn around , dive one point five meters");
+  EXPECT_EQ(spoken_form("go forward 2 m, turn around", false), "go forward two meters turn around");
 }
 
 TEST(Pronunciation, DictionaryVariantsAndStress) {
