@@ -16,8 +16,9 @@
 #   frontend -> nn, text, grammar, sema, schema
 #   compiler -> frontend, grammar, sema, codegen, nn, io, resources  (include/nlbtc/compiler.hpp)
 #   eval     -> grammar, sema, codegen, dataset, schema     scoring; the compiler under test is passed in
+#   server   -> compiler         `nlbtc serve`: HTTP API and the web page (include/nlbtc/server.hpp)
 #   speech   -> schema           speech LM generator (nlbtc_speech_model), WAV + PocketSphinx (nlbtc_speech)
-#   cli      -> compiler, eval and every stage its subcommands drive
-foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval speech cli)
+#   cli      -> compiler, server, speech, eval and every stage its subcommands drive
+foreach(stage diagnostics io resources grammar schema sema codegen dataset gen text nn frontend compiler eval server speech cli)
   add_subdirectory(${stage})
 endforeach()

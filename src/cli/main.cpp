@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "gen_command.hpp"
+#include "serve.hpp"
 #include "listen.hpp"
 #include "train_eval.hpp"
 
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
   nlbtc::add_eval_command(app, eval);
   GenCommand gen;
   add_gen_command(app, gen);
+  ServeCommand serve;
+  add_serve_command(app, serve);
   SpeechCommands speech;  // listen, speech-model (listen.cpp)
   add_speech_commands(app, speech);
 
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("train")) return nlbtc::run_train(train);
     if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);
     if (app.got_subcommand("gen")) return run_gen(gen);
+    if (app.got_subcommand("serve")) return run_serve(serve);
     if (const std::optional<int> status = run_speech_command(speech)) return *status;
     return run_compile(compile);
   } catch (const std::exception& e) {

@@ -7,20 +7,10 @@
 #include "nlbtc/parser.hpp"
 #include "nlbtc/sema.hpp"
 #include "nlbtc/text.hpp"
+#include "control_words.hpp"
 
 namespace nlbtc::frontend {
 namespace {
-
-std::vector<std::string> split_tokens(std::string_view text) { return nn::tokenize(text); }
-
-std::string join_tokens(const std::vector<std::string>& tokens) {
-  std::string out;
-  for (const std::string& token : tokens) {
-    if (!out.empty()) out += ' ';
-    out += token;
-  }
-  return out;
-}
 
 SourceRange whole_line(const SourceFile& file, int line) {
   const auto length = static_cast<int>(file.line(line).size());
@@ -30,11 +20,31 @@ SourceRange whole_line(const SourceFile& file, int line) {
 struct Command {
   int line = 0;
   text::Utterance utterance;
+  // Control words (issue 11): the skeleton its clause groups go into; refused: an
+  // error in them was reported.
+  std::optional<control::Structure> control;
+  bool refused = false;
 };
 
 bool is_count_token(const std::vector<std::string>& tokens, std::size_t k) {
   return k + 1 < tokens.size() && !tokens[k].empty() &&
          tokens[k].find_first_not_of("0123456789") == std::string::npos && tokens[k + 1] == "times";
+}
+
+// "yaw s0" with no unit word after the number: the seed says it that way only
+// inside a longer command ("yaw s3 then ..."), and as a group of its own the
+// model read it as roll (bare "roll s0" is the seed's commonest roll). The seed's
+// commonest yaw and pitch are "yaw s0 units" / "pitch s0 units" (158 / 225), and
+// "units" means what no unit means (the port's own), so the model reads that.
+// Done here, on what the model reads, because the text stage's tokens are the
+// seed's wording (its coverage test) and the value already knows it has no unit.
+void add_port_unit_to_bare_rotations(std::vector<std::string>& tokens) {
+  for (std::size_t k = 0; k + 1 < tokens.size(); ++k) {
+    if ((tokens[k] != "yaw" && tokens[k] != "pitch") || !lf::parse_placeholder(tokens[k + 1])) continue;
+    const bool unit_follows = k + 2 < tokens.size() && (tokens[k + 2] == "units" || tokens[k + 2] == "degrees" ||
+                                                        tokens[k + 2] == "radians" || tokens[k + 2] == "degreess");
+    if (!unit_follows) tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(k + 2), "units");
+  }
 }
 
 // One clause group as the model reads it: its own placeholders s0, s1 ... and
@@ -69,6 +79,7 @@ LocalGroup localize(const text::Utterance& utterance, const text::ClauseGroup& g
     }
     local.tokens.push_back(std::move(token));
   }
+  add_port_unit_to_bare_rotations(local.tokens);
   for (std::size_t k = 0; k < local.tokens.size(); ++k)
     if (is_count_token(local.tokens, k)) local.context.counts.push_back(std::stoll(local.tokens[k]));
   local.context.routines = static_cast<int>(local.routine_of_local.size());
@@ -169,19 +180,6 @@ text::ByteRange group_bytes(const text::Utterance& utterance, const text::Clause
   return {utterance.token_sources[group.begin].begin, utterance.token_sources[group.end - 1].end};
 }
 
-// Words that name something the schema does (after the text stage's
-// canonical pass). A clause without one of them is not a command.
-constexpr std::string_view kActionWords[] = {
-    "move",    "go",       "advance",  "walk",     "stroll",   "proceed",   "prance",   "zigzag",    "weave",
-    "swerve",  "veer",     "maneuver", "roll",     "pitch",    "yaw",       "pivot",    "turn",      "rotate",
-    "spin",    "tip",      "flatten",  "say",      "speak",    "tell",      "utter",    "vocalize",  "communicate",
-    "ay",      "saying",   "mention",  "announce", "shout",    "bring",     "give",     "deliver",   "escort",
-    "guide",   "carry",    "find",     "detect",   "locate",   "look",      "aquire",   "search",    "seek",
-    "spot",    "grab",     "pick",     "get",      "fetch",    "retrieve",  "collect",  "clean",     "wash",
-    "scrub",   "declutter", "tidy",    "do",       "perform",  "execute",   "complete", "conclude",  "gate",
-    "goal",    "run",      "repeat",   "retry",    "try",      "keep",      "swim",     "descend",   "ascend",
-    "dive",    "rise",     "talk",     "greet",    "stroll",   "skidaddle", "level",
-};
 
 bool is_value_token(std::string_view token) {
   return lf::parse_placeholder(token) || lf::parse_routine(token) ||
@@ -218,6 +216,23 @@ std::string action_list(const Schema& schema) {
   return out;
 }
 
+// Only the tasks and cleaning the area take no value; a clause with no value
+// and no word naming one of them ("pitch up", "dive", "find the") has nothing
+// the model could place, and it answered with a task that looks right ("pitch
+// up" -> gate).
+bool lacks_what_its_action_needs(const text::Utterance& utterance, const text::ClauseGroup& group) {
+  static constexpr std::string_view no_value_words[] = {"gate",  "goal",  "competition", "contest", "pool",
+                                                        "win",   "clean", "wash",        "scrub",   "declutter",
+                                                        "tidy"};
+  for (std::size_t k = group.begin; k < group.end; ++k) {
+    const std::string& token = utterance.tokens[k];
+    if (lf::parse_placeholder(token) || lf::parse_routine(token)) return false;
+    if (std::find(std::begin(no_value_words), std::end(no_value_words), token) != std::end(no_value_words))
+      return false;
+  }
+  return true;
+}
+
 // Every word of a clause must be one the model was trained on (or a value)
 // and some word must name an action (a verb of the seed's, or an action's LF
 // name): otherwise the clause is refused instead of guessed. The model's
@@ -236,8 +251,7 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       if (lf::parse_routine(token)) has_action = true;
       continue;
     }
-    if (std::find(std::begin(kActionWords), std::end(kActionWords), token) != std::end(kActionWords) ||
-        schema.find_by_lf_name(token) != nullptr)
+    if (text::is_action_verb(token) || schema.find_by_lf_name(token) != nullptr)
       has_action = true;
     if (!vocabulary.contains(token)) {
       const text::ByteRange source = utterance.token_sources[k];
@@ -246,7 +260,7 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       if (first_unplaced == group.end) first_unplaced = k;
     }
   }
-  if (unplaced.empty() && has_action) return true;
+  if (unplaced.empty() && has_action && !lacks_what_its_action_needs(utterance, group)) return true;
   // "run patrol twice" with no line "patrol: ...".
   if (first_unplaced < group.end && first_unplaced > group.begin) {
     const std::string& verb = utterance.tokens[first_unplaced - 1];
@@ -261,7 +275,8 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
   std::string message = "cannot understand \"" + clause + "\": ";
   if (!unplaced.empty()) {
     message += "could not place " + quoted_list(unplaced);
-    std::vector<std::string> candidates(std::begin(kActionWords), std::end(kActionWords));
+    std::vector<std::string> candidates = text::action_verbs();
+    for (const ActionSpec& action : schema.actions()) candidates.push_back(action.lf_name);
     std::vector<std::string> suggestions;
     for (const std::string& word : unplaced) {
       std::string lower = word;
@@ -276,6 +291,9 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       for (std::size_t k = 0; k < suggestions.size(); ++k) message += (k ? ", " : "") + suggestions[k];
       message += "?)";
     }
+  } else if (has_action) {
+    message += "it gives no number, object or words to act on (say how far or what, e.g. \"pitch up 10 degrees\", "
+               "\"find the red buoy\")";
   } else {
     message += "no word of it names an action";
   }
@@ -294,7 +312,7 @@ std::string decode_anonymized(std::string_view anonymized_utterance, const Decod
   decode.n_best = 1;
   decode.max_length = options.max_length;
   if (options.constrained) decode.constraint = make_constraint(model.target_vocabulary(), schema, context);
-  const std::vector<std::string> tokens = split_tokens(anonymized_utterance);
+  const std::vector<std::string> tokens = lf::split_lf_tokens(anonymized_utterance);
   const std::vector<nn::Hypothesis> best = model.decode(tokens, decode);
   if (best.empty() || !best.front().complete) return {};
   return model.join(best.front());
@@ -325,6 +343,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       diagnostics.error(whole_line(file, line), "nothing to do in this command");
       continue;
     }
+    if (result.utterance.label && control::is_control_label(*result.utterance.label)) result.utterance.label.reset();
     if (result.utterance.label) {
       if (std::find(routines.begin(), routines.end(), *result.utterance.label) != routines.end()) {
         const auto begin = static_cast<int>(result.utterance.label_source.begin) + 1;
@@ -334,12 +353,22 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       }
       routines.push_back(*result.utterance.label);
     }
-    commands.push_back(Command{line, std::move(result.utterance)});
+    commands.push_back(Command{line, std::move(result.utterance), std::nullopt, false});
   }
   for (Command& command : commands) {
     std::optional<std::string> label = command.utterance.label;
     command.utterance = text::anonymize(file.line(command.line), text_options).utterance;
     command.utterance.label = std::move(label);
+    control::Result structure = control::structure(file.line(command.line), text_options);
+    text::report(structure.errors, command.line, diagnostics);
+    command.refused = !structure.errors.empty();
+    if (structure.structure) {
+      text::Utterance& leaves = structure.structure->utterance;  // keeps the line's routine label
+      leaves.label = std::move(command.utterance.label);
+      leaves.label_source = command.utterance.label_source;
+      command.utterance = std::move(leaves);
+      command.control = std::move(structure.structure);
+    }
   }
 
   // Pass 2: each clause group decoded on its own (short inputs, re-anonymised),
@@ -350,7 +379,8 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
   for (Command& command : commands) {
     text::Utterance& utterance = command.utterance;
     const std::string_view line_text = file.line(command.line);
-    bool ok = !utterance.groups.empty();
+    if (command.refused) continue;
+    bool ok = !utterance.groups.empty() || command.control;  // "wait 5 seconds" has no clause
     if (!ok) diagnostics.error(whole_line(file, command.line), "nothing to do in this command");
     for (const text::ClauseGroup& group : utterance.groups)
       ok = check_group(utterance, group, line_text, command.line, model.source_vocabulary(), schema, diagnostics) && ok;
@@ -358,7 +388,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
     std::vector<std::vector<std::string>> steps;
     for (const text::ClauseGroup& group : utterance.groups) {
       const LocalGroup local = localize(utterance, group);
-      const std::string lf = decode_anonymized(join_tokens(local.tokens), local.context, model, schema, options);
+      const std::string lf = decode_anonymized(lf::join_lf_tokens(local.tokens), local.context, model, schema, options);
       if (lf.empty()) {
         const text::ByteRange bytes = group_bytes(utterance, group);
         diagnostics.error(range_of(command.line, bytes),
@@ -367,7 +397,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
         ok = false;
         continue;
       }
-      std::vector<std::string> lf_tokens = split_tokens(lf);
+      std::vector<std::string> lf_tokens = lf::split_lf_tokens(lf);
       for (std::string& token : lf_tokens) {
         if (auto value = lf::parse_placeholder(token); value && *value < static_cast<int>(local.value_of_local.size())) {
           token = lf::placeholder_token(local.value_of_local[*value]);
@@ -395,7 +425,8 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
       joined.emplace_back(")");
     }
     joined.emplace_back(")");
-    const std::string named_lf = join_tokens(joined);
+    if (command.control) joined = control::assemble(*command.control, steps);
+    const std::string named_lf = lf::join_lf_tokens(joined);
     DiagnosticList local;
     SourceFile lf_source(file.name(), named_lf);
     ast::Program parsed = parse_lf(lf_source, local, ParseOptions{SourcePosition{command.line, 1}});

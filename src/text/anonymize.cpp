@@ -130,6 +130,11 @@ class Scanner {
       spelling = "100", k += 2;
     } else if (word_is(k, "hundred")) {
       spelling = "100", k += 1;
+    } else if (word_is(k, "half") && (word_is(k + 1, "a") || word_is(k + 1, "an")) && k + 2 < items_.size() &&
+               unit_word_for_one(items_[k + 2].text)) {
+      spelling = "0.5", k += 2;  // "dive half a meter"
+    } else if ((word_is(k, "a") || word_is(k, "an")) && k + 1 < items_.size() && unit_word_for_one(items_[k + 1].text)) {
+      spelling = "1", k += 1;  // "go up a meter", "turn an extra degree": one of the unit
     } else if (word_is(k, "a") && word_is(k + 1, "half")) {
       spelling = "0.5", k += 2;
     } else if (word_is(k, "half")) {
@@ -161,6 +166,15 @@ class Scanner {
     return NumberWords{k - i, value, spelling};
   }
 
+  // Unit words that "a" / "an" may count: spelled out, so "a m" or "an in" is no number.
+  static bool unit_word_for_one(std::string_view word) {
+    for (std::string_view unit : {"meters", "meter", "metre", "foot", "feet", "yard", "inches", "inch", "degrees",
+                                  "radian", "centimeters", "centimeter", "centimetre", "millimeter", "millimetre",
+                                  "kilometer", "kilometre"})
+      if (word == unit) return true;
+    return false;
+  }
+
   void merge_number_words() {
     std::vector<Item> merged;
     merged.reserve(items_.size());
@@ -174,6 +188,8 @@ class Scanner {
         merged_number.source = ByteRange{items_[i].source.begin, items_[last].source.end};
         merged.push_back(std::move(merged_number));
         i += number->consumed;
+        if (i < items_.size() && items_[i].kind == ItemKind::Word)  // "a foot": the unit's spelling after a number
+          items_[i].text = std::string(lexicon::respell(items_[i].text, true));
       } else {
         merged.push_back(std::move(items_[i++]));
       }
@@ -278,6 +294,12 @@ class Scanner {
   // "and if that fails ...")?
   bool clause_follows(std::size_t k) const {
     if (starts_command(k)) return true;
+    // "find the buoy and photograph it": a word and a pronoun read as a verb and
+    // its object, so the clause is one of its own (and refused if the verb is unknown)
+    // instead of part of the name.
+    if (k + 1 < items_.size() && items_[k].kind == ItemKind::Word && !lexicon::is_article(items_[k].text) &&
+        !lexicon::is_pronoun(items_[k].text) && (word_is(k + 1, "it") || word_is(k + 1, "them")) && boundary_at(k + 2))
+      return true;
     std::size_t length = 0;
     const auto* connector = connector_at(k, length);
     return connector != nullptr && connector->strength == ConnectorStrength::Strong;
@@ -539,8 +561,14 @@ class Scanner {
   }
 
   // After the object: "bring the sample back", "pick it up".
+  // A particle ends the object when the phrase would end after it anyway
+  // ("bring the sample back up to 4 times", "bring the net back to me").
+  bool final_particle_at(std::size_t k, bool pick) const {
+    return particle_at(k, pick) && (boundary_at(k + 1) || phrase_stop(k + 1, ValueKind::Object, k + 1));
+  }
+
   std::size_t skip_final_particle(std::size_t k, bool pick) const {
-    if (particle_at(k, pick) && boundary_at(k + 1)) return k + 1;
+    if (final_particle_at(k, pick)) return k + 1;
     return k;
   }
 
@@ -582,7 +610,7 @@ class Scanner {
     if (kind != ValueKind::Words && items_[j].kind == ItemKind::Word && lexicon::is_pronoun(items_[j].text))
       return j;  // "bring it back": no value, the words stay
     std::size_t k = j;
-    while (!phrase_stop(k, kind, j) && !(kind != ValueKind::Words && k > j && particle_at(k, pick) && boundary_at(k + 1)))
+    while (!phrase_stop(k, kind, j) && !(kind != ValueKind::Words && k > j && final_particle_at(k, pick)))
       ++k;
     std::size_t last = k - 1;
     while (last > j && items_[last].kind == ItemKind::Punct) --last;
