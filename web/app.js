@@ -16,7 +16,7 @@
     ['find the orange buoy, otherwise say "no orange buoy"', "text"],
     ["keep trying to grab object marker up to 3 times", "text"],
     ['say "starting"\nsearch: yaw 45 units then find the red buoy\nrun search twice\nsurface 1 m', "text"],
-    ["fnd the red buoy then mvoe forward 2 m", "text"],
+    ["go to the gaol then mvoe forward 2 m", "text"],
     ["( seq ( move ( x lambda ( $0 ( 2.5 ) ) ) ) ( say ( words lambda ( $1 ( \"done\" ) ) ) ) )", "lf"],
   ];
 

@@ -138,6 +138,10 @@ class Schema {
 // port type, duplicate IDs) are appended to `diagnostics` against `source`.
 std::optional<Schema> load_schema(const SourceFile& source, DiagnosticList& diagnostics);
 
+// Levenshtein distance with adjacent transpositions (optimal string alignment):
+// "mvoe" and "gaol" are one edit from "move" and "goal".
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
 // Closest name by edit distance, for "did you mean" hints; empty when nothing is close.
 std::string closest_name(const std::string& wrong, const std::vector<std::string>& candidates);
 

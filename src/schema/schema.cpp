@@ -146,7 +146,6 @@ const char* to_string(PortType type) {
 
 namespace {
 
-
 constexpr std::string_view kBuiltinNodeIds[] = {
     "AlwaysFailure", "AlwaysSuccess", "Delay", "EntryUpdatedAction", "Fallback", "ForceFailure",
     "ForceSuccess", "IfThenElse", "Inverter", "KeepRunningUntilFailure", "LoopBool", "LoopDouble",
@@ -156,8 +155,8 @@ constexpr std::string_view kBuiltinNodeIds[] = {
     "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "Timeout", "TryCatch", "UnsetBlackboard",
     "WaitValueUpdate", "WasEntryUpdated", "WhileDoElse", "EntryUpdatedDecorator", "SubTreePlus"};
 
-// Levenshtein distance with adjacent transpositions (optimal string alignment),
-// so "mvoe" is one edit away from "move".
+}  // namespace
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   const std::size_t n = a.size();
   const std::size_t m = b.size();
@@ -175,6 +174,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   }
   return d[n][m];
 }
+
+namespace {
 
 std::string lower_ascii(std::string_view text) {
   std::string out(text);

@@ -160,7 +160,10 @@ TEST(ServerApi, V3FormatAndBeamAreHonoured) {
 
 TEST(ServerApi, ErrorsAreOnTheirWordsWithClickableFixes) {
   RunningServer s;
-  const Answer a = post(s, text_request("fnd the red buoy then mvoe forward 2 m").dump());
+  // "mvoe" is a typo the text stage reads as "move" (a warning with its fix);
+  // "gaol" is a word it cannot place, refused with a did-you-mean.
+  const std::string command = "go to the gaol then mvoe forward 2 m";
+  const Answer a = post(s, text_request(command).dump());
   ASSERT_EQ(a.status, 200) << a.raw;
   EXPECT_EQ(a.body["ok"], false);
   EXPECT_EQ(a.body["xml"], "");
@@ -169,13 +172,13 @@ TEST(ServerApi, ErrorsAreOnTheirWordsWithClickableFixes) {
   ASSERT_EQ(d.size(), 2u) << d.dump(2);
   EXPECT_EQ(d[0]["severity"], "warning");
   EXPECT_EQ(d[0]["message"], "read \"mvoe\" as \"move\"");
-  EXPECT_EQ(d[0]["fixes"], json::parse(R"([{"line":1,"col":23,"end_col":27,"replacement":"move","label":"mvoe \u2192 move"}])"));
+  EXPECT_EQ(d[0]["fixes"], json::parse(R"([{"line":1,"col":21,"end_col":25,"replacement":"move","label":"mvoe \u2192 move"}])"));
   EXPECT_EQ(d[1]["severity"], "error");
   EXPECT_EQ(d[1]["line"], 1);
-  EXPECT_EQ(d[1]["col"], 1);
-  EXPECT_EQ(d[1]["end_col"], 4);
-  EXPECT_EQ(d[1]["fixes"], json::parse(R"([{"line":1,"col":1,"end_col":4,"replacement":"find","label":"fnd \u2192 find"}])"));
-  EXPECT_EQ(a.body["rendered"], shipped().compile_text("fnd the red buoy then mvoe forward 2 m", "input").rendered_diagnostics());
+  EXPECT_EQ(d[1]["col"], 11);
+  EXPECT_EQ(d[1]["end_col"], 15);
+  EXPECT_EQ(d[1]["fixes"], json::parse(R"([{"line":1,"col":11,"end_col":15,"replacement":"goal","label":"gaol \u2192 goal"}])"));
+  EXPECT_EQ(a.body["rendered"], shipped().compile_text(command, "input").rendered_diagnostics());
 }
 
 TEST(ServerApi, UnknownActionInAnLfOffersTheClosestAction) {

@@ -174,21 +174,21 @@ try {
   check(fs.readFileSync(file, "utf8") === cli, "the downloaded mission.xml is byte for byte `nlbtc FILE --emit xml`");
 
   // ---- an error on its words, and its fix clicked ----
-  await typeInto(page, "fnd the red buoy then mvoe forward 2 m");
+  await typeInto(page, "go to the gaol then mvoe forward 2 m");
   const marks = await page.$$eval("#backdrop mark", (m) => m.map((e) => [e.className, e.textContent]));
-  check(JSON.stringify(marks) === JSON.stringify([["error", "fnd"], ["warning", "mvoe"]]),
+  check(JSON.stringify(marks) === JSON.stringify([["error", "gaol"], ["warning", "mvoe"]]),
         "the error and the warning underline their words", JSON.stringify(marks));
   const problems = await page.$$eval("#diagnostics li", (l) => l.map((e) => e.textContent));
-  check(problems.some((p) => p.includes('cannot understand "fnd the red buoy"')), "the message is beside the words", problems.join(" | "));
+  check(problems.some((p) => p.includes('cannot understand "go to the gaol"')), "the message is beside the words", problems.join(" | "));
   check((await page.$eval("#readback", (e) => e.textContent)).startsWith("Nothing to read back"), "no blank page: the read-back says why");
   await page.screenshot({ path: path.join(out, "error.png"), fullPage: true });
   const before = await page.evaluate(() => Number(document.body.dataset.compiled));
-  await page.click('#diagnostics button.fix[aria-label="fix: fnd \u2192 find"]');
+  await page.click('#diagnostics button.fix[aria-label="fix: gaol \u2192 goal"]');
   await page.waitForFunction((n) => Number(document.body.dataset.compiled) > n, {}, before);
   await compiled(page);
-  check(await page.$eval("#commands", (b) => b.value) === "find the red buoy then mvoe forward 2 m", "clicking the fix rewrites the word");
+  check(await page.$eval("#commands", (b) => b.value) === "go to the goal then mvoe forward 2 m", "clicking the fix rewrites the word");
   check(await page.$eval("#status", (e) => e.textContent) === "compiled: 1 tree", "after the fix it compiles");
-  check((await page.$eval("#readback", (e) => e.textContent)) === '1. find "red buoy"\n2. move forward 2 m (x = +2)\n',
+  check((await page.$eval("#readback", (e) => e.textContent)) === '1. perform the goal task\n2. move forward 2 m (x = +2)\n',
         "the read-back of the fixed command");
 
   // ---- keyboard only: Tab to the warning's fix, Enter applies it ----
@@ -203,7 +203,7 @@ try {
   await page.keyboard.press("Enter");
   await page.waitForFunction((n) => Number(document.body.dataset.compiled) > n, {}, beforeKey);
   await compiled(page);
-  check(await page.$eval("#commands", (b) => b.value) === "find the red buoy then move forward 2 m", "Enter on the fix applies it");
+  check(await page.$eval("#commands", (b) => b.value) === "go to the goal then move forward 2 m", "Enter on the fix applies it");
   check(await page.$$eval("#backdrop mark", (m) => m.length) === 0, "no underline is left once fixed");
   await page.keyboard.down("Alt"); await page.keyboard.press("3"); await page.keyboard.up("Alt");
   check(await page.evaluate(() => document.activeElement.id) === "tree-title", "Alt+3 jumps to the tree");
