@@ -46,7 +46,12 @@ install(TARGETS ${NLBTC_EXPORTED_LIBRARIES} ${NLBTC_EXPORTED_HELPERS} nlbtc_pack
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS nlbtc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/nlbtc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+# The headers of the exported libraries only: the server, speech and dry-run
+# libraries are the CLI's (they would drag cpp-httplib, PocketSphinx and
+# BehaviorTree.CPP into every consumer), so their headers stay out too.
+install(DIRECTORY include/nlbtc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "server.hpp" EXCLUDE PATTERN "speech.hpp" EXCLUDE PATTERN "speech_model.hpp" EXCLUDE
+        PATTERN "run.hpp" EXCLUDE)
 install(EXPORT nlbtcTargets NAMESPACE nlbtc:: DESTINATION ${NLBTC_INSTALL_CMAKEDIR})
 
 # What the libraries and the executable read at run time.
