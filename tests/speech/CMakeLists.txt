@@ -8,8 +8,10 @@ target_compile_definitions(wav_test PRIVATE NLBTC_EXPECT_POCKETSPHINX=$<BOOL:${N
 set(cmudict /usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict)
 if(EXISTS ${cmudict})
   # The shipped model/robot.lm and robot.dic are what `nlbtc speech-model` writes from the shipped sources.
+  # Cross-compiled, the binary runs through the emulator (qemu), as in nlbtc_add_test.
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " speech_emulator)
   add_test(NAME SpeechModel.ShippedFilesAreUpToDate
-           COMMAND ${CMAKE_COMMAND} -DNLBTC=$<TARGET_FILE:nlbtc> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           COMMAND ${CMAKE_COMMAND} -DNLBTC=$<TARGET_FILE:nlbtc> "-DEMULATOR=${speech_emulator}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

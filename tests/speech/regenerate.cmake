@@ -1,5 +1,6 @@
 # Runs `nlbtc speech-model` into OUT and fails unless it wrote the shipped files byte for byte.
-execute_process(COMMAND ${NLBTC} speech-model -o ${OUT} WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE status)
+separate_arguments(emulator UNIX_COMMAND "${EMULATOR}")
+execute_process(COMMAND ${emulator} ${NLBTC} speech-model -o ${OUT} WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "nlbtc speech-model failed (${status})")
 endif()
