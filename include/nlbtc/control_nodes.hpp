@@ -53,10 +53,21 @@ struct ControlNodeSpec {
   // roles, one label per child position instead ("if:", "then:", "else:").
   std::string_view heading;
   std::array<std::string_view, 3> child_labels{};
+  // Written (a leaf of this BT.CPP ID) as the last child when the LF leaves the
+  // optional last child out. BT.CPP's IfThenElse and WhileDoElse with two
+  // children return FAILURE when the condition fails, so "if you find the
+  // buoy, grab it, then surface" would abort the mission whenever the buoy is
+  // not there; an operator's "if" without "otherwise" means "otherwise
+  // nothing", which is an AlwaysSuccess else-branch.
+  std::string_view implicit_last_child;
 
   std::span<const ArgSpec> arguments() const { return {args.data(), arg_count}; }
   bool is_list() const { return max_children == kAnyNumberOfChildren; }
   bool takes_children(int n) const { return n >= min_children && (is_list() || n <= max_children); }
+  // Whether a node with `children` children gets implicit_last_child written after them.
+  bool adds_implicit_last_child(std::size_t children) const {
+    return !implicit_last_child.empty() && !is_list() && children < static_cast<std::size_t>(max_children);
+  }
   // "exactly 1 child", "2 or 3 children", "at least 1 child", "no children".
   std::string children_text() const;
 };
@@ -75,31 +86,32 @@ inline constexpr ArgSpec duration(std::string_view v4_port, std::string_view v3_
 // v3 tags follow BehaviorTree.CPP 3.8's bt_factory.cpp: it has no Sleep and no
 // RunOnce (both new in 4.0); its Parallel counts are success_threshold/failure_threshold.
 inline constexpr std::array<ControlNodeSpec, 13> kControlNodes{{
-    {"if", "IfThenElse", "IfThenElse", 2, 3, {}, 0, "( if COND THEN [ELSE] )", "", {"if:", "then:", "otherwise:"}},
+    {"if", "IfThenElse", "IfThenElse", 2, 3, {}, 0, "( if COND THEN [ELSE] )", "", {"if:", "then:", "otherwise:"},
+     "AlwaysSuccess"},
     {"while", "WhileDoElse", "WhileDoElse", 2, 3, {}, 0, "( while COND DO [ELSE] )", "",
-     {"while this succeeds:", "do:", "otherwise:"}},
+     {"while this succeeds:", "do:", "otherwise:"}, "AlwaysSuccess"},
     {"reactive_seq", "ReactiveSequence", "ReactiveSequence", 1, kAnyNumberOfChildren, {}, 0,
-     "( reactive_seq NODE+ )", "in order, re-checking the earlier steps on every tick:", {}},
+     "( reactive_seq NODE+ )", "in order, re-checking the earlier steps on every tick:", {}, ""},
     {"reactive_fallback", "ReactiveFallback", "ReactiveFallback", 1, kAnyNumberOfChildren, {}, 0,
-     "( reactive_fallback NODE+ )", "try in order, re-checking the earlier ones on every tick:", {}},
+     "( reactive_fallback NODE+ )", "try in order, re-checking the earlier ones on every tick:", {}, ""},
     {"parallel", "Parallel", "Parallel", 1, kAnyNumberOfChildren,
      {control_detail::count("success_count", "success_threshold", "success count"),
       control_detail::count("failure_count", "failure_threshold", "failure count")},
-     2, "( parallel SUCC FAIL NODE+ )", "at the same time (done when {0} succeed, failed when {1} fail):", {}},
+     2, "( parallel SUCC FAIL NODE+ )", "at the same time (done when {0} succeed, failed when {1} fail):", {}, ""},
     {"timeout", "Timeout", "Timeout", 1, 1, {control_detail::duration("msec", "msec", "duration")}, 1,
-     "( timeout DUR NODE )", "within {0}:", {}},
+     "( timeout DUR NODE )", "within {0}:", {}, ""},
     {"delay", "Delay", "Delay", 1, 1, {control_detail::duration("delay_msec", "delay_msec", "duration")}, 1,
-     "( delay DUR NODE )", "after waiting {0}:", {}},
+     "( delay DUR NODE )", "after waiting {0}:", {}, ""},
     {"sleep", "Sleep", "", 0, 0, {control_detail::duration("msec", "", "duration")}, 1, "( sleep DUR )",
-     "wait {0}", {}},
-    {"invert", "Inverter", "Inverter", 1, 1, {}, 0, "( invert NODE )", "succeed if this fails:", {}},
+     "wait {0}", {}, ""},
+    {"invert", "Inverter", "Inverter", 1, 1, {}, 0, "( invert NODE )", "succeed if this fails:", {}, ""},
     {"force_success", "ForceSuccess", "ForceSuccess", 1, 1, {}, 0, "( force_success NODE )",
-     "even if it fails:", {}},
+     "even if it fails:", {}, ""},
     {"force_failure", "ForceFailure", "ForceFailure", 1, 1, {}, 0, "( force_failure NODE )",
-     "fail even if it succeeds:", {}},
+     "fail even if it succeeds:", {}, ""},
     {"until_failure", "KeepRunningUntilFailure", "KeepRunningUntilFailure", 1, 1, {}, 0,
-     "( until_failure NODE )", "until it fails:", {}},
-    {"once", "RunOnce", "", 1, 1, {}, 0, "( once NODE )", "only the first time:", {}},
+     "( until_failure NODE )", "until it fails:", {}, ""},
+    {"once", "RunOnce", "", 1, 1, {}, 0, "( once NODE )", "only the first time:", {}, ""},
 }};
 
 // The row for an LF keyword, nullptr if none.

@@ -110,6 +110,9 @@ class DotWriter {
               for (const ast::NodePtr& child : control.children) {
                 if (child) edge(id, node(*child));
               }
+              if (control.spec->adds_implicit_last_child(control.children.size())) {
+                edge(id, emit(std::string(control.spec->implicit_last_child), "ellipse"));
+              }
               return id;
             },
         },

@@ -153,6 +153,9 @@ class ReadBack {
         line(depth, std::string(i < spec.child_labels.size() ? spec.child_labels[i] : "and:"));
         block(*control.children[i], depth + 1, step);
       }
+      if (spec.adds_implicit_last_child(control.children.size())) {
+        line(depth, std::string(spec.child_labels[control.children.size()]) + " nothing (carry on)");
+      }
       return;
     }
     const std::string heading = fill_in(spec.heading, control);

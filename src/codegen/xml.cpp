@@ -129,6 +129,10 @@ class XmlWriter {
     for (const ast::NodePtr& child : control.children) {
       if (child) write_node(*child);
     }
+    if (control.spec->adds_implicit_last_child(control.children.size())) {
+      out_.OpenElement(tag_names_.emplace_back(control.spec->implicit_last_child).c_str());
+      out_.CloseElement();
+    }
     out_.CloseElement();
   }
 

@@ -200,6 +200,10 @@ class RuleChecker {
       const char* msec = e.Attribute("msec");
       if (msec == nullptr || !is_integer(msec)) fail(where(e) + ": Sleep needs an integer msec");
       check_ports(e, {"msec"});
+    } else if (tag == "AlwaysSuccess" || tag == "AlwaysFailure") {
+      // Built-in leaves in both 3.8 and 4.10, written by their tag in either format.
+      if (count_children(e) != 0) fail(where(e) + ": " + tag + " has children");
+      check_ports(e, {});
     } else if (tag == "SubTree") {
       const char* id = e.Attribute("ID");
       if (id == nullptr) {
@@ -386,6 +390,9 @@ class MockTicker {
       }
       return tick(*trees_.at(id)->FirstChildElement(), depth + 1);
     }
+    // Built-in leaves are not the robot's actions: BT.CPP runs them without a trace line.
+    if (tag == "AlwaysSuccess") return true;
+    if (tag == "AlwaysFailure") return false;
     const bool explicit_form = tag == "Action" || tag == "Condition";
     std::string id = explicit_form && e.Attribute("ID") != nullptr ? e.Attribute("ID") : std::string(tag);
     std::string entry = id;

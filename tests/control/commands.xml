@@ -56,6 +56,7 @@
           </Timeout>
         </Inverter>
         <Move z="2"/>
+        <AlwaysSuccess/>
       </IfThenElse>
     </Sequence>
   </BehaviorTree>
@@ -64,6 +65,7 @@
       <WhileDoElse>
         <Find val="buoy"/>
         <Move x="1"/>
+        <AlwaysSuccess/>
       </WhileDoElse>
     </Sequence>
   </BehaviorTree>

@@ -12,10 +12,12 @@
           <Action ID="Find" val="gate"/>
         </Inverter>
         <Action ID="Move" yaw="90"/>
+        <AlwaysSuccess/>
       </IfThenElse>
       <WhileDoElse>
         <Action ID="Find" val="flare"/>
         <Action ID="Move" x="1"/>
+        <AlwaysSuccess/>
       </WhileDoElse>
       <WhileDoElse>
         <Action ID="Find" val="wall"/>

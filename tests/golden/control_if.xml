@@ -12,10 +12,12 @@
           <Find val="gate"/>
         </Inverter>
         <Move yaw="90"/>
+        <AlwaysSuccess/>
       </IfThenElse>
       <WhileDoElse>
         <Find val="flare"/>
         <Move x="1"/>
+        <AlwaysSuccess/>
       </WhileDoElse>
       <WhileDoElse>
         <Find val="wall"/>
