@@ -989,10 +989,16 @@ class Parser {
       kind = "parallel";
     }
     if (!head) return std::vector<Node>{};
-    // "while the buoy is visible keep going forward 1 meter": the loop is the while's own
+    // "while the buoy is visible keep going forward 1 meter" is refused: WhileDoElse is not
+    // a loop, and under a repeat it would not stop either, because an action used as its
+    // condition (Find: a stateful action) keeps its first SUCCESS until the node ends. Plain
+    // BT.CPP nodes cannot say "repeat D while C, fail if D fails" without the blackboard.
     if (kind == "while" && rest.front().head == "repeat" && rest.front().args == std::vector<std::string>{"-1"}) {
-      Node body = std::move(rest.front().children.front());
-      rest.front() = std::move(body);
+      error(offset, "cannot loop \"while " + text_of(first) +
+                        "\": BehaviorTree.CPP checks an action such as find only once there, so the robot "
+                        "would never stop; say how many times (\"go forward 1 meter 5 times\") or until "
+                        "what (\"keep going forward 1 meter until you find the gate\")");
+      return std::vector<Node>{};
     }
     std::vector<Node> kids;
     kids.push_back(std::move(*head));

@@ -304,8 +304,6 @@ INSTANTIATE_TEST_SUITE_P(Constructs, Skeleton, ::testing::Values(
          "( seq ( timeout ( 1 min ) ( retry -1 [find the s0] ) ) )"},
     Case{"search for the buoy for 2 minutes, and if you can't find it, go to the goal",
          "( seq ( fallback ( timeout ( 2 min ) [look for the s0] ) [do the goal task] ) )"},
-    Case{"while the buoy is visible keep going forward 1 meter",
-         "( seq ( while [find the s0] [move s1 in the x direction] ) )"},
     Case{"do the gate task, even if it fails, then do the goal task",
          "( seq ( force_success [do the gate task] ) [do the goal task] )"},
     Case{"forever, look for the flare and say \"flare\"",
@@ -452,7 +450,11 @@ INSTANTIATE_TEST_SUITE_P(BadControlWords, Refused, ::testing::Values(
     Refusal{"grab the net until", 14,
             "expected when to stop after \"until\""},
     Refusal{"keep forever", 1,
-            "expected an action in \"keep forever\""}));
+            "expected an action in \"keep forever\""},
+    Refusal{"while the buoy is visible keep going forward 1 meter", 1,
+            "cannot loop \"while the buoy is visible\": BehaviorTree.CPP checks an action such as find only "
+            "once there, so the robot would never stop; say how many times (\"go forward 1 meter 5 times\") "
+            "or until what (\"keep going forward 1 meter until you find the gate\")"}));
 
 // The leaves' words keep the bytes of the line they came from, so an error in a
 // leaf points at what the operator typed (a rewritten word at the word it replaces).
