@@ -4,7 +4,19 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   return()
 endif()
 
-add_executable(fuzz_lf_parser fuzz_lf_parser.cpp)
-target_compile_options(fuzz_lf_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_options(fuzz_lf_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_lf_parser PRIVATE nlbtc_grammar nlbtc_warnings)
+# The libraries a target reads its input through get coverage instrumentation
+# (fuzzer-no-link) and the same sanitizers, so findings inside them are seen.
+foreach(library nlbtc_text nlbtc_speech)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endforeach()
+
+function(nlbtc_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE ${ARGN} nlbtc_warnings)
+endfunction()
+
+nlbtc_fuzz_target(fuzz_lf_parser nlbtc_grammar)
+nlbtc_fuzz_target(fuzz_text_stage nlbtc_text)
+nlbtc_fuzz_target(fuzz_wav nlbtc_speech)
