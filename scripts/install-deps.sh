@@ -22,6 +22,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes
   qemu-user                  # CI runs the CLI on an emulated CPU without AVX2 (and aarch64 programs)
+  ccache                     # CI keeps compiled objects in its cache folder between runs
   # nlbtc serve (src/server): the HTTP server and JSON; chromium and node run the page's browser
   # test (tests/web/setup.sh installs puppeteer-core from its package-lock.json; no browser download)
   libcpp-httplib-dev nlohmann-json3-dev
