@@ -119,7 +119,11 @@ class Filler {
     } else if (kind < 80) {
       digits = std::to_string(100 + 5 * rng_.below(60));
     } else if (kind < 95) {
-      digits = std::to_string(rng_.below(10)) + "." + std::to_string(1 + rng_.below(9));
+      // Two draws in two statements: the operands of one `+` may be evaluated in either order, and
+      // compilers for other CPUs choose differently (aarch64 wrote another LM than x86-64).
+      const std::size_t whole = rng_.below(10);
+      const std::size_t tenths = 1 + rng_.below(9);
+      digits = std::to_string(whole) + "." + std::to_string(tenths);
     } else {
       digits = "-" + std::to_string(1 + rng_.below(10));
     }
