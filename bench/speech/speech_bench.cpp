@@ -3,22 +3,31 @@
 // of recognition / audio duration, one thread) and peak memory.
 //
 //   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--out HEARD.tsv]
+//                [--alternatives N [--alternatives-out ALL.tsv]]
 //   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
 //   speech_bench --spoken-form-with-pauses      the same with "," where a speaker pauses (commas, semicolons)
 //   speech_bench --command-form < spoken.txt    what listen compiles for it, numbers as digits
 //
 // LIST: one "WAV<TAB>reference words<TAB>rest" line per recording; HEARD.tsv gets
 // "WAV<TAB>what was heard (digits)<TAB>hearing<TAB>confidence<TAB>words<TAB>rest" for run.sh to score.
+// With --alternatives N > 1 the N best hypotheses are judged by the compiler as `nlbtc listen` does
+// (nlbtc::speech::choose_command; default model and schema) and the chosen one is "what was heard"; the error
+// rate is that of the chosen words. ALL.tsv gets every hypothesis, "WAV<TAB>k<TAB>confidence<TAB>compiles
+// (0/1)<TAB>command<TAB>words<TAB>rest", for trying other choices offline.
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "nlbtc/compiler.hpp"
 #include "nlbtc/speech.hpp"
+#include "nlbtc/speech_command.hpp"
 #include "nlbtc/speech_model.hpp"
 
 namespace {
@@ -72,7 +81,7 @@ int main(int argc, char** argv) {
   }
   nlbtc::speech::RecognizerOptions options;
   options.min_confidence = 0;
-  std::string list_path, out_path;
+  std::string list_path, out_path, all_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--lm") options.language_model = value;
@@ -80,6 +89,8 @@ int main(int argc, char** argv) {
     else if (flag == "--list") list_path = value;
     else if (flag == "--out") out_path = value;
     else if (flag == "--min-confidence") options.min_confidence = std::stod(value);
+    else if (flag == "--alternatives") options.alternatives = std::stoi(value);
+    else if (flag == "--alternatives-out") all_path = value;
     else if (flag == "--setting") {
       const std::size_t eq = value.find('=');
       options.decoder_settings.emplace_back(value.substr(0, eq), value.substr(eq + 1));
@@ -94,8 +105,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   const nlbtc::speech::Recognizer recognizer = nlbtc::speech::Recognizer::load(options);
-  std::ofstream out;
+  std::optional<nlbtc::Compiler> compiler;
+  if (options.alternatives > 1) compiler = nlbtc::Compiler::load();
+  std::ofstream out, all;
   if (!out_path.empty()) out.open(out_path);
+  if (!all_path.empty()) all.open(all_path);
+  double choose_seconds = 0;
   std::size_t errors = 0, reference_words = 0, utterances = 0, exact = 0, usable = 0;
   double audio = 0, cpu = 0;
   for (std::string line; std::getline(list, line);) {
@@ -108,7 +123,19 @@ int main(int argc, char** argv) {
     std::ifstream in(wav, std::ios::binary);
     std::stringstream bytes;
     bytes << in.rdbuf();
-    const nlbtc::speech::Transcript heard = recognizer.transcribe_wav(bytes.str(), wav);
+    const nlbtc::speech::Transcript recognized = recognizer.transcribe_wav(bytes.str(), wav);
+    nlbtc::speech::Transcript heard = recognized;
+    if (compiler) {
+      const auto started = std::chrono::steady_clock::now();
+      heard = nlbtc::speech::choose_command(*compiler, recognized, options.min_confidence, wav).heard;
+      choose_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      for (std::size_t k = 0; all && k < recognized.alternatives.size(); ++k) {
+        const nlbtc::speech::Hypothesis& h = recognized.alternatives[k];
+        const nlbtc::CompileResult r = compiler->compile_text(h.command, wav);
+        all << wav << '\t' << k << '\t' << h.confidence << '\t' << (r.ok() && r.has_output()) << '\t' << h.command
+            << '\t' << h.words << '\t' << rest << '\n';
+      }
+    }
     const std::vector<std::string> ref = words(reference), hyp = words(heard.words);
     const std::size_t e = edit_distance(ref, hyp);
     errors += e;
@@ -128,5 +155,8 @@ int main(int argc, char** argv) {
               utterances ? 100.0 * exact / utterances : 0.0);
   std::printf("usable (confidence >= %.2f) %zu  audio %.1f s  recognition CPU %.1f s  real-time factor %.3f  peak RSS %ld MB\n",
               options.min_confidence, usable, audio, cpu, audio > 0 ? cpu / audio : 0.0, usage.ru_maxrss / 1024);
+  if (compiler)
+    std::printf("hypotheses judged by the compiler: up to %d per recording, choosing took %.1f s (wall)\n",
+                options.alternatives, choose_seconds);
   return 0;
 }

@@ -52,6 +52,13 @@ enum class Hearing {
   LowConfidence,  // words, but too unsure to act on
 };
 
+// One of the recognizer's N best hypotheses.
+struct Hypothesis {
+  std::string words;      // as the recognizer wrote them ("dive two point five meters")
+  std::string command;    // numbers as digits, a pause as a comma ("dive 2.5 meters")
+  double confidence = 0;  // 0..1: the lowest posterior probability of one of its words
+};
+
 struct Transcript {
   Hearing hearing = Hearing::NothingHeard;
   std::string words;      // what the recognizer heard, as it wrote it ("dive two point five meters")
@@ -60,8 +67,16 @@ struct Transcript {
   std::string problem;    // why it is not usable (empty for Hearing::Command)
   double audio_seconds = 0;
   double decode_seconds = 0;  // CPU time spent recognizing
+  // The distinct hypotheses (RecognizerOptions::alternatives at most), best first: alternatives[0] is
+  // words/command/confidence. Empty when nothing was heard. A caller that can tell a command from a
+  // misrecognition (the compiler, include/nlbtc/speech_command.hpp) chooses among them with choose().
+  std::vector<Hypothesis> alternatives;
   bool usable() const { return hearing == Hearing::Command; }
 };
+
+// `heard` with alternatives[k] as what was heard, its hearing and problem judged
+// by `min_confidence` as Recognizer::transcribe does. k must be < alternatives.size().
+Transcript choose(const Transcript& heard, std::size_t k, double min_confidence);
 
 class SpeechError : public std::runtime_error {
  public:
@@ -73,6 +88,7 @@ struct RecognizerOptions {
   std::string language_model;  // ARPA file (nlbtc speech-model); required
   std::string dictionary;      // its pronunciations; required
   double min_confidence = 0.2; // below it a transcript is Hearing::LowConfidence
+  int alternatives = 1;        // how many distinct hypotheses (N-best) a Transcript lists, 1..64
   // PocketSphinx settings on top of nlbtc's ({"-lw", "8"}), for tuning.
   std::vector<std::pair<std::string, std::string>> decoder_settings;
 };
@@ -90,6 +106,7 @@ class Recognizer {
   Transcript transcribe(const Audio& audio) const;
   // decode_wav, then transcribe: the one call a server needs (throws AudioError).
   Transcript transcribe_wav(std::string_view bytes, std::string_view name) const;
+  const RecognizerOptions& options() const { return options_; }
 
  private:
   struct Decoder;

@@ -11,6 +11,7 @@
 #include "nlbtc/resources.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/speech.hpp"
+#include "nlbtc/speech_command.hpp"
 #include "nlbtc/speech_model.hpp"
 
 namespace nlbtc::cli {
@@ -35,7 +36,11 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
       ->check(CLI::Range(0.0, 1.0));
   listen->add_option("--decoder-setting", l.decoder_settings,
                      "a PocketSphinx setting NAME=VALUE, for tuning (--decoder-setting -lw=8); repeatable");
-  listen->add_flag("--heard-only", l.heard_only, "print what was heard (numbers as digits) and compile nothing");
+  listen->add_option("--alternatives", l.alternatives,
+                     "recognizer hypotheses the compiler judges: the best one that compiles is taken (1: the best)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  listen->add_flag("--heard-only", l.heard_only, "print what was heard (numbers as digits) and write no tree");
   commands.listen_app = listen;
 
   SpeechModelCommand& m = commands.model;
@@ -117,18 +122,37 @@ int run_listen(const ListenCommand& command) {
     if (options.language_model.empty()) options.language_model = beside.language_model;
     if (options.dictionary.empty()) options.dictionary = beside.dictionary;
   }
-  speech::Transcript heard;
+  options.alternatives = command.alternatives;
+  std::optional<speech::Recognizer> recognizer;
   try {
-    heard = speech::Recognizer::load(options).transcribe(audio);
+    recognizer = speech::Recognizer::load(options);
   } catch (const speech::SpeechError& e) {
     report_error(e.what());
     return kExitUsage;
   }
   if (audio.source_rate != speech::kSampleRate)
     std::cerr << "nlbtc: note: " << name << ": resampled from " << audio.source_rate << " Hz to 16000 Hz\n";
-  if (!heard.words.empty())
+  // The compiler judges the recognizer's hypotheses (include/nlbtc/speech_command.hpp), so it is loaded first.
+  CompilerOptions compiler_opts = compiler_options(command.decoding);
+  compiler_opts.format = command.format == "v3" ? XmlFormat::V3 : XmlFormat::V4;
+  const std::optional<Compiler> compiler = load_compiler(compiler_opts);
+  if (!compiler) return kExitUsage;
+  speech::HeardCommand chosen;
+  try {
+    chosen = speech::hear_command(*recognizer, *compiler, audio, name);
+  } catch (const speech::SpeechError& e) {
+    report_error(e.what());
+    return kExitUsage;
+  }
+  const speech::Transcript& heard = chosen.heard;
+  if (!heard.words.empty()) {
     std::cerr << (heard.usable() ? "heard: " : "heard (unsure): ") << printable(heard.words) << "  ("
-              << percent(heard.confidence) << " confident)\n";
+              << percent(heard.confidence) << " confident";
+    if (chosen.chosen > 0)
+      std::cerr << "; hypothesis " << chosen.chosen + 1 << ": the best, '" << printable(heard.alternatives[0].words)
+                << "', does not compile";
+    std::cerr << ")\n";
+  }
   if (!heard.usable()) {
     report_error(name + ": " + heard.problem + "; nothing compiled");
     return kExitInputErrors;
@@ -137,11 +161,7 @@ int run_listen(const ListenCommand& command) {
     std::cout << heard.command << "\n";
     return kExitOk;
   }
-  CompilerOptions compiler_opts = compiler_options(command.decoding);
-  compiler_opts.format = command.format == "v3" ? XmlFormat::V3 : XmlFormat::V4;
-  const std::optional<Compiler> compiler = load_compiler(compiler_opts);
-  if (!compiler) return kExitUsage;
-  const CompileResult result = compiler->compile_text(heard.command, name + " (heard)");
+  const CompileResult& result = *chosen.result;
   std::cerr << result.rendered_diagnostics();
   if (!result.ok() || !result.has_output()) {
     std::cerr << "nlbtc: " << result.diagnostics.error_count() << " error(s); nothing written\n";

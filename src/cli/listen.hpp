@@ -24,6 +24,7 @@ struct ListenCommand {
   std::string dictionary;      // empty: beside the model (robot.dic)
   std::string acoustic_model;  // empty: PocketSphinx's en-us
   double min_confidence = 0.2;
+  int alternatives = 10;  // N-best hypotheses judged by the compiler
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing
 };

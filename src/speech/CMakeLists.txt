@@ -36,3 +36,9 @@ endif()
 set(NLBTC_HAVE_POCKETSPHINX "${POCKETSPHINX_FOUND}" CACHE INTERNAL "whether PocketSphinx was found (tests/speech)")
 target_include_directories(nlbtc_speech PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(nlbtc_speech PRIVATE nlbtc_speech_model nlbtc_warnings)
+
+# nlbtc_speech_command: the recognizer's N best hypotheses judged by the compiler (include/nlbtc/speech_command.hpp),
+# above both so that neither depends on the other; `nlbtc listen` and the server call it.
+add_library(nlbtc_speech_command speech_command.cpp)
+target_include_directories(nlbtc_speech_command PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(nlbtc_speech_command PUBLIC nlbtc_speech nlbtc_compiler PRIVATE nlbtc_warnings)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <vector>
 
@@ -47,44 +48,120 @@ constexpr int kPauseFrames = 18;
 // Settings for whole recordings (not a live stream); bench/speech/README.md says how they were chosen.
 const std::vector<std::pair<std::string, std::string>> kDecoderSettings = {};
 
-// The lowest posterior probability of a word of the best hypothesis (fillers
-// such as <sil> and [NOISE] left out). The sentence posterior (ps_get_prob) is
-// no use here: with many near-equal paths it is small even when every word is
-// right; the weakest word says whether the sentence can be trusted.
-double word_confidence(ps_decoder_t* ps) {
+// A word of a hypothesis with its frames and posterior probability.
+struct Segment {
+  std::string word;  // as the dictionary spells it ("word(2)" for a second pronunciation)
+  int start = 0, end = 0;
+  double posterior = 1;
+};
+
+bool is_filler(const std::string& word) { return word.empty() || word[0] == '<' || word[0] == '['; }
+
+// The words of the best hypothesis, with the posteriors PocketSphinx computed on the lattice.
+std::vector<Segment> best_segments(ps_decoder_t* ps) {
   logmath_t* logmath = ps_get_logmath(ps);
+  std::vector<Segment> out;
+  for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
+    Segment s;
+    s.word = ps_seg_word(seg);
+    ps_seg_frames(seg, &s.start, &s.end);
+    std::int32_t acoustic = 0, language = 0, backoff = 0;
+    s.posterior = logmath_exp(logmath, ps_seg_prob(seg, &acoustic, &language, &backoff));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// The posterior of each lattice node, by (word, first frame): the N-best search does not fill the posteriors
+// of its segments, and each of its words is a node of this lattice.
+std::map<std::pair<std::string, int>, double> node_posteriors(ps_decoder_t* ps) {
+  std::map<std::pair<std::string, int>, double> out;
+  ps_lattice_t* dag = ps_get_lattice(ps);
+  if (!dag) return out;
+  logmath_t* logmath = ps_lattice_get_logmath(dag);
+  for (ps_latnode_iter_t* it = ps_latnode_iter(dag); it; it = ps_latnode_iter_next(it)) {
+    ps_latnode_t* node = ps_latnode_iter_node(it);
+    std::int16_t first_end = 0, last_end = 0;
+    const int start = ps_latnode_times(node, &first_end, &last_end);
+    ps_latlink_t* link = nullptr;
+    double& p = out[{ps_latnode_word(dag, node), start}];
+    p = std::max(p, logmath_exp(logmath, ps_latnode_prob(dag, node, &link)));
+  }
+  return out;
+}
+
+// The lowest posterior probability of a word (fillers such as <sil> and [NOISE]
+// left out). The sentence posterior (ps_get_prob) is no use here: with many
+// near-equal paths it is small even when every word is right; the weakest word
+// says whether the sentence can be trusted.
+double word_confidence(const std::vector<Segment>& segments) {
   double lowest = 1.0;
   bool any = false;
-  for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
-    const std::string word = ps_seg_word(seg);
-    if (word.empty() || word[0] == '<' || word[0] == '[') continue;
-    std::int32_t acoustic = 0, language = 0, backoff = 0;
-    lowest = std::min(lowest, logmath_exp(logmath, ps_seg_prob(seg, &acoustic, &language, &backoff)));
+  for (const Segment& s : segments) {
+    if (is_filler(s.word)) continue;
+    lowest = std::min(lowest, s.posterior);
     any = true;
   }
   return any ? lowest : 0.0;
 }
 
-// The best hypothesis with a comma where the speaker paused between two words:
+// The words, pronunciation variants ("word(2)") written as the word.
+std::string plain_words(const std::vector<Segment>& segments) {
+  std::string text;
+  for (const Segment& s : segments)
+    if (!is_filler(s.word)) text += (text.empty() ? "" : " ") + s.word.substr(0, s.word.find('('));
+  return text;
+}
+
+// The words with a comma where the speaker paused between two words:
 // people pause where they would type one ("go forward two meters, turn around"),
 // and the text stage reads a comma as the end of a step.
-std::string with_pauses(ps_decoder_t* ps) {
+std::string with_pauses(const std::vector<Segment>& segments) {
   std::string text;
   int pause_frames = 0;
-  for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
-    const std::string word = ps_seg_word(seg);
-    int start = 0, end = 0;
-    ps_seg_frames(seg, &start, &end);
-    if (word.empty() || word[0] == '<' || word[0] == '[') {
-      pause_frames += end - start + 1;
+  for (const Segment& s : segments) {
+    if (is_filler(s.word)) {
+      pause_frames += s.end - s.start + 1;
       continue;
     }
     if (!text.empty() && pause_frames >= kPauseFrames) text += " ,";
-    // ps_seg_word spells alternative pronunciations "word(2)".
-    text += (text.empty() ? "" : " ") + word.substr(0, word.find('('));
+    text += (text.empty() ? "" : " ") + s.word.substr(0, s.word.find('('));
     pause_frames = 0;
   }
   return text;
+}
+
+Hypothesis hypothesis(const std::vector<Segment>& segments) {
+  return {plain_words(segments), words_to_numbers(with_pauses(segments)), word_confidence(segments)};
+}
+
+// Up to `wanted` distinct hypotheses, best first. The N-best search lists word sequences that differ only in
+// fillers or pronunciation variants separately; those count once, and it is asked for a bounded number.
+std::vector<Hypothesis> distinct_hypotheses(ps_decoder_t* ps, const Hypothesis& best, int wanted) {
+  std::vector<Hypothesis> out = {best};
+  if (wanted <= 1) return out;
+  const std::map<std::pair<std::string, int>, double> posteriors = node_posteriors(ps);
+  int asked = 0;
+  for (ps_nbest_t* nbest = ps_nbest(ps); nbest; nbest = ps_nbest_next(nbest)) {
+    if (static_cast<int>(out.size()) >= wanted || ++asked > 8 * wanted) {
+      ps_nbest_free(nbest);
+      break;
+    }
+    std::vector<Segment> segments;
+    for (ps_seg_t* seg = ps_nbest_seg(nbest); seg; seg = ps_seg_next(seg)) {
+      Segment s;
+      s.word = ps_seg_word(seg);
+      ps_seg_frames(seg, &s.start, &s.end);
+      const auto found = posteriors.find({s.word, s.start});
+      s.posterior = found == posteriors.end() ? 0.0 : found->second;
+      segments.push_back(std::move(s));
+    }
+    Hypothesis h = hypothesis(segments);
+    if (h.words.empty()) continue;
+    if (std::none_of(out.begin(), out.end(), [&](const Hypothesis& o) { return o.words == h.words; }))
+      out.push_back(std::move(h));
+  }
+  return out;
 }
 
 }  // namespace
@@ -92,6 +169,8 @@ std::string with_pauses(ps_decoder_t* ps) {
 Recognizer Recognizer::load(const RecognizerOptions& given) {
   RecognizerOptions options = given;
   if (options.acoustic_model.empty()) options.acoustic_model = default_acoustic_model();
+  if (options.alternatives < 1 || options.alternatives > 64)
+    throw SpeechError("the number of alternatives must be 1 to 64, not " + std::to_string(options.alternatives));
   require_file(options.acoustic_model + "/mdef", "acoustic model", "Debian: apt-get install pocketsphinx-en-us");
   require_file(options.language_model, "speech language model", "make it with `nlbtc speech-model`");
   require_file(options.dictionary, "pronunciation dictionary", "make it with `nlbtc speech-model`");
@@ -134,24 +213,20 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
       ps_end_utt(ps) < 0)
     throw SpeechError("PocketSphinx failed while decoding the audio");
   std::int32_t score = 0;
-  const char* hypothesis = ps_get_hyp(ps, &score);
-  out.words = hypothesis ? hypothesis : "";
-  out.confidence = out.words.empty() ? 0.0 : word_confidence(ps);
+  const char* best_words = ps_get_hyp(ps, &score);
+  if (best_words && *best_words) {
+    const std::vector<Segment> segments = best_segments(ps);
+    Hypothesis best = hypothesis(segments);
+    best.words = best_words;
+    out.alternatives = distinct_hypotheses(ps, best, options_.alternatives);
+  }
   out.decode_seconds = thread_cpu_seconds() - started;
-  out.command = words_to_numbers(with_pauses(ps));
-  if (out.words.empty()) {
+  if (out.alternatives.empty()) {
     out.hearing = Hearing::NothingHeard;
     out.problem = "no command heard (the audio has sound but no words the robot knows)";
-  } else if (out.confidence < options_.min_confidence) {
-    out.hearing = Hearing::LowConfidence;
-    char percent[16];
-    std::snprintf(percent, sizeof percent, "%.0f%%", out.confidence * 100);
-    out.problem = std::string("not sure what was said (confidence ") + percent + ", below " +
-                  std::to_string(static_cast<int>(options_.min_confidence * 100)) + "%); say it again";
-  } else {
-    out.hearing = Hearing::Command;
+    return out;
   }
-  return out;
+  return choose(out, 0, options_.min_confidence);
 }
 
 }  // namespace nlbtc::speech

@@ -1,6 +1,7 @@
 // The parts of speech input that do not need PocketSphinx.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "nlbtc/speech.hpp"
 #include "silence.hpp"
@@ -22,6 +23,25 @@ std::optional<std::string> silence_problem(const Audio& audio) {
   }
   if (loudest < 100) return "no speech heard: the recording is silent";
   return std::nullopt;
+}
+
+Transcript choose(const Transcript& heard, std::size_t k, double min_confidence) {
+  Transcript out = heard;
+  const Hypothesis& chosen = heard.alternatives.at(k);
+  out.words = chosen.words;
+  out.command = chosen.command;
+  out.confidence = chosen.confidence;
+  if (out.confidence < min_confidence) {
+    out.hearing = Hearing::LowConfidence;
+    char percent[16];
+    std::snprintf(percent, sizeof percent, "%.0f%%", out.confidence * 100);
+    out.problem = std::string("not sure what was said (confidence ") + percent + ", below " +
+                  std::to_string(static_cast<int>(min_confidence * 100)) + "%); say it again";
+  } else {
+    out.hearing = Hearing::Command;
+    out.problem.clear();
+  }
+  return out;
 }
 
 Transcript Recognizer::transcribe_wav(std::string_view bytes, std::string_view name) const {

@@ -4,6 +4,7 @@
 nlbtc_add_test(speech_model_test SOURCES speech_model_test.cpp LIBS nlbtc_speech_model nlbtc_schema nlbtc_io)
 nlbtc_add_test(wav_test SOURCES wav_test.cpp LIBS nlbtc_speech)
 target_compile_definitions(wav_test PRIVATE NLBTC_EXPECT_POCKETSPHINX=$<BOOL:${NLBTC_HAVE_POCKETSPHINX}>)
+nlbtc_add_test(speech_command_test SOURCES speech_command_test.cpp LIBS nlbtc_speech_command)
 
 set(cmudict /usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict)
 if(EXISTS ${cmudict})
