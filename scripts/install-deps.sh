@@ -30,6 +30,9 @@ packages=(
   # at build time: without them nlbtc builds and says so), and espeak-ng + sox, which the tests and
   # bench/speech use to synthesize spoken commands.
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us espeak-ng sox
+  # `nlbtc listen --mic` records from ALSA (optional at build time: without it --mic says what to install).
+  # Native only: the aarch64 cross build finds no arm64 alsa.pc and builds --mic without it.
+  libasound2-dev
 )
 # Debian's npm, unless a nodejs that bundles its own npm (NodeSource's conflicts with Debian's) is there.
 if ! command -v npm > /dev/null; then packages+=(npm); fi

@@ -11,7 +11,7 @@ target_include_directories(nlbtc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_cli
   PUBLIC nlbtc_compiler CLI11::CLI11
   PRIVATE nlbtc_eval nlbtc_frontend nlbtc_nn nlbtc_text nlbtc_grammar nlbtc_schema nlbtc_sema nlbtc_codegen nlbtc_dataset
-          nlbtc_gen nlbtc_speech nlbtc_speech_model nlbtc_io nlbtc_resources nlbtc_diagnostics nlbtc_server PkgConfig::LIBEDIT nlbtc_warnings)
+          nlbtc_gen nlbtc_speech nlbtc_microphone nlbtc_speech_model nlbtc_io nlbtc_resources nlbtc_diagnostics nlbtc_server PkgConfig::LIBEDIT nlbtc_warnings)
 
 # `nlbtc run` needs BehaviorTree.CPP; without it the subcommand explains that.
 if(NLBTC_HAVE_BTCPP)

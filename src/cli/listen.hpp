@@ -26,6 +26,10 @@ struct ListenCommand {
   double min_confidence = 0.2;
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing
+  // --mic: record the command from ALSA instead of reading `input`.
+  bool mic = false;
+  std::string device = "default";
+  double seconds = 15;  // longest recording
 };
 
 struct SpeechModelCommand {

@@ -25,3 +25,12 @@ if(NLBTC_HAVE_POCKETSPHINX AND ESPEAK_NG AND SOX)
 elseif(NLBTC_HAVE_POCKETSPHINX)
   message(WARNING "PocketSphinx found but not espeak-ng and sox: listen_test (real audio) is not built")
 endif()
+
+# `nlbtc listen --mic` (include/nlbtc/microphone.hpp): recording rules on replayed frames, and the command through
+# ALSA's null and file devices when this build has ALSA (no microphone needed).
+if(NLBTC_HAVE_POCKETSPHINX AND ESPEAK_NG AND SOX)
+  nlbtc_add_test(microphone_test SOURCES microphone_test.cpp LIBS nlbtc_microphone nlbtc_io)
+  target_compile_definitions(microphone_test PRIVATE ESPEAK_NG="${ESPEAK_NG}" SOX="${SOX}"
+                             NLBTC_EXPECT_ALSA=$<BOOL:${NLBTC_HAVE_ALSA}>)
+  add_dependencies(microphone_test nlbtc)
+endif()
