@@ -5,6 +5,9 @@
 //   POST /api/compile      {"text": ...} or {"lf": ...}, options "format" (v4|v3), "beam" (1..64),
 //                          "keep_going" -> {ok, xml, lf, text, tree, diagnostics, rendered}
 //   GET  /api/schema       the schema's actions and ports (the TreeNodesModel)
+//   POST /api/transcribe   WAV bytes (Content-Type audio/wav) -> {ok, hearing, heard, command, confidence,
+//                          seconds, error}; 422 when the audio holds no usable command, 501 without speech
+//   GET  /api/speech       {"available": true, ...} or {"available": false, "reason": ...}
 //   GET  /healthz          {"status": "ok", ...}
 //
 // Compiles run on a fixed pool of compile workers behind a bounded queue; a
@@ -20,6 +23,7 @@
 #include <string_view>
 
 #include "nlbtc/compiler.hpp"
+#include "nlbtc/speech.hpp"
 
 namespace nlbtc {
 
@@ -32,6 +36,14 @@ struct ServerOptions {
   int compile_workers = 0;      // 0: one per hardware thread
   int connection_threads = 32;  // HTTP connections served at once (keep-alive holds one each)
   std::size_t max_queued = 256;  // compiles waiting for a worker; beyond it 503
+  // Largest POST /api/transcribe body: 120 s of 16 kHz mono 16-bit audio (speech::kMaxSeconds).
+  std::size_t max_audio_bytes = std::size_t{3'840'044};
+};
+
+// What POST /api/transcribe hears with: a loaded recognizer, or why there is none.
+struct SpeechInput {
+  std::shared_ptr<const speech::Recognizer> recognizer;  // null: no speech input
+  std::string unavailable;  // why not (empty: "started without speech recognition")
 };
 
 class ServerError : public std::runtime_error {
@@ -50,11 +62,14 @@ struct ApiResponse {
 ApiResponse api_compile(const Compiler& compiler, const ServerOptions& options, std::string_view content_type,
                         std::string_view body);
 ApiResponse api_schema(const Compiler& compiler);
+ApiResponse api_transcribe(const SpeechInput& speech, const ServerOptions& options, std::string_view content_type,
+                           std::string_view body);
+ApiResponse api_speech(const SpeechInput& speech, const ServerOptions& options);
 
 class Server {
  public:
   // Binds host:port (throws ServerError if it cannot); serves nothing until run().
-  Server(Compiler compiler, ServerOptions options);
+  Server(Compiler compiler, ServerOptions options, SpeechInput speech = {});
   ~Server();
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;

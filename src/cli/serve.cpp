@@ -6,8 +6,52 @@
 #include <iostream>
 
 #include "nlbtc/server.hpp"
+#include "nlbtc/speech.hpp"
+#include "nlbtc/speech_model.hpp"
 
 namespace nlbtc::cli {
+namespace {
+
+// ---- speech input: POST /api/transcribe --------------------------------------
+
+void add_speech_options(CLI::App& serve, ServeCommand& command) {
+  serve.add_flag("!--no-speech", command.speech, "no speech input (the page hides its microphone button)");
+  serve.add_option("--speech-lm", command.speech_lm, "speech language model (default: beside the model, robot.lm)");
+  serve.add_option("--speech-dict", command.speech_dict, "pronunciations (default: beside the model, robot.dic)");
+  serve.add_option("--min-confidence", command.min_confidence, "below this confidence (0-1) nothing heard is used")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  serve.add_option("--max-audio", command.max_audio_bytes, "largest recording (POST /api/transcribe) in bytes")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64} << 20));
+}
+
+// The recognizer the server hears with, or why there is none (said once at startup; the server runs either way).
+SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
+  SpeechInput speech;
+  if (!command.speech) {
+    speech.unavailable = "speech input was turned off (nlbtc serve --no-speech)";
+    return speech;
+  }
+  speech::RecognizerOptions options;
+  options.min_confidence = command.min_confidence;
+  options.language_model = command.speech_lm;
+  options.dictionary = command.speech_dict;
+  if (!compiler.model_path().empty()) {
+    const speech::SpeechModelPaths beside = speech::speech_model_paths(compiler.model_path());
+    if (options.language_model.empty()) options.language_model = beside.language_model;
+    if (options.dictionary.empty()) options.dictionary = beside.dictionary;
+  }
+  try {
+    speech.recognizer = std::make_shared<const speech::Recognizer>(speech::Recognizer::load(options));
+  } catch (const speech::SpeechError& e) {
+    speech.unavailable = e.what();
+    std::cerr << "nlbtc serve: note: no speech input (POST /api/transcribe): " << e.what() << "\n";
+  }
+  return speech;
+}
+
+}  // namespace
 
 void add_serve_command(CLI::App& app, ServeCommand& command) {
   CLI::App* serve = app.add_subcommand(
@@ -31,6 +75,7 @@ void add_serve_command(CLI::App& app, ServeCommand& command) {
   serve->add_option("--workers", command.workers, "compile workers (0: one per hardware thread)")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));
+  add_speech_options(*serve, command);
 }
 
 int run_serve(const ServeCommand& command) {
@@ -45,8 +90,9 @@ int run_serve(const ServeCommand& command) {
   options.max_commands = command.max_commands;
   options.time_limit = std::chrono::milliseconds(command.time_limit_ms);
   options.compile_workers = command.workers;
+  options.max_audio_bytes = command.max_audio_bytes;
   try {
-    Server server(*compiler, options);
+    Server server(*compiler, options, load_speech(command, *compiler));
     std::cout << server.startup_line() << std::endl;
     const int signal = run_until_signalled(server);
     std::cerr << "nlbtc serve: " << (signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "stopped")

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "nlbtc/server.hpp"
 
 namespace nlbtc::cli {
 
@@ -15,6 +16,11 @@ struct ServeCommand {
   std::size_t max_commands = 200;
   int time_limit_ms = 10'000;
   int workers = 0;
+  // POST /api/transcribe (src/server/transcribe.cpp): the recognizer's files beside the model unless named.
+  bool speech = true;
+  std::string speech_lm, speech_dict;
+  double min_confidence = 0.2;
+  std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;
 };
 
 void add_serve_command(CLI::App& app, ServeCommand& command);

@@ -17,8 +17,8 @@ add_custom_command(
   COMMENT "Embedding the web page (web/) into nlbtc_server"
   VERBATIM)
 
-add_library(nlbtc_server STATIC server.cpp api.cpp fixes.cpp tree.cpp ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
+add_library(nlbtc_server STATIC server.cpp api.cpp transcribe.cpp fixes.cpp tree.cpp ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
 target_include_directories(nlbtc_server PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_server
-  PUBLIC nlbtc_compiler
+  PUBLIC nlbtc_compiler nlbtc_speech
   PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads nlbtc_warnings)

@@ -117,25 +117,50 @@ bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.starts_with("127.");
 }
 
+// Runs `task` on a compile worker within the request's time limit, and sends its answer (or the 503 of a
+// full queue or a missed deadline). The task must own what it reads: after a timeout the handler returns
+// (and the request is gone) while a worker may still be running it.
+void answer_from_pool(CompilePool& pool, std::chrono::milliseconds time_limit, std::function<ApiResponse()> task,
+                      httplib::Response& res) {
+  const Clock::time_point deadline = Clock::now() + time_limit;
+  ApiResponse answer;
+  switch (pool.run(std::move(task), deadline, answer)) {
+    case CompilePool::Outcome::Done: break;
+    case CompilePool::Outcome::QueueFull:
+      answer = server::error_response(503, "the server is busy (too many requests waiting); try again shortly");
+      res.set_header("Retry-After", "1");
+      break;
+    case CompilePool::Outcome::TimedOut:
+      answer = server::error_response(503, "the request took longer than the server's limit of " +
+                                               std::to_string(time_limit.count()) +
+                                               " ms; send fewer commands per request");
+      res.set_header("Retry-After", "1");
+      break;
+  }
+  send(res, answer);
+}
+
 }  // namespace
 
 struct Server::Impl {
-  Impl(Compiler c, ServerOptions o)
+  Impl(Compiler c, ServerOptions o, SpeechInput h)
       : compiler(std::move(c)),
         options(std::move(o)),
+        speech(std::move(h)),
         pool(options.compile_workers > 0 ? options.compile_workers
                                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
              options.max_queued) {}
 
   Compiler compiler;
   ServerOptions options;
+  SpeechInput speech;
   CompilePool pool;
   httplib::Server http;
   int port = 0;
 };
 
-Server::Server(Compiler compiler, ServerOptions options)
-    : impl_(std::make_unique<Impl>(std::move(compiler), std::move(options))) {
+Server::Server(Compiler compiler, ServerOptions options, SpeechInput speech)
+    : impl_(std::make_unique<Impl>(std::move(compiler), std::move(options), std::move(speech))) {
   Impl& s = *impl_;
   const ServerOptions& o = s.options;
   const int threads = std::max(1, o.connection_threads);
@@ -150,7 +175,7 @@ Server::Server(Compiler compiler, ServerOptions options)
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
   });
-  s.http.set_payload_max_length(o.max_body_bytes);
+  s.http.set_payload_max_length(std::max(o.max_body_bytes, o.max_audio_bytes));  // each endpoint checks its own
   s.http.set_keep_alive_max_count(1000);
   s.http.set_read_timeout(5, 0);
   s.http.set_write_timeout(5, 0);
@@ -158,27 +183,18 @@ Server::Server(Compiler compiler, ServerOptions options)
   s.http.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
 
   s.http.Post("/api/compile", [&s](const httplib::Request& req, httplib::Response& res) {
-    const Clock::time_point deadline = Clock::now() + s.options.time_limit;
-    ApiResponse answer;
-    // The task owns copies: after a timeout the handler returns (and `req`
-    // is gone) while a worker may still be running it.
-    auto task = [&s, content_type = req.get_header_value("Content-Type"), body = req.body] {
+    answer_from_pool(s.pool, s.options.time_limit, [&s, content_type = req.get_header_value("Content-Type"), body = req.body] {
       return api_compile(s.compiler, s.options, content_type, body);
-    };
-    switch (s.pool.run(std::move(task), deadline, answer)) {
-      case CompilePool::Outcome::Done: break;
-      case CompilePool::Outcome::QueueFull:
-        answer = server::error_response(503, "the server is busy (too many requests waiting); try again shortly");
-        res.set_header("Retry-After", "1");
-        break;
-      case CompilePool::Outcome::TimedOut:
-        answer = server::error_response(503, "the request took longer than the server's limit of " +
-                                                 std::to_string(s.options.time_limit.count()) +
-                                                 " ms; send fewer commands per request");
-        res.set_header("Retry-After", "1");
-        break;
-    }
-    send(res, answer);
+    }, res);
+  });
+  // Recognition takes the same workers and time limit as compiling.
+  s.http.Post("/api/transcribe", [&s](const httplib::Request& req, httplib::Response& res) {
+    answer_from_pool(s.pool, s.options.time_limit, [&s, content_type = req.get_header_value("Content-Type"), body = req.body] {
+      return api_transcribe(s.speech, s.options, content_type, body);
+    }, res);
+  });
+  s.http.Get("/api/speech", [&s](const httplib::Request&, httplib::Response& res) {
+    send(res, api_speech(s.speech, s.options));
   });
   s.http.Get("/api/schema", [&s](const httplib::Request&, httplib::Response& res) { send(res, api_schema(s.compiler)); });
   s.http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) {
@@ -193,6 +209,7 @@ Server::Server(Compiler compiler, ServerOptions options)
   s.http.Get("/api/compile", wrong_method("POST"));
   s.http.Put("/api/compile", wrong_method("POST"));
   s.http.Delete("/api/compile", wrong_method("POST"));
+  s.http.Get("/api/transcribe", wrong_method("POST"));
   s.http.Get(R"(/[A-Za-z0-9_.\-]*)", [](const httplib::Request& req, httplib::Response& res) {
     const server::Asset* asset = server::find_asset(req.path == "/" ? "/index.html" : req.path);
     if (asset == nullptr) {
@@ -210,6 +227,10 @@ Server::Server(Compiler compiler, ServerOptions options)
     if (!res.body.empty()) return;
     std::string message = "request refused";
     if (res.status == 404) message = "nothing at " + req.path + " (the page is /, the API is /api/compile)";
+    else if (res.status == 413 && req.get_header_value("Content-Type").starts_with("application/x-www-form-urlencoded"))
+      message = "a form body (application/x-www-form-urlencoded) is limited to " +
+                std::to_string(CPPHTTPLIB_FORM_URL_ENCODED_PAYLOAD_MAX_LENGTH) +
+                " bytes; send application/json to /api/compile, audio/wav to /api/transcribe";
     else if (res.status == 413) message = "the body is larger than the server's limit";
     else if (res.status == 400) message = "malformed HTTP request";
     else if (res.status == 405) message = req.method + " is not served here";

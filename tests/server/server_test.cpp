@@ -7,87 +7,22 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 #include <vector>
+
+#include "running_server.hpp"
 
 namespace nlbtc {
 namespace {
 
 using nlohmann::json;
-
-const Compiler& shipped() {
-  static const Compiler compiler = Compiler::load();
-  return compiler;
-}
-
-std::string read_repo_file(const std::string& relative) {
-  std::ifstream in(std::string(NLBTC_SOURCE_DIR) + "/" + relative, std::ios::binary);
-  EXPECT_TRUE(in) << "missing test input " << relative;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A server on 127.0.0.1:<any free port>, running in a thread for one test.
-class RunningServer {
- public:
-  explicit RunningServer(ServerOptions options = {}) {
-    options.host = "127.0.0.1";
-    options.port = 0;
-    server_ = std::make_unique<Server>(shipped(), options);
-    thread_ = std::thread([this] { server_->run(); });
-  }
-  ~RunningServer() {
-    server_->stop();
-    thread_.join();
-  }
-  httplib::Client client() const {
-    httplib::Client c("127.0.0.1", server_->port());
-    c.set_read_timeout(60, 0);
-    return c;
-  }
-  const Server& server() const { return *server_; }
-
- private:
-  std::unique_ptr<Server> server_;
-  std::thread thread_;
-};
-
-struct Answer {
-  int status = 0;
-  json body;
-  std::string raw;
-  std::string content_type;
-};
-
-Answer post(const RunningServer& s, const std::string& body, const std::string& type = "application/json") {
-  httplib::Client c = s.client();
-  // The listener may still be starting in its thread; a refused first connect is retried.
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    if (auto res = c.Post("/api/compile", body, type.c_str())) {
-      Answer a{res->status, json::parse(res->body, nullptr, false), res->body, res->get_header_value("Content-Type")};
-      return a;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ADD_FAILURE() << "no answer from the server";
-  return {};
-}
-
-Answer get(const RunningServer& s, const std::string& path) {
-  httplib::Client c = s.client();
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    if (auto res = c.Get(path.c_str())) {
-      return {res->status, json::parse(res->body, nullptr, false), res->body, res->get_header_value("Content-Type")};
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ADD_FAILURE() << "no answer from the server";
-  return {};
-}
+using test::Answer;
+using test::get;
+using test::post;
+using test::read_repo_file;
+using test::RunningServer;
+using test::shipped;
 
 json text_request(const std::string& text) { return {{"text", text}}; }
 
