@@ -352,6 +352,29 @@
     setTimeout(() => URL.revokeObjectURL(url), 10000);
   }
 
+  // ---- words heard by the microphone (speech.js) -----------------------------
+  // Into the box for the user to check: over the selection if there is one, else as a line of their own at the
+  // end. Not compiled until the user says so (Ctrl+Enter, Compile).
+  function insertHeard(words) {
+    const text = box.value;
+    let begin = box.selectionStart, end = box.selectionEnd, insert = words;
+    if (begin === end) {
+      begin = end = text.length;
+      if (text.length > 0 && !text.endsWith("\n")) insert = "\n" + words;
+    }
+    setMode("text");
+    box.value = text.slice(0, begin) + insert + text.slice(end);
+    clearTimeout(timer);
+    lastDiagnostics = [];
+    renderBackdrop();
+    showDiagnostics([]);
+    box.focus();
+    box.setSelectionRange(begin + insert.length, begin + insert.length);
+    statusLine.className = "";
+    statusLine.textContent = "not compiled yet: check the words, then Ctrl+Enter or Compile";
+  }
+  window.nlbtcPage = { insertHeard };
+
   // ---- wiring ---------------------------------------------------------------
   box.addEventListener("input", () => {
     renderBackdrop();

@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-set(NLBTC_WEB_FILES index.html app.js tree.js style.css)
+set(NLBTC_WEB_FILES index.html app.js tree.js speech.js recorder.js style.css)
 list(TRANSFORM NLBTC_WEB_FILES PREPEND "${PROJECT_SOURCE_DIR}/web/" OUTPUT_VARIABLE web_paths)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp

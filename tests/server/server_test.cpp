@@ -289,7 +289,7 @@ TEST(ServerPage, PageAndAssetsAreServedFromTheBinary) {
   EXPECT_EQ(page->body.find("http://"), std::string::npos) << "the page must load nothing from elsewhere";
   EXPECT_EQ(page->body.find("https://"), std::string::npos) << "the page must load nothing from elsewhere";
   EXPECT_NE(page->get_header_value("Content-Security-Policy").find("script-src 'self'"), std::string::npos);
-  for (const char* asset : {"/app.js", "/tree.js", "/style.css"}) {
+  for (const char* asset : {"/app.js", "/tree.js", "/speech.js", "/recorder.js", "/style.css"}) {
     auto res = c.Get(asset);
     ASSERT_TRUE(res) << asset;
     EXPECT_EQ(res->status, 200) << asset;

@@ -2,12 +2,16 @@
 // member would: type a mission, see the read-back and the tree (checked
 // against the XML), hit an error and click its fix, copy and download the XML
 // (compared with `nlbtc FILE --emit xml`), keyboard only, history, a tablet
-// width, a 30-node tree, and a quoted "<script>" that must stay text.
+// width, a 30-node tree, and a quoted "<script>" that must stay text. The
+// microphone button end to end: Chromium's fake capture device plays a command
+// synthesized here with espeak-ng and sox; the words must land in the box,
+// uncompiled, and compile to the tree `nlbtc` gives the typed words. A second
+// server started with --no-speech must show the button disabled, saying why.
 //
 //   node tests/web/page_test.mjs --url http://127.0.0.1:PORT/ --nlbtc build/nlbtc --out DIR
 //
 // Screenshots go to DIR; exits 1 on the first failed check.
-import { execFileSync } from "node:child_process";
+import { execFileSync, spawn } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -43,6 +47,14 @@ const MISSION = [
   "run search twice",
 ].join("\n");
 
+// What the fake microphone says: espeak-ng's Klatt voice (PocketSphinx hears it best), at 48 kHz as a laptop
+// records (the page downsamples to 16 kHz), with silence around it so the page's pause detector ends it.
+const SPOKEN = "dive two meters then turn left ninety degrees";
+const SPOKEN_COMMAND = "dive 2 meters then turn left 90 degrees";
+const spokenWav = path.join(out, "spoken.wav");
+execFileSync("espeak-ng", ["-v", "en-us+klatt2", "-s", "150", "-w", path.join(out, "espeak.wav"), SPOKEN]);
+execFileSync("sox", ["-q", path.join(out, "espeak.wav"), "-r", "48000", "-c", "1", "-b", "16", spokenWav, "pad", "0.5", "2.5"]);
+
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "nlbtc-chromium-"));
 const browser = await puppeteer.launch({
   executablePath: chromium,
@@ -50,7 +62,10 @@ const browser = await puppeteer.launch({
   userDataDir,
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--no-proxy-server", "--disable-dev-shm-usage"],
+         "--no-proxy-server", "--disable-dev-shm-usage",
+         // The microphone: allowed without asking, and playing spokenWav once (%noloop) from when it opens.
+         "--use-fake-ui-for-media-stream", "--use-fake-device-for-media-stream",
+         `--use-file-for-fake-audio-capture=${spokenWav}%noloop`, "--autoplay-policy=no-user-gesture-required"],
 });
 
 // Waits until the page shows the answer to the newest request.
@@ -235,6 +250,40 @@ try {
   check((await pictureMatchesXml(page)).length === 0, "the long tree matches its XML too");
   await page.screenshot({ path: path.join(out, "long.png"), fullPage: true });
 
+  // ---- the microphone: spoken words into the box, not compiled until asked ----
+  check(await page.$eval("#mic", (b) => !b.disabled && b.getAttribute("aria-pressed") === "false" && b.textContent.trim() === "Speak"),
+        "the microphone button is there, enabled, labelled Speak");
+  await page.evaluate(() => { const b = document.getElementById("commands"); b.value = ""; b.dispatchEvent(new Event("input")); });
+  await new Promise((r) => setTimeout(r, 400));  // the empty box's debounced compile
+  await compiled(page);
+  const compiledBefore = await page.evaluate(() => document.body.dataset.compiled);
+  const speakMs = Date.now();
+  await page.click("#mic");
+  await page.waitForSelector('#mic[aria-pressed="true"]', { timeout: 10000 });
+  check((await page.$eval("#mic-status", (e) => e.textContent)).startsWith("Listening"), "while recording the button is pressed and says so");
+  await page.screenshot({ path: path.join(out, "mic-recording.png") });
+  await page.waitForFunction(() => document.body.dataset.heard === "1", { timeout: 30000 });
+  console.log(`# spoken command recorded (stopped at the pause) and heard in ${Date.now() - speakMs} ms`);
+  const micStatus = await page.$eval("#mic-status", (e) => e.textContent);
+  check(await page.$eval("#commands", (b) => b.value) === SPOKEN_COMMAND, "the words heard are put in the box", micStatus);
+  check(micStatus.startsWith(`Heard \u201c${SPOKEN}\u201d (`), "the page says what it heard and how sure", micStatus);
+  check(await page.$eval("#mic", (b) => b.getAttribute("aria-pressed") === "false" && b.textContent.trim() === "Speak"),
+        "after recording the button is back to Speak");
+  check(await page.evaluate(() => document.body.dataset.compiled) === compiledBefore &&
+        (await page.$eval("#status", (e) => e.textContent)).startsWith("not compiled yet"), "nothing is compiled before the user confirms");
+  await page.screenshot({ path: path.join(out, "mic-heard.png") });
+  await page.focus("#commands");
+  await page.keyboard.down("Control"); await page.keyboard.press("Enter"); await page.keyboard.up("Control");
+  await page.waitForFunction((n) => document.body.dataset.compiled !== n, { timeout: 15000 }, compiledBefore);
+  await compiled(page);
+  const spokenFile = path.join(out, "spoken.txt");
+  fs.writeFileSync(spokenFile, SPOKEN_COMMAND + "\n");
+  check((await page.$eval("#xml", (e) => e.textContent)) === execFileSync(nlbtc, [spokenFile, "--emit", "xml"], { encoding: "utf8" }),
+        "confirmed, the spoken command compiles to the tree of the typed words");
+  check((await page.$eval("#readback", (e) => e.textContent)) === "1. dive 2 m (z = -2)\n2. turn left 90\u00b0 (yaw = +90)\n",
+        "its read-back", await page.$eval("#readback", (e) => e.textContent));
+  check((await pictureMatchesXml(page)).length === 0, "and its drawing matches the XML");
+
   // ---- a tablet, and a reload keeps the history ----
   await page.setViewport({ width: 820, height: 1180 });
   await page.reload({ waitUntil: "load" });
@@ -250,6 +299,27 @@ try {
   await page.screenshot({ path: path.join(out, "tablet.png"), fullPage: true });
 
   check(pageErrors.length === 0, "no script errors on the page", pageErrors.join("\n  "));
+
+  // ---- a server without speech: the button is disabled and says why ----
+  const quiet = spawn(nlbtc, ["serve", "--port", "0", "--no-speech"], { stdio: ["ignore", "pipe", "inherit"] });
+  try {
+    const quietUrl = await new Promise((resolve, reject) => {
+      let said = "";
+      quiet.stdout.on("data", (d) => {
+        said += d;
+        const m = said.match(/listening on (http:\/\/127\.0\.0\.1:\d+\/)/);
+        if (m) resolve(m[1]);
+      });
+      quiet.on("exit", (code) => reject(new Error("nlbtc serve --no-speech exited " + code)));
+    });
+    await page.goto(quietUrl, { waitUntil: "load" });
+    await page.waitForSelector("body[data-speech]");
+    check(await page.$eval("#mic", (b) => b.disabled), "without speech the microphone button is disabled");
+    check((await page.$eval("#mic-status", (e) => e.textContent)) ===
+          "Speech input is not available: speech input was turned off (nlbtc serve --no-speech)", "and the page says why");
+  } finally {
+    quiet.kill("SIGTERM");
+  }
   console.log(`# ${checks} checks passed; screenshots in ${out}`);
 } catch (e) {
   failed = true;
