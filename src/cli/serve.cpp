@@ -55,7 +55,7 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
 
 void add_serve_command(CLI::App& app, ServeCommand& command) {
   CLI::App* serve = app.add_subcommand(
-      "serve", "serve the web page and the JSON API (POST /api/compile, GET /api/schema, GET /healthz)");
+      "serve", "serve the web page and the JSON API (POST /api/compile, POST /api/transcribe, GET /api/schema, GET /healthz)");
   serve->add_option("--host", command.host,
                     "address to listen on (default loopback; 0.0.0.0 lets every machine that can reach this one in)")
       ->capture_default_str();

@@ -2,7 +2,8 @@
 // (espeak-ng + sox at test time) is heard, and every recording that must never
 // give words -- silence, noise, music, a truncated WAV, a file that is not a
 // WAV, one over the size limit, the wrong Content-Type -- gets its exact JSON
-// error and HTTP status. A server without speech says so (501).
+// error and HTTP status. A server without speech says so (501). The suites are
+// named Server*, as CI leaves the HTTP tests out under qemu-aarch64.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,7 +26,7 @@ Answer transcribe(const RunningServer& s, const std::string& wav, const std::str
   return post_to(s, "/api/transcribe", wav, type);
 }
 
-TEST(TranscribeWithoutSpeech, Is501AndTheSpeechEndpointSaysWhy) {
+TEST(ServerTranscribeWithoutSpeech, Is501AndTheSpeechEndpointSaysWhy) {
   RunningServer s;
   const Answer a = transcribe(s, "RIFF");
   EXPECT_EQ(a.status, 501) << a.raw;
@@ -51,7 +52,7 @@ SpeechInput shipped_speech() {
   return {recognizer, ""};
 }
 
-class Transcribe : public ::testing::Test {
+class ServerTranscribe : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
@@ -90,7 +91,7 @@ class Transcribe : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(Transcribe, ASpokenCommandIsHeardAndItsWordsReturned) {
+TEST_F(ServerTranscribe, ASpokenCommandIsHeardAndItsWordsReturned) {
   RunningServer s({}, shipped_speech());
   const Answer a = transcribe(s, said("dive two meters then turn left ninety degrees"));
   ASSERT_EQ(a.status, 200) << a.raw;
@@ -111,7 +112,7 @@ TEST_F(Transcribe, ASpokenCommandIsHeardAndItsWordsReturned) {
   EXPECT_EQ(speech.body, json({{"available", true}, {"sample_rate", 16000}, {"max_bytes", 3840044}, {"max_seconds", 120.0}}));
 }
 
-TEST_F(Transcribe, SilenceNoiseAndMusicAre422WithWhy) {
+TEST_F(ServerTranscribe, SilenceNoiseAndMusicAre422WithWhy) {
   RunningServer s({}, shipped_speech());
   expect_refused(s, sox("trim 0 2", "silence.wav"), "silence", "no speech heard: the recording is silent");
   const std::string nothing = "no command heard (the audio has sound but no words the robot knows)";
@@ -124,7 +125,7 @@ TEST_F(Transcribe, SilenceNoiseAndMusicAre422WithWhy) {
                  "the recording is too short to hold a command (62 ms)");
 }
 
-TEST_F(Transcribe, LowConfidenceIs422WithTheWordsHeard) {
+TEST_F(ServerTranscribe, LowConfidenceIs422WithTheWordsHeard) {
   SpeechInput strict = shipped_speech();
   speech::RecognizerOptions options;
   options.language_model = std::string(NLBTC_SOURCE_DIR) + "/model/robot.lm";
@@ -140,7 +141,7 @@ TEST_F(Transcribe, LowConfidenceIs422WithTheWordsHeard) {
   EXPECT_TRUE(a.body["error"].get<std::string>().ends_with("%, below 100%); say it again")) << a.raw;
 }
 
-TEST_F(Transcribe, BadFilesGetClearErrors) {
+TEST_F(ServerTranscribe, BadFilesGetClearErrors) {
   RunningServer s({}, shipped_speech());
   const std::string wav = said("go forward five meters");
   const Answer cut = transcribe(s, wav.substr(0, wav.size() / 2));
@@ -161,7 +162,7 @@ TEST_F(Transcribe, BadFilesGetClearErrors) {
   EXPECT_EQ(get(s, "/api/transcribe").status, 405);
 }
 
-TEST_F(Transcribe, ARecordingOverTheLimitIs413) {
+TEST_F(ServerTranscribe, ARecordingOverTheLimitIs413) {
   ServerOptions options;
   options.max_audio_bytes = 32'000;
   RunningServer s(options, shipped_speech());

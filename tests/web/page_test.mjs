@@ -131,7 +131,10 @@ try {
   await page.setViewport({ width: 1440, height: 1000 });
   const pageErrors = [];
   page.on("pageerror", (e) => pageErrors.push(String(e)));
-  page.on("console", (m) => { if (m.type() === "error") pageErrors.push(m.text()); });
+  // A 422 of api/transcribe (no words in a recording) is an answer the page shows, not a script error.
+  const expectedRefusal = (m) => m.text().startsWith("Failed to load resource: the server responded with a status of 422") &&
+    (m.location().url || "").endsWith("/api/transcribe");
+  page.on("console", (m) => { if (m.type() === "error" && !expectedRefusal(m)) pageErrors.push(m.text()); });
   const downloads = path.join(out, "downloads");
   fs.rmSync(downloads, { recursive: true, force: true });
   fs.mkdirSync(downloads, { recursive: true });
@@ -283,6 +286,49 @@ try {
   check((await page.$eval("#readback", (e) => e.textContent)) === "1. dive 2 m (z = -2)\n2. turn left 90\u00b0 (yaw = +90)\n",
         "its read-back", await page.$eval("#readback", (e) => e.textContent));
   check((await pictureMatchesXml(page)).length === 0, "and its drawing matches the XML");
+
+  // Escape discards a recording; one stopped before any words is refused as such, the box left alone.
+  await page.click("#mic");
+  await page.waitForSelector('#mic[aria-pressed="true"]', { timeout: 10000 });
+  await page.keyboard.press("Escape");
+  check(await page.$eval("#mic-status", (e) => e.textContent) === "Recording discarded." &&
+        await page.$eval("#mic", (b) => b.getAttribute("aria-pressed")) === "false", "Escape discards the recording");
+  await page.keyboard.down("Alt"); await page.keyboard.press("m"); await page.keyboard.up("Alt");
+  await page.waitForSelector('#mic[aria-pressed="true"]', { timeout: 10000 });
+  await page.keyboard.down("Alt"); await page.keyboard.press("m"); await page.keyboard.up("Alt");  // stop at once
+  await page.waitForFunction(() => document.body.dataset.heard === "2", { timeout: 30000 });
+  const refused = await page.$eval("#mic-status", (e) => ({ text: e.textContent, bad: e.classList.contains("bad") }));
+  check(refused.bad && /^(No speech heard: the recording is silent|The recording is too short to hold a command \(\d+ ms\))\. Say it again, closer to the microphone\.$/.test(refused.text),
+        "Alt+M starts and stops; a recording without words says so", refused.text);
+  check(await page.$eval("#commands", (b) => b.value) === SPOKEN_COMMAND, "and leaves the box alone");
+
+  // Unsure: the words are shown, not put in the box unless the user asks (the server's answer stubbed here;
+  // transcribe_test checks the server's own).
+  await page.setRequestInterception(true);
+  const unsure = (request) => {
+    if (request.url().endsWith("/api/transcribe")) {
+      request.respond({ status: 422, contentType: "application/json", body: JSON.stringify({
+        ok: false, hearing: "low_confidence", heard: "dive tree meters", command: "dive tree meters", confidence: 0.12,
+        seconds: 1.5, error: "not sure what was said (confidence 12%, below 20%); say it again" }) });
+    } else {
+      request.continue();
+    }
+  };
+  page.on("request", unsure);
+  await page.click("#mic");
+  await page.waitForSelector('#mic[aria-pressed="true"]', { timeout: 10000 });
+  await page.click("#mic");
+  await page.waitForFunction(() => document.body.dataset.heard === "3", { timeout: 30000 });
+  page.off("request", unsure);
+  await page.setRequestInterception(false);
+  check(await page.$eval("#mic-status", (e) => e.textContent) ===
+        "Not sure what was said: heard \u201cdive tree meters\u201d, only 12% sure. Say it again, or put it in the box anyway",
+        "a low-confidence hearing says so", await page.$eval("#mic-status", (e) => e.textContent));
+  check(await page.$eval("#commands", (b) => b.value) === SPOKEN_COMMAND, "and puts nothing in the box by itself");
+  await page.screenshot({ path: path.join(out, "mic-unsure.png") });
+  await page.click("#mic-status button");
+  check(await page.$eval("#commands", (b) => b.value) === SPOKEN_COMMAND + "\ndive tree meters",
+        "'put it in the box anyway' adds the words as a new line");
 
   // ---- a tablet, and a reload keeps the history ----
   await page.setViewport({ width: 820, height: 1180 });
