@@ -13,6 +13,7 @@
   const PAUSE_SECONDS = 1.2;    // a pause this long after speech ends the recording
   const MAX_SECONDS = 20;       // a spoken command is shorter
   let recording = null;         // the recording in progress
+  let starting = false;         // waiting for the browser to open the microphone
   let answers = 0;              // transcriptions shown (the browser test waits on it)
 
   function say(text, kind, extra) {
@@ -202,7 +203,12 @@
   }
 
   // ---- wiring ---------------------------------------------------------------
-  button.addEventListener("click", () => (recording ? stop("button") : start()));
+  button.addEventListener("click", async () => {
+    if (recording) return stop("button");
+    if (starting) return;  // a second press while the browser opens the microphone
+    starting = true;
+    try { await start(); } finally { starting = false; }
+  });
   document.addEventListener("keydown", (e) => {
     if (recording && e.key === "Escape") {
       e.preventDefault();

@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 add_library(nlbtc_cli STATIC
-  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp serve.cpp listen.cpp run.cpp)
+  options.cpp compile.cpp prompt.cpp check.cpp score.cpp train_eval.cpp gen_command.cpp serve.cpp listen.cpp listen_mic.cpp run.cpp)
 target_include_directories(nlbtc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_cli
   PUBLIC nlbtc_compiler CLI11::CLI11

@@ -10,6 +10,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace nlbtc::cli {
@@ -56,6 +57,12 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands);
 std::optional<int> run_speech_command(const SpeechCommands& commands);
 
 int run_listen(const ListenCommand& command);
+
+// --mic, --device, --seconds (listen_mic.cpp); --mic excludes `input`.
+void add_microphone_options(CLI::App& listen, ListenCommand& command, CLI::Option* input);
+// The command recorded from the microphone as WAV bytes (push-to-talk at a terminal, else until a pause after
+// speech), or nullopt after reporting why not.
+std::optional<std::string> record_command(const ListenCommand& command);
 int run_speech_model(const SpeechModelCommand& command);
 
 }  // namespace nlbtc::cli
