@@ -1,4 +1,4 @@
-// `nlbtc listen FILE.wav|-`: what was said, shown first, then compiled like a
+// `nlbtc listen FILE.wav|-|--mic`: what was said, shown first, then compiled like a
 // typed line. `nlbtc speech-model`: the recognizer's language model, generated
 // from the robot's own language and written beside the model.
 #include "listen.hpp"
@@ -15,11 +15,11 @@
 #include "nlbtc/speech_model.hpp"
 
 namespace nlbtc::cli {
-
 void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
   ListenCommand& l = commands.listen;
   CLI::App* listen = app.add_subcommand("listen", "Hear a spoken command (16 kHz mono WAV) and compile it");
-  listen->add_option("input", l.input, "WAV file ('-': standard input)")->required();
+  CLI::Option* input = listen->add_option("input", l.input, "WAV file ('-': standard input)");
+  add_microphone_options(*listen, l, input);
   listen->add_option("--emit", l.emit, "what to write")
       ->capture_default_str()
       ->check(CLI::IsMember({"xml", "ast", "lf", "dot", "text"}));
@@ -92,8 +92,12 @@ int run_listen(const ListenCommand& command) {
     }
     return kExitUsage;
   }
-  const std::string name = display_name(command.input);
-  const std::optional<std::string> bytes = read_input(command.input);
+  if (!command.mic && command.input.empty()) {
+    report_error("listen: give a WAV file, '-' (a WAV on standard input) or --mic (record from the microphone)");
+    return kExitUsage;
+  }
+  const std::string name = command.mic ? "microphone (" + command.device + ")" : display_name(command.input);
+  const std::optional<std::string> bytes = command.mic ? record_command(command) : read_input(command.input);
   if (!bytes) return kExitUsage;
   speech::Audio audio;
   try {

@@ -10,6 +10,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace nlbtc::cli {
@@ -27,6 +28,10 @@ struct ListenCommand {
   int alternatives = 10;  // N-best hypotheses judged by the compiler
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing
+  // --mic: record the command from ALSA instead of reading `input`.
+  bool mic = false;
+  std::string device = "default";
+  double seconds = 15;  // longest recording
 };
 
 struct SpeechModelCommand {
@@ -53,6 +58,12 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands);
 std::optional<int> run_speech_command(const SpeechCommands& commands);
 
 int run_listen(const ListenCommand& command);
+
+// --mic, --device, --seconds (listen_mic.cpp); --mic excludes `input`.
+void add_microphone_options(CLI::App& listen, ListenCommand& command, CLI::Option* input);
+// The command recorded from the microphone as WAV bytes (push-to-talk at a terminal, else until a pause after
+// speech), or nullopt after reporting why not.
+std::optional<std::string> record_command(const ListenCommand& command);
 int run_speech_model(const SpeechModelCommand& command);
 
 }  // namespace nlbtc::cli

@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-set(NLBTC_WEB_FILES index.html app.js tree.js style.css)
+set(NLBTC_WEB_FILES index.html app.js tree.js speech.js recorder.js style.css)
 list(TRANSFORM NLBTC_WEB_FILES PREPEND "${PROJECT_SOURCE_DIR}/web/" OUTPUT_VARIABLE web_paths)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp
@@ -17,8 +17,8 @@ add_custom_command(
   COMMENT "Embedding the web page (web/) into nlbtc_server"
   VERBATIM)
 
-add_library(nlbtc_server STATIC server.cpp api.cpp fixes.cpp tree.cpp ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
+add_library(nlbtc_server STATIC server.cpp api.cpp transcribe.cpp fixes.cpp tree.cpp ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
 target_include_directories(nlbtc_server PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_server
-  PUBLIC nlbtc_compiler
+  PUBLIC nlbtc_compiler nlbtc_speech
   PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads nlbtc_warnings)
