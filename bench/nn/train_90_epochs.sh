@@ -9,6 +9,8 @@
 #
 # e.g. `bench/nn/train_90_epochs.sh build --corrections data/corrections/train.tsv`
 # trains on the audited labels instead. Takes about 2 minutes on 2 cores.
+# One model (`--ensemble 1`), so the figures stay comparable with PyTorch's;
+# pass `--ensemble 3` (the default of `nlbtc train`) to time the ensemble.
 set -eu
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -16,7 +18,7 @@ build=${1:-build}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 /usr/bin/time -f "wall %e s, peak RSS %M KB" -o "$out/time" \
-  "$build/nlbtc" train --train data/seed/train_data.txt --out "$out/model.nlbtc" "$@" 2> "$out/log" || {
+  "$build/nlbtc" train --train data/seed/train_data.txt --out "$out/model.nlbtc" --ensemble 1 "$@" 2> "$out/log" || {
   cat "$out/log" >&2
   exit 1
 }

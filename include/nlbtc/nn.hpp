@@ -78,6 +78,13 @@ struct TrainOptions {
   int threads = 2;                    // data-parallel workers per batch
   int eval_every = 1;                 // epochs between dev evaluations (with a dev set)
   int max_output_length = 0;          // for dev decoding; 0: automatic (see DecodeOptions)
+  // Members of an ensemble, trained one after the other with seeds seed,
+  // seed + 1, ...; decoding averages their log-probabilities. 1: one model.
+  int ensemble = 1;
+  static constexpr int kMaxEnsemble = 16;
+  // With no dev set: hold out this fraction of the training set (member k its
+  // own slice) and keep each member's best epoch on it. 0: keep the last epoch.
+  double auto_dev = 0.0;
 };
 
 struct TrainingPair {
@@ -96,6 +103,7 @@ struct TrainingProgress {
   double learning_rate = 0;
   std::optional<double> dev_exact_match;  // at evaluated epochs, in [0, 1]
   bool new_best = false;
+  int member = 1, members = 1;    // 1-based ensemble member being trained
 };
 using ProgressFn = std::function<void(const TrainingProgress&)>;
 
@@ -173,7 +181,13 @@ class Model {
   // Free-form "key=value" lines recorded by the trainer (seed, epochs, ...).
   const std::string& metadata() const;
   void set_metadata(std::string metadata);
-  std::span<const float> parameters() const;
+  std::span<const float> parameters() const;  // of the first member
+
+  // An ensemble of models trained on the same vocabularies with the same
+  // hyperparameters (throws std::invalid_argument otherwise); the metadata is
+  // the first model's. Members of members are flattened.
+  static Model ensemble(std::vector<Model> members);
+  int member_count() const;
 
   // Best first by score. Unknown source tokens map to <unk>. Thread-safe (const).
   std::vector<Hypothesis> decode(std::span<const std::string> source_tokens, const DecodeOptions& options = {}) const;
@@ -186,8 +200,7 @@ class Model {
  private:
   explicit Model(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
-  friend Model train(std::span<const TrainingPair>, std::span<const TrainingPair>, const TrainOptions&,
-                     const ProgressFn&);
+  friend struct ModelAccess;  // the trainer builds models from their parts
 };
 
 // Trains from scratch; with a non-empty dev set keeps the parameters of the

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   nlbtc::add_train_command(app, train);
   nlbtc::EvalCommand eval;
   nlbtc::add_eval_command(app, eval);
+  nlbtc::TuneCommand tune;
+  nlbtc::add_tune_command(app, tune);
   GenCommand gen;
   add_gen_command(app, gen);
   ServeCommand serve;
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("score")) return run_score(score);
     if (app.got_subcommand("train")) return nlbtc::run_train(train);
     if (app.got_subcommand("eval")) return nlbtc::run_eval(eval);
+    if (app.got_subcommand("tune")) return nlbtc::run_tune(tune);
     if (app.got_subcommand("gen")) return run_gen(gen);
     if (app.got_subcommand("serve")) return run_serve(serve);
     if (const std::optional<int> status = run_speech_command(speech)) return *status;

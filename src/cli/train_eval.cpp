@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <functional>
 #include <optional>
 
 #include "nlbtc/dataset.hpp"
@@ -114,12 +115,17 @@ std::string format_duration(double seconds) {
 // one line per epoch otherwise (logs, CI).
 class ProgressReporter {
  public:
-  explicit ProgressReporter(bool quiet) : quiet_(quiet), live_(!quiet && ::isatty(STDERR_FILENO) == 1) {}
+  // Without epoch_lines only the live bar (for `tune`, which prints a line per trial).
+  explicit ProgressReporter(bool quiet, bool epoch_lines = true)
+      : quiet_(quiet), live_(!quiet && ::isatty(STDERR_FILENO) == 1), epoch_lines_(epoch_lines) {}
 
   void operator()(const nn::TrainingProgress& p) {
     if (quiet_) return;
-    const double done = (static_cast<double>(p.epoch - 1) * p.batches + p.batch) /
-                        std::max(1.0, static_cast<double>(p.epochs) * p.batches);
+    const double per_member = std::max(1.0, static_cast<double>(p.epochs) * p.batches);
+    const double done = ((p.member - 1) * per_member + static_cast<double>(p.epoch - 1) * p.batches + p.batch) /
+                        (per_member * std::max(1, p.members));
+    const std::string member =
+        p.members > 1 ? "model " + std::to_string(p.member) + "/" + std::to_string(p.members) + " " : "";
     const double eta = done > 0 ? p.elapsed_seconds / done - p.elapsed_seconds : 0;
     if (live_ && !p.epoch_done) {
       const auto now = std::chrono::steady_clock::now();
@@ -130,16 +136,20 @@ class ProgressReporter {
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.resize(kWidth, '.');
       char line[256];
-      std::snprintf(line, sizeof line, "\repoch %d/%d [%s] batch %d/%d  loss %.4f  %.0f tok/s  ETA %s\033[K",
-                    p.epoch, p.epochs, bar.c_str(), p.batch, p.batches, p.loss, p.tokens_per_second,
+      std::snprintf(line, sizeof line, "\r%sepoch %d/%d [%s] batch %d/%d  loss %.4f  %.0f tok/s  ETA %s\033[K",
+                    member.c_str(), p.epoch, p.epochs, bar.c_str(), p.batch, p.batches, p.loss, p.tokens_per_second,
                     format_duration(eta).c_str());
       std::cerr << line << std::flush;
       return;
     }
     if (!p.epoch_done) return;
+    if (!epoch_lines_) {
+      if (live_ && p.epoch == p.epochs && p.member == p.members) std::cerr << "\r\033[K" << std::flush;
+      return;
+    }
     char line[256];
-    std::snprintf(line, sizeof line, "%sepoch %d/%d  loss %.4f  lr %.5f  %.0f tok/s  elapsed %s  ETA %s",
-                  live_ ? "\r\033[K" : "", p.epoch, p.epochs, p.loss, p.learning_rate, p.tokens_per_second,
+    std::snprintf(line, sizeof line, "%s%sepoch %d/%d  loss %.4f  lr %.5f  %.0f tok/s  elapsed %s  ETA %s",
+                  live_ ? "\r\033[K" : "", member.c_str(), p.epoch, p.epochs, p.loss, p.learning_rate, p.tokens_per_second,
                   format_duration(p.elapsed_seconds).c_str(), format_duration(eta).c_str());
     std::cerr << line;
     if (p.dev_exact_match) {
@@ -153,13 +163,17 @@ class ProgressReporter {
  private:
   bool quiet_;
   bool live_;
+  bool epoch_lines_;
   std::chrono::steady_clock::time_point last_draw_{};
 };
 
 }  // namespace
 
-void add_train_command(CLI::App& app, TrainCommand& c) {
-  CLI::App* sub = app.add_subcommand("train", "Train a seq2seq model on utterance<TAB>logical-form lines");
+namespace {
+
+// The options `train` and `tune` share: corpora and every training setting
+// (for `tune`, the base that its trials vary).
+void add_training_options(CLI::App* sub, TrainCommand& c) {
   sub->add_option("--train", c.train, "Training corpus (utterance<TAB>LF per line)")->required();
   sub->add_option("--corrections", c.corrections, "Label corrections applied to --train");
   sub->add_option("--also", c.also, "More corpora for the training set (added after any --dev-split)");
@@ -200,7 +214,33 @@ void add_train_command(CLI::App& app, TrainCommand& c) {
                   "Longest decoded output during dev evaluation (0: 10 per source token, 100 to 1000)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--ensemble", c.ensemble,
+                  "Train this many models (seeds seed, seed+1, ...) whose predictions are averaged")
+      ->capture_default_str()
+      ->check(CLI::Range(1, nn::TrainOptions::kMaxEnsemble));
+  sub->add_option("--auto-dev", c.auto_dev,
+                  "Without --dev/--dev-split: each model holds out this fraction (its own slice) and keeps its "
+                  "best epoch on it (0: keep the last epoch)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.49));
   sub->add_flag("--quiet,-q", c.quiet, "No progress output");
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, TrainCommand& c) {
+  add_training_options(app.add_subcommand("train", "Train a seq2seq model on utterance<TAB>logical-form lines"), c);
+}
+
+void add_tune_command(CLI::App& app, TuneCommand& c) {
+  CLI::App* sub = app.add_subcommand(
+      "tune", "Try training settings on a dev split within a time budget; write the best model and a table");
+  add_training_options(sub, c.base);
+  sub->add_option("--budget", c.budget, "Wall-clock budget: 600, 90s, 10m or 1h")->capture_default_str();
+  sub->add_option("--table", c.table, "Table of the trials, TSV (default: the --out path + .tune.tsv)");
+  sub->add_option("--max-ensemble", c.max_ensemble, "The final model averages up to this many models")
+      ->capture_default_str()
+      ->check(CLI::Range(1, nn::TrainOptions::kMaxEnsemble));
 }
 
 void add_eval_command(CLI::App& app, EvalCommand& c) {
@@ -213,39 +253,55 @@ void add_eval_command(CLI::App& app, EvalCommand& c) {
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--errors", c.errors, "List every miss: utterance, gold, prediction");
   sub->add_option("--predictions", c.predictions, "Write one predicted LF per input line, in order");
+  sub->add_option("--ensemble-with", c.ensemble_with,
+                  "More models (same vocabularies and sizes) whose predictions are averaged with --model's");
 }
 
-int run_train(const TrainCommand& c) {
-  std::optional<Corpus> train_corpus = load_corpus(c.train, c.corrections);
-  if (!train_corpus) return kExitUsage;
-  std::vector<nn::TrainingPair> train = to_pairs(*train_corpus);
+namespace {
+
+struct TrainingData {
+  std::vector<nn::TrainingPair> train;
   std::vector<nn::TrainingPair> dev;
+  bool dev_is_split = false;  // dev came out of --train (--dev-split)
+};
+
+// --train (corrected), --dev or --dev-split, --also and --normalize-text;
+// nullopt (reported) when a file cannot be read or nothing is left to train on.
+std::optional<TrainingData> load_training_data(const TrainCommand& c) {
+  std::optional<Corpus> train_corpus = load_corpus(c.train, c.corrections);
+  if (!train_corpus) return std::nullopt;
+  TrainingData d;
+  d.train = to_pairs(*train_corpus);
   if (!c.dev.empty()) {
     std::optional<Corpus> dev_corpus = load_corpus(c.dev, c.dev_corrections);
-    if (!dev_corpus) return kExitUsage;
-    dev = to_pairs(*dev_corpus);
+    if (!dev_corpus) return std::nullopt;
+    d.dev = to_pairs(*dev_corpus);
   } else if (c.dev_split > 0) {
-    const eval::Split split = eval::dev_split(train.size(), c.dev_split, c.split_seed);
+    const eval::Split split = eval::dev_split(d.train.size(), c.dev_split, c.split_seed);
     std::vector<nn::TrainingPair> rest;
-    for (const std::size_t i : split.dev) dev.push_back(train[i]);
-    for (const std::size_t i : split.train) rest.push_back(train[i]);
-    train = std::move(rest);
+    for (const std::size_t i : split.dev) d.dev.push_back(d.train[i]);
+    for (const std::size_t i : split.train) rest.push_back(d.train[i]);
+    d.train = std::move(rest);
+    d.dev_is_split = true;
   }
   for (const std::string& path : c.also) {
     std::optional<Corpus> extra = load_corpus(path, "");
-    if (!extra) return kExitUsage;
+    if (!extra) return std::nullopt;
     const std::vector<nn::TrainingPair> pairs = to_pairs(*extra);
-    train.insert(train.end(), pairs.begin(), pairs.end());
+    d.train.insert(d.train.end(), pairs.begin(), pairs.end());
   }
   if (c.normalize_text) {
-    normalize_utterances(train);
-    normalize_utterances(dev);
+    normalize_utterances(d.train);
+    normalize_utterances(d.dev);
   }
-  if (train.empty()) {
+  if (d.train.empty()) {
     cli::report_error(c.train + ": no usable training examples");
-    return kExitUsage;
+    return std::nullopt;
   }
+  return d;
+}
 
+nn::TrainOptions train_options(const TrainCommand& c) {
   nn::TrainOptions o;
   o.model.hidden = c.hidden;
   o.model.layers = c.layers;
@@ -266,33 +322,61 @@ int run_train(const TrainCommand& c) {
   o.threads = c.threads;
   o.eval_every = c.eval_every;
   o.max_output_length = c.max_length;
+  o.ensemble = c.ensemble;
+  o.auto_dev = c.auto_dev;
+  return o;
+}
+
+// The trained model, or nullopt (reported) for options the trainer refuses.
+std::optional<nn::Model> train_model(const std::vector<nn::TrainingPair>& train,
+                                     const std::vector<nn::TrainingPair>& dev, const nn::TrainOptions& o,
+                                     ProgressReporter& reporter) {
+  try {
+    return nn::train(train, dev, o, [&](const nn::TrainingProgress& p) { reporter(p); });
+  } catch (const std::invalid_argument& e) {
+    cli::report_error(e.what());
+    return std::nullopt;
+  }
+}
+
+bool save_model(const nn::Model& model, const std::string& path) {
+  try {
+    model.save(path);
+    return true;
+  } catch (const nn::ModelError& e) {
+    cli::report_error(e.what());
+    return false;
+  }
+}
+
+}  // namespace
+
+int run_train(const TrainCommand& c) {
+  std::optional<TrainingData> data = load_training_data(c);
+  if (!data) return kExitUsage;
+  const std::vector<nn::TrainingPair>& train = data->train;
+  const std::vector<nn::TrainingPair>& dev = data->dev;
+  const nn::TrainOptions o = train_options(c);
   if (!c.quiet) {
     std::cerr << "nlbtc: training on " << train.size() << " examples" << (dev.empty() ? "" : ", dev ")
               << (dev.empty() ? std::string() : std::to_string(dev.size())) << ", " << o.epochs << " epochs, "
-              << o.threads << " threads\n";
+              << o.threads << " threads";
+    if (o.ensemble > 1) std::cerr << ", an ensemble of " << o.ensemble;
+    if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
+    std::cerr << "\n";
   }
   const auto start = std::chrono::steady_clock::now();
   ProgressReporter reporter(c.quiet);
-  std::optional<nn::Model> model;
-  try {
-    model.emplace(nn::train(train, dev, o, [&](const nn::TrainingProgress& p) { reporter(p); }));
-  } catch (const std::invalid_argument& e) {
-    cli::report_error(e.what());
-    return kExitUsage;
-  }
+  std::optional<nn::Model> model = train_model(train, dev, o, reporter);
+  if (!model) return kExitUsage;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
-  try {
-    model->save(c.out);
-  } catch (const nn::ModelError& e) {
-    cli::report_error(e.what());
-    return kExitUsage;
-  }
+  if (!save_model(*model, c.out)) return kExitUsage;
   if (!c.quiet) {
     char line[256];
     std::snprintf(line, sizeof line, "nlbtc: wrote %s (%zu parameters, vocabularies %d/%d) after %.1f s\n",
-                  c.out.c_str(), model->parameters().size(), model->source_vocabulary().size(),
-                  model->target_vocabulary().size(), seconds);
+                  c.out.c_str(), model->parameters().size() * static_cast<std::size_t>(model->member_count()),
+                  model->source_vocabulary().size(), model->target_vocabulary().size(), seconds);
     std::cerr << line;
   }
   return kExitOk;
@@ -303,8 +387,17 @@ int run_eval(const EvalCommand& c) {
   std::optional<nn::Model> model;
   try {
     model.emplace(nn::Model::load(model_path));
+    if (!c.ensemble_with.empty()) {
+      std::vector<nn::Model> members;
+      members.push_back(std::move(*model));
+      for (const std::string& path : c.ensemble_with) members.push_back(nn::Model::load(path));
+      model.emplace(nn::Model::ensemble(std::move(members)));
+    }
   } catch (const nn::ModelError& e) {
     cli::report_error(e.what());
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    cli::report_error(std::string("--ensemble-with: ") + e.what());
     return kExitUsage;
   }
   std::optional<Corpus> corpus = load_corpus(c.input, c.corrections);
@@ -347,6 +440,178 @@ int run_eval(const EvalCommand& c) {
       return kExitUsage;
     }
   }
+  return kExitOk;
+}
+
+namespace {
+
+// "600", "90s", "10m", "1h" -> seconds; nullopt for anything else.
+std::optional<double> parse_budget(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  double unit = 1;
+  std::string number = text;
+  switch (text.back()) {
+    case 's': unit = 1; number.pop_back(); break;
+    case 'm': unit = 60; number.pop_back(); break;
+    case 'h': unit = 3600; number.pop_back(); break;
+    default: break;
+  }
+  if (number.empty() || number.find_first_not_of("0123456789.") != std::string::npos) return std::nullopt;
+  try {
+    const double value = std::stod(number) * unit;
+    return value > 0 ? std::optional<double>(value) : std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// One setting to try: a name for the table and a change to the base options.
+struct Trial {
+  std::string settings;
+  std::function<void(nn::TrainOptions&)> apply;
+};
+
+// In order of expected value per CPU minute (measured on dev splits of
+// GeoQuery and of the robot corpus: the model size and the two dropouts move
+// exact match most; the base settings first so there is always a baseline).
+std::vector<Trial> tune_trials() {
+  return {
+      {"(base settings)", [](nn::TrainOptions&) {}},
+      {"--dropout 0.3", [](nn::TrainOptions& o) { o.dropout = 0.3; }},
+      {"--embedding-dropout 0.2", [](nn::TrainOptions& o) { o.embedding_dropout = 0.2; }},
+      {"--hidden 300 --embedding 300", [](nn::TrainOptions& o) { o.model.hidden = o.model.embedding = 300; }},
+      {"--epochs 60", [](nn::TrainOptions& o) { o.epochs = 60; }},
+      {"--lr 0.005", [](nn::TrainOptions& o) { o.learning_rate = 0.005; }},
+      {"--hidden 128 --embedding 128", [](nn::TrainOptions& o) { o.model.hidden = o.model.embedding = 128; }},
+      {"--layers 2", [](nn::TrainOptions& o) { o.model.layers = 2; }},
+      {"--unidirectional", [](nn::TrainOptions& o) { o.model.bidirectional = false; }},
+  };
+}
+
+// Rough training cost relative to the base settings: epochs x (layers x size^2).
+double relative_cost(const nn::TrainOptions& o, const nn::TrainOptions& base) {
+  auto cost = [](const nn::TrainOptions& x) {
+    const double h = x.model.hidden, e = x.model.embedding;
+    return static_cast<double>(x.epochs) * x.model.layers * (h * h + h * e) * x.ensemble;
+  };
+  return cost(o) / std::max(1.0, cost(base));
+}
+
+std::string percent(double fraction) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f%%", 100.0 * fraction);
+  return buffer;
+}
+
+}  // namespace
+
+int run_tune(const TuneCommand& c) {
+  const std::optional<double> budget = parse_budget(c.budget);
+  if (!budget) {
+    cli::report_error("--budget: expected seconds (600, 90s), minutes (10m) or hours (1h), found '" + c.budget + "'");
+    return kExitUsage;
+  }
+  TrainCommand command = c.base;
+  if (command.dev.empty() && command.dev_split <= 0) command.dev_split = 0.1;
+  std::optional<TrainingData> data = load_training_data(command);
+  if (!data) return kExitUsage;
+  if (data->dev.empty()) {
+    cli::report_error(command.train + ": too few examples for a dev split");
+    return kExitUsage;
+  }
+  // The final model learns from the dev split too.
+  std::vector<nn::TrainingPair> everything = data->train;
+  if (data->dev_is_split) everything.insert(everything.end(), data->dev.begin(), data->dev.end());
+  const std::string table_path = c.table.empty() ? command.out + ".tune.tsv" : c.table;
+
+  nn::TrainOptions base = train_options(command);
+  base.ensemble = 1;  // trials are single models; the final one may be an ensemble
+  base.auto_dev = 0;
+  const std::vector<Trial> trials = tune_trials();
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  std::cerr << "nlbtc tune: " << data->train.size() << " training and " << data->dev.size() << " dev examples, "
+            << trials.size() << " settings to try, budget " << format_duration(*budget) << "\n";
+
+  struct Row {
+    std::string settings;
+    std::optional<double> dev;
+    double seconds = 0;
+    std::string note;
+  };
+  std::vector<Row> rows;
+  double base_seconds = 0;  // the first trial's time: what the others are estimated from
+  std::optional<std::size_t> best;
+  std::vector<nn::TrainOptions> tried;
+  const double full_ratio = static_cast<double>(everything.size()) / static_cast<double>(data->train.size());
+  for (std::size_t t = 0; t < trials.size(); ++t) {
+    nn::TrainOptions o = base;
+    trials[t].apply(o);
+    tried.push_back(o);
+    // Leave room for the final single model of the best settings so far.
+    const double final_estimate =
+        base_seconds * full_ratio * (best ? relative_cost(tried[*best], base) : 1.0);
+    const double estimate = base_seconds * relative_cost(o, base);
+    if (t > 0 && elapsed() + estimate + final_estimate > *budget) {
+      rows.push_back({trials[t].settings, std::nullopt, 0, "not tried: over budget"});
+      continue;
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "nlbtc tune: trial %zu/%zu  %s  (elapsed %s)\n", t + 1, trials.size(),
+                  trials[t].settings.c_str(), format_duration(elapsed()).c_str());
+    std::cerr << line;
+    const auto trial_start = clock::now();
+    ProgressReporter reporter(command.quiet, false);
+    // No dev set given to the trainer: the trial is scored on its last epoch, as the final model will be.
+    std::optional<nn::Model> model = train_model(data->train, {}, o, reporter);
+    if (!model) return kExitUsage;
+    const double seconds = std::chrono::duration<double>(clock::now() - trial_start).count();
+    if (t == 0) base_seconds = seconds;
+    const double score = nn::exact_match(*model, data->dev, o.max_output_length);
+    if (!best || score > *rows[*best].dev) best = rows.size();
+    rows.push_back({trials[t].settings, score, seconds, ""});
+    std::snprintf(line, sizeof line, "nlbtc tune: trial %zu/%zu  dev exact match %s in %s  (best %s: %s)\n", t + 1,
+                  trials.size(), percent(score).c_str(), format_duration(seconds).c_str(),
+                  percent(*rows[*best].dev).c_str(), rows[*best].settings.c_str());
+    std::cerr << line;
+  }
+
+  // The final model: the best settings on every example, as large an
+  // ensemble as the rest of the budget allows.
+  nn::TrainOptions final_options = tried[*best];
+  const double one = base_seconds * full_ratio * relative_cost(final_options, base);
+  final_options.ensemble = 1;
+  while (final_options.ensemble < c.max_ensemble && elapsed() + one * (final_options.ensemble + 1) <= *budget)
+    ++final_options.ensemble;
+  rows[*best].note = "best; final model: all " + std::to_string(everything.size()) + " examples" +
+                     (final_options.ensemble > 1 ? ", an ensemble of " + std::to_string(final_options.ensemble) : "");
+  std::cerr << "nlbtc tune: training the final model (" << rows[*best].settings << ", " << everything.size()
+            << " examples, ensemble " << final_options.ensemble << ")\n";
+  ProgressReporter reporter(command.quiet, false);
+  std::optional<nn::Model> model = train_model(everything, {}, final_options, reporter);
+  if (!model) return kExitUsage;
+  std::string meta = model->metadata() + "tuned=" + rows[*best].settings + "\n";
+  if (command.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
+  model->set_metadata(meta);
+  if (!save_model(*model, command.out)) return kExitUsage;
+
+  std::string table = "trial\tsettings\tdev_exact_match\tseconds\tnote\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.1f", rows[i].seconds);
+    table += std::to_string(i + 1) + "\t" + rows[i].settings + "\t" + (rows[i].dev ? percent(*rows[i].dev) : "-") +
+             "\t" + (rows[i].dev ? seconds : "-") + "\t" + rows[i].note + "\n";
+  }
+  try {
+    write_file_atomically(table_path, table);
+  } catch (const IoError& e) {
+    cli::report_error(e.what());
+    return kExitUsage;
+  }
+  std::cout << table;
+  std::cerr << "nlbtc tune: wrote " << command.out << " and " << table_path << " after "
+            << format_duration(elapsed()) << "\n";
   return kExitOk;
 }
 

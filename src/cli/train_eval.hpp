@@ -38,6 +38,8 @@ struct TrainCommand {
   int threads = 2;
   int eval_every = 1;
   int max_length = 0;  // 0: automatic
+  int ensemble = 3;  // measured on GeoQuery and robot dev splits (README, "Training")
+  double auto_dev = 0;
   bool quiet = false;
 };
 
@@ -48,9 +50,22 @@ struct EvalCommand {
   int max_length = 0;  // 0: automatic
   bool errors = false;
   std::string predictions;  // one predicted LF per input line
+  std::vector<std::string> ensemble_with;  // more models averaged with --model at decode time
+};
+
+// `nlbtc tune`: trials of settings around the training options, each trained
+// on --train minus a dev split and scored on it, within a time budget; then
+// the best trial's settings trained on everything.
+struct TuneCommand {
+  TrainCommand base;        // corpora and the settings every trial starts from
+  std::string budget = "10m";
+  std::string table;        // TSV of the trials (default: OUT.tune.tsv)
+  int max_ensemble = 3;     // the final model: an ensemble of up to this many, as the budget allows
 };
 
 void add_train_command(CLI::App& app, TrainCommand& command);
+void add_tune_command(CLI::App& app, TuneCommand& command);
+int run_tune(const TuneCommand& command);
 void add_eval_command(CLI::App& app, EvalCommand& command);
 int run_train(const TrainCommand& command);
 int run_eval(const EvalCommand& command);

@@ -148,6 +148,28 @@ const Hyperparameters& Model::hyperparameters() const { return impl_->hyper; }
 const std::string& Model::metadata() const { return impl_->metadata; }
 void Model::set_metadata(std::string metadata) { impl_->metadata = std::move(metadata); }
 std::span<const float> Model::parameters() const { return impl_->params; }
+int Model::member_count() const { return impl_->member_count(); }
+
+Model Model::ensemble(std::vector<Model> members) {
+  if (members.empty()) throw std::invalid_argument("an ensemble needs at least one model");
+  Impl& first = *members.front().impl_;
+  std::vector<Impl> others;
+  for (std::size_t k = 1; k < members.size(); ++k) {
+    Impl& m = *members[k].impl_;
+    const Hyperparameters &a = first.hyper, &b = m.hyper;
+    if (a.embedding != b.embedding || a.hidden != b.hidden || a.bidirectional != b.bidirectional ||
+        a.layers != b.layers)
+      throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other hyperparameters");
+    if (m.source.tokens() != first.source.tokens() || m.target.tokens() != first.target.tokens())
+      throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other vocabularies");
+    std::vector<Impl> nested = std::move(m.more_members);
+    m.more_members.clear();
+    others.push_back(std::move(m));
+    for (Impl& n : nested) others.push_back(std::move(n));
+  }
+  for (Impl& n : others) first.more_members.push_back(std::move(n));
+  return std::move(members.front());
+}
 
 std::string Model::join(const Hypothesis& hypothesis) const {
   std::string out;
@@ -239,80 +261,156 @@ struct Candidate {
   int token;
 };
 
+// One network's side of beam search: its encoding of the utterance and the
+// decoder states of the live hypotheses. An ensemble runs one per member, in
+// lockstep, on the same hypotheses.
+class MemberDecoder {
+ public:
+  MemberDecoder(const Model::Impl& m, const std::vector<int>& src, int K)
+      : m_(m), s_(m.shapes()), w_(m.weights()), K_(K), Tx_(static_cast<int>(src.size())), L_(s_.layers) {
+    const Eigen::Index H = s_.hidden, he = s_.encoder_hidden();
+    const int Tx = Tx_, L = L_;
+    // One encoder direction of one layer: step k reads column ids[k] of its
+    // input-projection table (token ids for the first layer, positions above),
+    // writes rows [row, row + he) of enc and returns the final state.
+    position_.resize(static_cast<std::size_t>(std::max(Tx, K)));
+    std::iota(position_.begin(), position_.end(), 0);
+    Mat<float> enc(H, Tx);
+    Mat<float> h(he, 1), enc_xproj(3 * he, 1), enc_hproj(3 * he, 1), enc_hproj_parent(3 * he, 1), step_out(he, 1);
+    auto run_direction = [&](const detail::GruWeights<float>& gw, const detail::PackedMatrix& wh,
+                             const Mat<float>& table, const int* ids, bool reverse, Eigen::Index row) {
+      h.setZero();
+      for (int k = 0; k < Tx; ++k) {
+        const int t = reverse ? Tx - 1 - k : k;
+        gru_step(gw, wh, table, &ids[t], 1, h, 1, nullptr, enc_xproj, enc_hproj_parent, enc_hproj, step_out);
+        h = step_out;
+        enc.col(t).segment(row, he) = h;
+      }
+      return Mat<float>(h);
+    };
+    // Each decoder layer starts from its encoder layer's final states.
+    std::vector<Mat<float>> layer_h0(static_cast<std::size_t>(L), Mat<float>(H, 1));
+    layer_h0[0].topRows(he) = run_direction(detail::gru_weights(w_.enc_fwd), m.enc_fwd_wh, m.enc_fwd_table,
+                                            src.data(), false, 0);
+    if (s_.bidirectional)
+      layer_h0[0].bottomRows(he) = run_direction(detail::gru_weights(w_.enc_bwd), m.enc_bwd_wh, m.enc_bwd_table,
+                                                 src.data(), true, he);
+    // Layers above the first read the whole output of the layer below: its
+    // input projection is one product per layer, looked up by position.
+    for (int l = 1; l < L; ++l) {
+      const auto i = static_cast<std::size_t>(l - 1);
+      const Mat<float> below = enc;
+      const auto fwd = detail::gru_weights(w_.enc_fwd_up, l);
+      Mat<float> table = input_projection(m.enc_fwd_up_wx[i], fwd.bx, below);
+      layer_h0[i + 1].topRows(he) = run_direction(fwd, m.enc_fwd_up_wh[i], table, position_.data(), false, 0);
+      if (s_.bidirectional) {
+        const auto bwd = detail::gru_weights(w_.enc_bwd_up, l);
+        table = input_projection(m.enc_bwd_up_wx[i], bwd.bx, below);
+        layer_h0[i + 1].bottomRows(he) = run_direction(bwd, m.enc_bwd_up_wh[i], table, position_.data(), true, he);
+      }
+    }
+    // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
+    // Both attention products take a handful of columns per step: packed once
+    // per utterance they skip Eigen's per-call GEMM packing.
+    Mat<float> wc_enc_product(H, Tx);
+    m.combine_wc.multiply(enc, Tx, wc_enc_product);
+    wc_enc_ = detail::PackedMatrix(wc_enc_product);
+    enc_t_ = detail::PackedMatrix(enc.transpose());
+
+    // state_ holds the distinct parent states of the live hypotheses.
+    for (Mat<float>* mat : {&state_, &next_, &combined_}) mat->resize(H, K);
+    for (Mat<float>* mat : {&xproj_, &hproj_, &hproj_parents_, &upper_xproj_}) mat->resize(3 * H, K);
+    scores_.resize(Tx, K);
+    logits_.resize(s_.tgt_vocab, K);
+    state_.col(0) = layer_h0[0];
+    // The same for layers 1.. of the decoder; the top one is what attention reads.
+    upper_state_.assign(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
+    upper_next_.assign(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
+    for (int l = 1; l < L; ++l)
+      upper_state_[static_cast<std::size_t>(l - 1)].col(0) = layer_h0[static_cast<std::size_t>(l)];
+  }
+
+  // Output logits (columns 0..n-1 of logits()) for n hypotheses whose last
+  // tokens are last_token[k] and whose states are state column parent_of[k].
+  void step(const int* last_token, int n, int parents, const int* parent_of) {
+    const int L = L_;
+    const int Tx = Tx_;
+    gru_step(detail::gru_weights(w_.dec), m_.dec_wh, m_.dec_table, last_token, n, state_, parents, parent_of, xproj_,
+             hproj_parents_, hproj_, next_);
+    for (int l = 1; l < L; ++l) {
+      const auto i = static_cast<std::size_t>(l - 1);
+      const auto upper = detail::gru_weights(w_.dec_up, l);
+      m_.dec_up_wx[i].multiply(l == 1 ? next_ : upper_next_[i - 1], n, upper_xproj_);
+      upper_xproj_.leftCols(n).colwise() += upper.bx.col(0);
+      gru_step(upper, m_.dec_up_wh[i], upper_xproj_, position_.data(), n, upper_state_[i], parents, parent_of,
+               xproj_, hproj_parents_, hproj_, upper_next_[i]);
+    }
+    const Mat<float>& top = L == 1 ? next_ : upper_next_.back();
+    // Attention, combination, output distribution for all n hypotheses at once.
+    enc_t_.multiply(top, n, scores_);
+    for (int k = 0; k < n; ++k) {
+      auto col = scores_.col(k);
+      detail::exact::exp_n(col.data(), col.maxCoeff(), col.data(), Tx);
+      float sum = 0.0f;
+      for (Eigen::Index i = 0; i < Tx; ++i) sum += col(i);  // in order: the same sum everywhere
+      col /= sum;
+    }
+    m_.combine_ws.multiply(top, n, combined_);
+    wc_enc_.multiply(scores_, n, combined_, true);
+    combined_.leftCols(n).colwise() += w_.combine_b.col(0);
+    apply_tanh(combined_.leftCols(n));
+    m_.out_w.multiply(combined_, n, logits_);
+    logits_.leftCols(n).colwise() += w_.out_b.col(0);
+  }
+
+  Mat<float>& logits() { return logits_; }
+
+  // The state after step() of hypothesis `from` becomes parent state `slot`.
+  void keep(int slot, int from) {
+    state_.col(slot) = next_.col(from);
+    for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L_); ++i) upper_state_[i].col(slot) = upper_next_[i].col(from);
+  }
+
+ private:
+  const Model::Impl& m_;
+  detail::Shapes s_;
+  detail::WeightViews<float> w_;
+  int K_, Tx_, L_;
+  std::vector<int> position_;
+  detail::PackedMatrix wc_enc_, enc_t_;
+  Mat<float> state_, next_, xproj_, hproj_, hproj_parents_, scores_, combined_, logits_, upper_xproj_;
+  std::vector<Mat<float>> upper_state_, upper_next_;
+};
+
+// log sum exp of a column of logits, the same bits on every CPU.
+double log_sum_exp(const Eigen::Ref<const Eigen::VectorXf>& col, std::vector<float>& exp_logits) {
+  const float best = col.maxCoeff();
+  const auto V = static_cast<int>(col.size());
+  detail::exact::exp_n(col.data(), best, exp_logits.data(), V);
+  double sum = 0.0;
+  for (int v = 0; v < V; ++v) sum += exp_logits[static_cast<std::size_t>(v)];  // in order, as above
+  return best + detail::exact::log(sum);
+}
+
 }  // namespace
 
 std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens, const DecodeOptions& options) const {
   const Impl& m = *impl_;
   const detail::Shapes s = m.shapes();
-  const auto w = m.weights();
   const int K = std::max(1, options.beam_size);
   const int V = s.tgt_vocab;
-  const Eigen::Index H = s.hidden, he = s.encoder_hidden();
 
   // Encoder (an empty utterance still gets one </s> so attention has a target).
   std::vector<int> src;
   for (const std::string& t : source_tokens) src.push_back(m.source.id(t));
   if (src.empty()) src.push_back(Vocabulary::kEnd);
-  const int Tx = static_cast<int>(src.size());
   const int max_length = options.length_limit(source_tokens.size());
-  // One encoder direction of one layer: step k reads column ids[k] of its
-  // input-projection table (token ids for the first layer, positions above),
-  // writes rows [row, row + he) of enc and returns the final state.
-  const int L = s.layers;
-  std::vector<int> position(static_cast<std::size_t>(std::max(Tx, K)));
-  std::iota(position.begin(), position.end(), 0);
-  Mat<float> enc(H, Tx);
-  Mat<float> h(he, 1), enc_xproj(3 * he, 1), enc_hproj(3 * he, 1), enc_hproj_parent(3 * he, 1), step_out(he, 1);
-  auto run_direction = [&](const detail::GruWeights<float>& gw, const detail::PackedMatrix& wh,
-                           const Mat<float>& table, const int* ids, bool reverse, Eigen::Index row) {
-    h.setZero();
-    for (int k = 0; k < Tx; ++k) {
-      const int t = reverse ? Tx - 1 - k : k;
-      gru_step(gw, wh, table, &ids[t], 1, h, 1, nullptr, enc_xproj, enc_hproj_parent, enc_hproj, step_out);
-      h = step_out;
-      enc.col(t).segment(row, he) = h;
-    }
-    return Mat<float>(h);
-  };
-  // Each decoder layer starts from its encoder layer's final states.
-  std::vector<Mat<float>> layer_h0(static_cast<std::size_t>(L), Mat<float>(H, 1));
-  layer_h0[0].topRows(he) = run_direction(detail::gru_weights(w.enc_fwd), m.enc_fwd_wh, m.enc_fwd_table, src.data(),
-                                          false, 0);
-  if (s.bidirectional)
-    layer_h0[0].bottomRows(he) = run_direction(detail::gru_weights(w.enc_bwd), m.enc_bwd_wh, m.enc_bwd_table,
-                                               src.data(), true, he);
-  // Layers above the first read the whole output of the layer below: its
-  // input projection is one product per layer, looked up by position.
-  for (int l = 1; l < L; ++l) {
-    const auto i = static_cast<std::size_t>(l - 1);
-    const Mat<float> below = enc;
-    const auto fwd = detail::gru_weights(w.enc_fwd_up, l);
-    Mat<float> table = input_projection(m.enc_fwd_up_wx[i], fwd.bx, below);
-    layer_h0[i + 1].topRows(he) = run_direction(fwd, m.enc_fwd_up_wh[i], table, position.data(), false, 0);
-    if (s.bidirectional) {
-      const auto bwd = detail::gru_weights(w.enc_bwd_up, l);
-      table = input_projection(m.enc_bwd_up_wx[i], bwd.bx, below);
-      layer_h0[i + 1].bottomRows(he) = run_direction(bwd, m.enc_bwd_up_wh[i], table, position.data(), true, he);
-    }
-  }
-  // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
-  // Both attention products take a handful of columns per step: packed once
-  // per utterance they skip Eigen's per-call GEMM packing.
-  Mat<float> wc_enc_product(H, Tx);
-  m.combine_wc.multiply(enc, Tx, wc_enc_product);
-  const detail::PackedMatrix wc_enc(wc_enc_product);
-  const detail::PackedMatrix enc_t(enc.transpose());
+  std::vector<MemberDecoder> members;
+  members.reserve(static_cast<std::size_t>(m.member_count()));
+  members.emplace_back(m, src, K);
+  for (const Impl& other : m.more_members) members.emplace_back(other, src, K);
+  const double member_weight = 1.0 / static_cast<double>(members.size());
 
-  // state holds the distinct parent states of the live hypotheses.
-  Mat<float> state(H, K), next(H, K), xproj(3 * H, K), hproj(3 * H, K), hproj_parents(3 * H, K), scores(Tx, K),
-      combined(H, K), logits(V, K);
-  state.col(0) = layer_h0[0];
-  // The same for layers 1.. of the decoder; `top` is what attention reads.
-  std::vector<Mat<float>> upper_state(static_cast<std::size_t>(L - 1), Mat<float>(H, K)),
-      upper_next(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
-  Mat<float> upper_xproj(3 * H, K);
-  for (int l = 1; l < L; ++l) upper_state[static_cast<std::size_t>(l - 1)].col(0) = layer_h0[static_cast<std::size_t>(l)];
-  const Mat<float>& top = L == 1 ? next : upper_next.back();
   int parents = 1;
   std::vector<int> parent_of(K, 0), slot_of_parent(K);
   // Token histories of the live hypotheses (the first `live` rows) and of
@@ -330,47 +428,32 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   std::vector<Hypothesis> finished;
   std::vector<std::uint8_t> allowed(static_cast<std::size_t>(V));
   std::vector<float> exp_logits(static_cast<std::size_t>(V));
+  std::vector<double> averaged(static_cast<std::size_t>(V));
   std::vector<Candidate> candidates;
   candidates.reserve(static_cast<std::size_t>(K) * V);
-  const auto dec = detail::gru_weights(w.dec);
 
   for (int step = 0; step < max_length + 1 && live > 0; ++step) {
     const int n = live;
-    gru_step(dec, m.dec_wh, m.dec_table, last_token.data(), n, state, parents, parent_of.data(), xproj, hproj_parents,
-             hproj, next);
-    for (int l = 1; l < L; ++l) {
-      const auto i = static_cast<std::size_t>(l - 1);
-      const auto upper = detail::gru_weights(w.dec_up, l);
-      m.dec_up_wx[i].multiply(l == 1 ? next : upper_next[i - 1], n, upper_xproj);
-      upper_xproj.leftCols(n).colwise() += upper.bx.col(0);
-      gru_step(upper, m.dec_up_wh[i], upper_xproj, position.data(), n, upper_state[i], parents, parent_of.data(),
-               xproj, hproj_parents, hproj, upper_next[i]);
-    }
-    // Attention, combination, output distribution for all n hypotheses at once.
-    enc_t.multiply(top, n, scores);
-    for (int k = 0; k < n; ++k) {
-      auto col = scores.col(k);
-      detail::exact::exp_n(col.data(), col.maxCoeff(), col.data(), Tx);
-      float sum = 0.0f;
-      for (Eigen::Index i = 0; i < Tx; ++i) sum += col(i);  // in order: the same sum everywhere
-      col /= sum;
-    }
-    m.combine_ws.multiply(top, n, combined);
-    wc_enc.multiply(scores, n, combined, true);
-    combined.leftCols(n).colwise() += w.combine_b.col(0);
-    apply_tanh(combined.leftCols(n));
-    m.out_w.multiply(combined, n, logits);
-    logits.leftCols(n).colwise() += w.out_b.col(0);
+    for (MemberDecoder& member : members) member.step(last_token.data(), n, parents, parent_of.data());
 
     candidates.clear();
     const bool last_step = step == max_length;
     for (int k = 0; k < n; ++k) {
-      auto col = logits.col(k);
-      const float best = col.maxCoeff();
-      detail::exact::exp_n(col.data(), best, exp_logits.data(), V);
-      double sum = 0.0;
-      for (int v = 0; v < V; ++v) sum += exp_logits[static_cast<std::size_t>(v)];  // in order, as above
-      const double log_sum = best + detail::exact::log(sum);
+      // One member: its log-probabilities as they are. Several: their mean
+      // (a product of the members' distributions, renormalised by search).
+      auto log_prob_of = [&](int v) { return averaged[static_cast<std::size_t>(v)]; };
+      if (members.size() == 1) {
+        auto col = members[0].logits().col(k);
+        const double log_sum = log_sum_exp(col, exp_logits);
+        for (int v = 0; v < V; ++v) averaged[static_cast<std::size_t>(v)] = col(v) - log_sum;
+      } else {
+        std::fill(averaged.begin(), averaged.end(), 0.0);
+        for (MemberDecoder& member : members) {
+          auto col = member.logits().col(k);
+          const double log_sum = log_sum_exp(col, exp_logits);
+          for (int v = 0; v < V; ++v) averaged[static_cast<std::size_t>(v)] += (col(v) - log_sum) * member_weight;
+        }
+      }
       if (options.constraint) {
         std::fill(allowed.begin(), allowed.end(), std::uint8_t{0});
         options.constraint->allow(*alive_constraint[static_cast<std::size_t>(k)], allowed);
@@ -381,7 +464,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       for (int v = 0; v < V; ++v) {
         if (!allowed[static_cast<std::size_t>(v)]) continue;
         if (last_step && v != Vocabulary::kEnd) continue;  // only completion fits in max_length
-        candidates.push_back({alive_log_prob[static_cast<std::size_t>(k)] + (col(v) - log_sum), k, v});
+        candidates.push_back({alive_log_prob[static_cast<std::size_t>(k)] + log_prob_of(v), k, v});
       }
     }
     // Best candidates first; ties broken by position so results are deterministic.
@@ -420,9 +503,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       int& parent_slot = slot_of_parent[static_cast<std::size_t>(cand.parent)];
       if (parent_slot < 0) {
         parent_slot = parents++;
-        state.col(parent_slot) = next.col(cand.parent);
-        for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L); ++i)
-          upper_state[i].col(parent_slot) = upper_next[i].col(cand.parent);
+        for (MemberDecoder& member : members) member.keep(parent_slot, cand.parent);
       }
       parent_of[static_cast<std::size_t>(slot)] = parent_slot;
       last_token[static_cast<std::size_t>(slot)] = cand.token;

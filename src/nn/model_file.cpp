@@ -8,7 +8,12 @@
 //   u32 metadata length, bytes
 //   2 x vocabulary:           u32 count, then per token u32 length, bytes
 //   u32 tensor count, then per tensor u32 rows, u32 cols, rows*cols f32 (column-major)
+//   version 2 only: u32 number of further ensemble members, then for each the
+//   tensor section again (same shapes: same hyperparameters and vocabularies)
 //   u32 CRC-32 (zlib) of every byte before it
+//
+// A single model is written as version 1, byte for byte as before ensembles
+// existed; only an ensemble needs version 2.
 //
 // Every count is checked against the bytes that remain before anything is
 // allocated, so a damaged header cannot ask for 10^12 floats.
@@ -26,7 +31,9 @@ namespace nlbtc::nn {
 namespace {
 
 constexpr char kMagic[6] = {'N', 'L', 'B', 'T', 'C', '\0'};
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;
+constexpr std::uint32_t kSingleModelVersion = 1;
+constexpr std::uint32_t kMaxMembers = 64;
 constexpr std::size_t kPreambleSize = 6 + 4 + 8;
 constexpr std::uint32_t kMaxDimension = 1u << 20;
 constexpr std::uint32_t kLayerShift = 8, kLayerMask = 0xFFu << kLayerShift;
@@ -133,12 +140,48 @@ Vocabulary read_vocabulary(Reader& r, const char* which) {
   }
 }
 
+void write_tensors(Writer& w, const std::vector<detail::TensorShape>& shapes, const detail::FloatBuffer& params) {
+  w.u32(static_cast<std::uint32_t>(shapes.size()));
+  const float* p = params.data();
+  for (const detail::TensorShape& t : shapes) {
+    w.u32(static_cast<std::uint32_t>(t.rows));
+    w.u32(static_cast<std::uint32_t>(t.cols));
+    const std::size_t n = static_cast<std::size_t>(t.rows) * t.cols;
+    w.floats(p, n);
+    p += n;
+  }
+}
+
+detail::FloatBuffer read_tensors(Reader& r, const std::vector<detail::TensorShape>& expected) {
+  const std::uint32_t count = r.u32("tensor count");
+  if (count != expected.size())
+    r.fail("expected " + std::to_string(expected.size()) + " tensors, found " + std::to_string(count));
+  // Sizes come from already-bounded dimensions; compare with the bytes left before allocating.
+  std::size_t total = 0;
+  for (const detail::TensorShape& t : expected) total += static_cast<std::size_t>(t.rows) * t.cols;
+  if (total > r.remaining() / sizeof(float)) r.fail("tensors larger than the file");
+  detail::FloatBuffer params(total);
+  float* p = params.data();
+  for (const detail::TensorShape& t : expected) {
+    const std::uint32_t rows = r.u32("tensor rows"), cols = r.u32("tensor cols");
+    if (rows != static_cast<std::uint32_t>(t.rows) || cols != static_cast<std::uint32_t>(t.cols))
+      r.fail("tensor " + t.name + " is " + std::to_string(rows) + "x" + std::to_string(cols) + ", expected " +
+             std::to_string(t.rows) + "x" + std::to_string(t.cols));
+    const std::size_t n = static_cast<std::size_t>(t.rows) * t.cols;
+    r.floats(p, n);
+    p += n;
+  }
+  for (float v : params)
+    if (!std::isfinite(v)) r.fail("non-finite weight");
+  return params;
+}
+
 }  // namespace
 
 std::string serialize_model(const Model::Impl& impl) {
   Writer w;
   w.bytes(kMagic, sizeof kMagic);
-  w.u32(kFormatVersion);
+  w.u32(impl.more_members.empty() ? kSingleModelVersion : kFormatVersion);
   w.u64(0);  // file size, patched below
   w.u32(static_cast<std::uint32_t>(impl.hyper.embedding));
   w.u32(static_cast<std::uint32_t>(impl.hyper.hidden));
@@ -147,14 +190,10 @@ std::string serialize_model(const Model::Impl& impl) {
   write_vocabulary(w, impl.source);
   write_vocabulary(w, impl.target);
   const std::vector<detail::TensorShape> shapes = detail::parameter_shapes(impl.shapes());
-  w.u32(static_cast<std::uint32_t>(shapes.size()));
-  const float* p = impl.params.data();
-  for (const detail::TensorShape& t : shapes) {
-    w.u32(static_cast<std::uint32_t>(t.rows));
-    w.u32(static_cast<std::uint32_t>(t.cols));
-    const std::size_t n = static_cast<std::size_t>(t.rows) * t.cols;
-    w.floats(p, n);
-    p += n;
+  write_tensors(w, shapes, impl.params);
+  if (!impl.more_members.empty()) {
+    w.u32(static_cast<std::uint32_t>(impl.more_members.size()));
+    for (const Model::Impl& member : impl.more_members) write_tensors(w, shapes, member.params);
   }
   std::string& out = w.buffer();
   const std::uint64_t total = out.size() + 4;
@@ -207,28 +246,16 @@ Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   const detail::Shapes shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
                               hyper.layers};
   const std::vector<detail::TensorShape> expected = detail::parameter_shapes(shapes);
-  const std::uint32_t count = r.u32("tensor count");
-  if (count != expected.size())
-    r.fail("expected " + std::to_string(expected.size()) + " tensors, found " + std::to_string(count));
-  // Sizes come from already-bounded dimensions; compare with the bytes left before allocating.
-  std::size_t total = 0;
-  for (const detail::TensorShape& t : expected) total += static_cast<std::size_t>(t.rows) * t.cols;
-  if (total > r.remaining() / sizeof(float)) r.fail("tensors larger than the file");
-  detail::FloatBuffer params(total);
-  float* p = params.data();
-  for (const detail::TensorShape& t : expected) {
-    const std::uint32_t rows = r.u32("tensor rows"), cols = r.u32("tensor cols");
-    if (rows != static_cast<std::uint32_t>(t.rows) || cols != static_cast<std::uint32_t>(t.cols))
-      r.fail("tensor " + t.name + " is " + std::to_string(rows) + "x" + std::to_string(cols) + ", expected " +
-             std::to_string(t.rows) + "x" + std::to_string(t.cols));
-    const std::size_t n = static_cast<std::size_t>(t.rows) * t.cols;
-    r.floats(p, n);
-    p += n;
+  detail::FloatBuffer params = read_tensors(r, expected);
+  std::vector<detail::FloatBuffer> more;
+  if (version >= 2) {
+    const std::uint32_t members = r.u32("ensemble member count");
+    if (members == 0 || members >= kMaxMembers) r.fail("impossible ensemble member count " + std::to_string(members));
+    for (std::uint32_t k = 0; k < members; ++k) more.push_back(read_tensors(r, expected));
   }
   if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " bytes left over after the last tensor");
-  for (float v : params)
-    if (!std::isfinite(v)) r.fail("non-finite weight");
-  Model::Impl impl = make_model_impl(hyper, std::move(source), std::move(target), std::move(params));
+  Model::Impl impl = make_model_impl(hyper, source, target, std::move(params));
+  for (detail::FloatBuffer& member : more) impl.more_members.push_back(make_model_impl(hyper, source, target, std::move(member)));
   impl.metadata = std::move(metadata);
   return impl;
 }

@@ -2,6 +2,7 @@
 // the inference-only tables derived from them. Internal header.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ struct Model::Impl {
   // inputs are the layer below once per utterance, the decoder's a few
   // vectors per step).
   std::vector<detail::PackedMatrix> enc_fwd_up_wh, enc_bwd_up_wh, enc_fwd_up_wx, enc_bwd_up_wx, dec_up_wh, dec_up_wx;
+  // An ensemble's other members: the same hyperparameters and vocabularies,
+  // their own parameters (their own more_members stay empty). Decoding
+  // averages the members' log-probabilities at every step.
+  std::vector<Impl> more_members;
+
+  int member_count() const { return 1 + static_cast<int>(more_members.size()); }
 
   detail::Shapes shapes() const {
     return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
@@ -41,6 +48,10 @@ struct Model::Impl {
 };
 
 Model::Impl make_model_impl(Hyperparameters hyper, Vocabulary source, Vocabulary target, detail::FloatBuffer params);
+
+struct ModelAccess {
+  static Model make(Model::Impl impl) { return Model(std::make_unique<Model::Impl>(std::move(impl))); }
+};
 
 // The file format (model_file.cpp).
 std::string serialize_model(const Model::Impl& impl);

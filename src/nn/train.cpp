@@ -154,28 +154,28 @@ void validate(const TrainOptions& o) {
   require(o.threads >= 1 && o.threads <= 256, "--threads must be in 1..256");
   require(o.min_frequency >= 1, "--min-frequency must be >= 1");
   require(o.init_scale >= 0, "--init-scale must be >= 0");
+  require(o.ensemble >= 1 && o.ensemble <= TrainOptions::kMaxEnsemble, "--ensemble must be in 1..16");
+  require(o.auto_dev >= 0 && o.auto_dev < 0.5, "--auto-dev must be in [0, 0.5)");
 }
 
 }  // namespace
 
-Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
-            const TrainOptions& options, const ProgressFn& progress) {
-  validate(options);
-  if (train_set.empty()) throw std::invalid_argument("the training set is empty");
+namespace {
+
+// What one member's training ends with.
+struct TrainedNetwork {
+  detail::FloatBuffer params;
+  double best_dev = -1;  // -1: no dev set
+  int best_epoch = 0;
+};
+
+// Trains one network from scratch on `data` (already encoded with the shared
+// vocabularies), keeping the best epoch on `dev_set` when it is not empty.
+TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<const TrainingPair> dev_set,
+                             const Vocabulary& source, const Vocabulary& target, const TrainOptions& options,
+                             int member, int members, const ProgressFn& progress) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-
-  std::vector<std::vector<std::string>> src_tokens, tgt_tokens;
-  for (const TrainingPair& p : train_set) {
-    src_tokens.push_back(tokenize(p.source));
-    tgt_tokens.push_back(tokenize(p.target));
-  }
-  Vocabulary source = Vocabulary::build(src_tokens, options.min_frequency);
-  Vocabulary target = Vocabulary::build(tgt_tokens, options.min_frequency);
-  std::vector<EncodedPair> data;
-  for (std::size_t i = 0; i < train_set.size(); ++i)
-    data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
-
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
                               options.model.bidirectional, options.model.layers};
   const std::size_t n_params = detail::parameter_count(shapes);
@@ -287,6 +287,8 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
         p.tokens_per_second = seconds > 0 ? epoch_tokens / seconds : 0;
         p.elapsed_seconds = std::chrono::duration<double>(clock::now() - start).count();
         p.learning_rate = learning_rate;
+        p.member = member;
+        p.members = members;
         progress(p);
       }
     }
@@ -301,9 +303,11 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     const double seconds = std::chrono::duration<double>(clock::now() - epoch_start).count();
     p.tokens_per_second = seconds > 0 ? epoch_tokens / seconds : 0;
     p.learning_rate = learning_rate;
+    p.member = member;
+    p.members = members;
     const bool evaluate = !dev_set.empty() && (epoch % std::max(1, options.eval_every) == 0 || epoch == options.epochs);
     if (evaluate) {
-      const Model snapshot(std::make_unique<Model::Impl>(make_model_impl(options.model, source, target, params)));
+      const Model snapshot = ModelAccess::make(make_model_impl(options.model, source, target, params));
       const double score = exact_match(snapshot, dev_set, options.max_output_length);
       p.dev_exact_match = score;
       if (score > best_dev) {
@@ -317,9 +321,76 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     if (progress) progress(p);
   }
 
-  const bool use_best = !best_params.empty();
-  Model model(std::make_unique<Model::Impl>(
-      make_model_impl(options.model, std::move(source), std::move(target), use_best ? best_params : params)));
+  TrainedNetwork result;
+  result.best_dev = best_dev;
+  result.best_epoch = best_epoch;
+  result.params = best_params.empty() ? std::move(params) : std::move(best_params);
+  return result;
+}
+
+}  // namespace
+
+Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
+            const TrainOptions& options, const ProgressFn& progress) {
+  validate(options);
+  if (train_set.empty()) throw std::invalid_argument("the training set is empty");
+
+  // One pair of vocabularies for every member (built on the whole training
+  // set, automatic dev parts included), so their distributions can be averaged.
+  std::vector<std::vector<std::string>> src_tokens, tgt_tokens;
+  for (const TrainingPair& p : train_set) {
+    src_tokens.push_back(tokenize(p.source));
+    tgt_tokens.push_back(tokenize(p.target));
+  }
+  Vocabulary source = Vocabulary::build(src_tokens, options.min_frequency);
+  Vocabulary target = Vocabulary::build(tgt_tokens, options.min_frequency);
+  std::vector<EncodedPair> data;
+  for (std::size_t i = 0; i < train_set.size(); ++i)
+    data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
+
+  // Without a dev set, an automatic one: member k holds out its own k-th
+  // slice of one shuffle, so the ensemble as a whole learns from every pair.
+  const int members = options.ensemble;
+  const std::size_t held_out = dev_set.empty() && options.auto_dev > 0 && data.size() >= 2
+                                   ? std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(
+                                                                 options.auto_dev * static_cast<double>(data.size()))),
+                                                             1, data.size() - 1)
+                                   : 0;
+  std::vector<std::size_t> shuffled(data.size());
+  std::iota(shuffled.begin(), shuffled.end(), std::size_t{0});
+  if (held_out > 0) {
+    std::mt19937_64 split_rng(detail::mix_key(options.seed, 0x5EED'DE5Eull));
+    shuffle(shuffled, split_rng);
+  }
+
+  std::vector<TrainedNetwork> trained;
+  std::string dev_report;
+  for (int k = 0; k < members; ++k) {
+    TrainOptions member_options = options;
+    member_options.seed = options.seed + static_cast<std::uint64_t>(k);
+    if (held_out == 0) {
+      trained.push_back(train_network(data, dev_set, source, target, member_options, k + 1, members, progress));
+    } else {
+      const std::size_t begin = (static_cast<std::size_t>(k) * held_out) % data.size();
+      std::vector<bool> is_dev(data.size(), false);
+      for (std::size_t i = 0; i < held_out; ++i) is_dev[shuffled[(begin + i) % data.size()]] = true;
+      std::vector<EncodedPair> part;
+      std::vector<TrainingPair> dev_part;
+      for (std::size_t i = 0; i < data.size(); ++i) {
+        if (is_dev[i]) {
+          dev_part.push_back(train_set[i]);
+        } else {
+          part.push_back(data[i]);
+        }
+      }
+      trained.push_back(train_network(part, dev_part, source, target, member_options, k + 1, members, progress));
+    }
+  }
+
+  Model::Impl impl = make_model_impl(options.model, source, target, std::move(trained[0].params));
+  for (std::size_t k = 1; k < trained.size(); ++k)
+    impl.more_members.push_back(make_model_impl(options.model, source, target, std::move(trained[k].params)));
+  Model model = ModelAccess::make(std::move(impl));
   std::string meta = "trainer=nlbtc train\n";
   meta += "examples=" + std::to_string(train_set.size()) + "\n";
   meta += "epochs=" + std::to_string(options.epochs) + "\n";
@@ -331,9 +402,13 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   meta += "bidirectional=" + std::to_string(options.model.bidirectional) + "\n";
   meta += "hidden=" + std::to_string(options.model.hidden) + "\n";
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
-  if (use_best) {
-    meta += "best_epoch=" + std::to_string(best_epoch) + "\n";
-    meta += "dev_exact_match=" + std::to_string(best_dev) + "\n";
+  if (members > 1) meta += "ensemble=" + std::to_string(members) + "\n";
+  if (held_out > 0) meta += "auto_dev=" + std::to_string(options.auto_dev) + "\n";
+  for (std::size_t k = 0; k < trained.size(); ++k) {
+    if (trained[k].best_dev < 0) continue;
+    const std::string suffix = members > 1 ? "." + std::to_string(k + 1) : "";
+    meta += "best_epoch" + suffix + "=" + std::to_string(trained[k].best_epoch) + "\n";
+    meta += "dev_exact_match" + suffix + "=" + std::to_string(trained[k].best_dev) + "\n";
   }
   model.set_metadata(std::move(meta));
   return model;

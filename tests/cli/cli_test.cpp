@@ -368,6 +368,87 @@ TEST_F(Cli, PromptAtATerminalHasLineEditingAndHistory) {
 // (GeoQuery-style lambda calculus) trains, its malformed line is reported with
 // its number and skipped, and eval's breakdown falls back from actions (which
 // such forms do not have) to gold length.
+// A small corpus whose forms are not robot LFs (GeoQuery-like), for train, eval and tune.
+std::string geo_like_corpus(int repeats) {
+  std::string corpus;
+  for (int i = 0; i < repeats; ++i) {
+    corpus += "what is the capital of s0\t( capital:c s0 )\n";
+    corpus += "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n";
+    corpus += "how big is s0\t( size:i s0 )\n";
+  }
+  return corpus;
+}
+
+TEST_F(Cli, AnEnsembleDecodesAsItsMembersAveragedAtEvalTime) {
+  const std::string train = write("geo.tsv", geo_like_corpus(6));
+  const std::string small = " --epochs 15 --hidden 16 --embedding 16 --threads 1 --quiet";
+  ASSERT_EQ(run("train --train " + train + " --out " + path("e.nlbtc") + " --ensemble 2" + small).exit_code, 0);
+  ASSERT_EQ(run("train --train " + train + " --out " + path("a.nlbtc") + " --ensemble 1 --seed 1" + small).exit_code, 0);
+  ASSERT_EQ(run("train --train " + train + " --out " + path("b.nlbtc") + " --ensemble 1 --seed 2" + small).exit_code, 0);
+  const RunResult whole = run("eval --unconstrained --model " + path("e.nlbtc") + " --predictions " +
+                              path("whole.txt") + " " + train);
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const RunResult parts = run("eval --unconstrained --model " + path("a.nlbtc") + " --ensemble-with " +
+                              path("b.nlbtc") + " --predictions " + path("parts.txt") + " " + train);
+  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+  EXPECT_EQ(whole.out, parts.out);
+  EXPECT_EQ(nlbtc::read_file(path("whole.txt")), nlbtc::read_file(path("parts.txt")));
+  EXPECT_FALSE(nlbtc::read_file(path("whole.txt")).empty());
+
+  // A member of another size is refused with the reason.
+  ASSERT_EQ(run("train --train " + train + " --out " + path("c.nlbtc") +
+                " --ensemble 1 --epochs 1 --hidden 8 --embedding 8 --quiet").exit_code, 0);
+  const RunResult mismatch =
+      run("eval --unconstrained --model " + path("a.nlbtc") + " --ensemble-with " + path("c.nlbtc") + " " + train);
+  EXPECT_EQ(mismatch.exit_code, 2);
+  EXPECT_EQ(mismatch.err, "nlbtc: error: --ensemble-with: ensemble member 2 has other hyperparameters\n");
+}
+
+TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
+  const std::string train = write("geo.tsv", geo_like_corpus(8));
+  const RunResult tuned = run("tune --train " + train + " --out " + path("t.nlbtc") +
+                              " --budget 1h --max-ensemble 2 --epochs 4 --hidden 16 --embedding 16 --threads 1");
+  ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
+  EXPECT_NE(tuned.err.find("nlbtc tune: 22 training and 2 dev examples, 9 settings to try, budget 1h00m\n"),
+            std::string::npos)
+      << tuned.err;
+  EXPECT_NE(tuned.err.find("nlbtc tune: trial 9/9  --unidirectional"), std::string::npos) << tuned.err;
+  const std::string table = nlbtc::read_file(path("t.nlbtc.tune.tsv"));
+  EXPECT_EQ(table, tuned.out);
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < table.size();) {
+    const std::size_t end = table.find('\n', at);
+    lines.push_back(table.substr(at, end - at));
+    at = end + 1;
+  }
+  ASSERT_EQ(lines.size(), 10u) << table;
+  EXPECT_EQ(lines[0], "trial\tsettings\tdev_exact_match\tseconds\tnote");
+  EXPECT_TRUE(lines[1].starts_with("1\t(base settings)\t")) << lines[1];
+  int best = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    EXPECT_NE(lines[i].find('%'), std::string::npos) << lines[i];  // every trial ran and was scored
+    best += lines[i].find("\tbest; final model: all 24 examples, an ensemble of 2") != std::string::npos;
+  }
+  EXPECT_EQ(best, 1) << table;
+  const RunResult evaluated = run("eval --unconstrained --model " + path("t.nlbtc") + " " + train);
+  EXPECT_EQ(evaluated.exit_code, 0) << evaluated.err;
+
+  // A budget the first trial already uses up: the rest are listed, not tried.
+  const RunResult hurried = run("tune --train " + train + " --out " + path("h.nlbtc") + " --table " +
+                                path("h.tsv") + " --budget 0.001s --epochs 2 --hidden 8 --embedding 8 --quiet");
+  ASSERT_EQ(hurried.exit_code, 0) << hurried.err;
+  const std::string short_table = nlbtc::read_file(path("h.tsv"));
+  std::size_t skipped = 0;
+  for (std::size_t at = short_table.find("not tried: over budget"); at != std::string::npos;
+       at = short_table.find("not tried: over budget", at + 1))
+    ++skipped;
+  EXPECT_EQ(skipped, 8u) << short_table;
+
+  const RunResult bad = run("tune --train " + train + " --out " + path("x.nlbtc") + " --budget 10x");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "nlbtc: error: --budget: expected seconds (600, 90s), minutes (10m) or hours (1h), found '10x'\n");
+}
+
 TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   std::string corpus;
   for (int i = 0; i < 10; ++i) {

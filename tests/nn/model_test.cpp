@@ -167,15 +167,22 @@ TEST(Training, RejectsBadOptions) {
 // search equals minus the training loss of that pair.
 // Decoding (inference code) and the training loss (training code) compute
 // the same network: the forced decode's log-probability is minus the loss.
-void expect_forced_decoding_matches_training_loss(const Model& model) {
-  const TrainingPair& pair = kTiny[3];
-  std::vector<int> gold;
+// The pair's target (ids in `gold`) forced through beam search: its
+// log-probability is the sum of its tokens' (and </s>'s).
+std::vector<Hypothesis> forced_decode(const Model& model, const TrainingPair& pair, std::vector<int>& gold) {
+  gold.clear();
   for (const std::string& t : tokenize(pair.target)) gold.push_back(model.target_vocabulary().id(t));
   DecodeOptions forced;
   forced.constraint = prefix_constraint([&](std::span<const int> prefix, std::vector<std::uint8_t>& allowed) {
     allowed[prefix.size() < gold.size() ? gold[prefix.size()] : Vocabulary::kEnd] = 1;
   });
-  const std::vector<Hypothesis> best = model.decode(tokenize(pair.source), forced);
+  return model.decode(tokenize(pair.source), forced);
+}
+
+void expect_forced_decoding_matches_training_loss(const Model& model) {
+  const TrainingPair& pair = kTiny[3];
+  std::vector<int> gold;
+  const std::vector<Hypothesis> best = forced_decode(model, pair, gold);
   ASSERT_EQ(best.size(), 1u);
   EXPECT_EQ(best[0].tokens, gold);
 
@@ -335,6 +342,22 @@ TEST(Decoding, UnknownAndEmptyInputsDecode) {
   EXPECT_FALSE(model.decode({}).empty());
 }
 
+// Beam search through both models gives the same hypotheses, bit for bit.
+void expect_same_decodes(const Model& a_model, const Model& b_model, int beam) {
+  DecodeOptions d;
+  d.beam_size = beam;
+  d.n_best = beam;
+  for (const TrainingPair& p : kTiny) {
+    const auto a = a_model.decode(tokenize(p.source), d);
+    const auto b = b_model.decode(tokenize(p.source), d);
+    ASSERT_EQ(a.size(), b.size()) << p.source;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].tokens, b[i].tokens) << p.source;
+      EXPECT_EQ(a[i].log_prob, b[i].log_prob) << p.source;  // bit-identical, not approximately
+    }
+  }
+}
+
 TEST(ModelFile, SaveLoadGivesBitIdenticalPredictions) {
   const Model& model = tiny_model();
   const std::string path = temp_path("roundtrip.nlbtc");
@@ -344,18 +367,7 @@ TEST(ModelFile, SaveLoadGivesBitIdenticalPredictions) {
   EXPECT_EQ(loaded.source_vocabulary().tokens(), model.source_vocabulary().tokens());
   EXPECT_EQ(loaded.target_vocabulary().tokens(), model.target_vocabulary().tokens());
   EXPECT_EQ(loaded.metadata(), model.metadata());
-  DecodeOptions d;
-  d.beam_size = 5;
-  d.n_best = 5;
-  for (const TrainingPair& p : kTiny) {
-    const auto a = model.decode(tokenize(p.source), d);
-    const auto b = loaded.decode(tokenize(p.source), d);
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_EQ(a[i].tokens, b[i].tokens);
-      EXPECT_EQ(a[i].log_prob, b[i].log_prob);  // bit-identical, not approximately
-    }
-  }
+  expect_same_decodes(model, loaded, 5);
   std::filesystem::remove(path);
 }
 
@@ -429,7 +441,7 @@ TEST(ModelFile, NewerFormatVersion) {
   std::string bytes = tiny_model().to_bytes();
   put_u32(bytes, 6, 7);
   EXPECT_EQ(message_of_loading(with_valid_checksum(bytes)),
-            "model/robot.nlbtc: format version 7 is newer than this nlbtc (1)");
+            "model/robot.nlbtc: format version 7 is newer than this nlbtc (2)");
 }
 
 TEST(ModelFile, HugeSizesInAValidlyChecksummedHeaderDoNotAllocate) {
@@ -476,6 +488,138 @@ TEST(ModelFile, LayerCountInTheFlagsWord) {
 TEST(ModelFile, MissingFileAndDirectory) {
   EXPECT_THROW(Model::load(temp_path("does_not_exist.nlbtc")), ModelError);
   EXPECT_THROW(Model::load(std::filesystem::temp_directory_path().string()), ModelError);
+}
+
+// ---------------------------------------------------------------- ensembles
+
+std::uint32_t version_of(const std::string& bytes) {
+  std::uint32_t version = 0;
+  for (int i = 0; i < 4; ++i) version |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[6 + i])) << (8 * i);
+  return version;
+}
+
+const Model& tiny_ensemble() {
+  static const Model model = [] {
+    TrainOptions o = tiny_options();
+    o.ensemble = 2;
+    return train(kTiny, {}, o);
+  }();
+  return model;
+}
+
+TEST(Ensemble, TrainsOneMemberPerSeedAndLearnsTheTinyCorpus) {
+  const Model& model = tiny_ensemble();
+  EXPECT_EQ(model.member_count(), 2);
+  EXPECT_NE(model.metadata().find("ensemble=2\n"), std::string::npos) << model.metadata();
+  // Member 1 is the single model of the same seed, bit for bit.
+  EXPECT_EQ(tiny_model().member_count(), 1);
+  EXPECT_TRUE(std::equal(model.parameters().begin(), model.parameters().end(), tiny_model().parameters().begin(),
+                         tiny_model().parameters().end()));
+  for (const TrainingPair& p : kTiny) EXPECT_EQ(model.translate(p.source), p.target) << p.source;
+}
+
+TEST(Ensemble, AveragingAModelWithItselfChangesNothing) {
+  std::vector<Model> twice;
+  twice.push_back(Model::from_bytes(tiny_model().to_bytes(), "a"));
+  twice.push_back(Model::from_bytes(tiny_model().to_bytes(), "b"));
+  const Model doubled = Model::ensemble(std::move(twice));
+  EXPECT_EQ(doubled.member_count(), 2);
+  expect_same_decodes(tiny_model(), doubled, 3);  // halves of equal doubles sum exactly
+}
+
+double forced_log_prob(const Model& model, const TrainingPair& pair) {
+  std::vector<int> gold;
+  const std::vector<Hypothesis> best = forced_decode(model, pair, gold);
+  EXPECT_EQ(best.size(), 1u);
+  return best.empty() ? 0.0 : best[0].log_prob;
+}
+
+TEST(Ensemble, AveragesTheMembersLogProbabilities) {
+  TrainOptions o = tiny_options();
+  o.seed = 8;
+  o.epochs = 20;  // a weaker second member, so the two disagree
+  const Model other = train(kTiny, {}, o);
+  std::vector<Model> members;
+  members.push_back(Model::from_bytes(tiny_model().to_bytes(), "a"));
+  members.push_back(Model::from_bytes(other.to_bytes(), "b"));
+  const Model both = Model::ensemble(std::move(members));
+  for (const TrainingPair& p : kTiny) {
+    const double first = forced_log_prob(tiny_model(), p), second = forced_log_prob(other, p);
+    EXPECT_GT(std::abs(first - second), 1e-3) << p.source;
+    EXPECT_NEAR(forced_log_prob(both, p), (first + second) / 2, 1e-9) << p.source;
+  }
+}
+
+TEST(Ensemble, RefusesMembersWithOtherSizesOrVocabularies) {
+  TrainOptions o = tiny_options();
+  o.epochs = 1;
+  o.model.hidden = 16;
+  std::vector<Model> other_size;
+  other_size.push_back(Model::from_bytes(tiny_model().to_bytes(), "a"));
+  other_size.push_back(train(kTiny, {}, o));
+  EXPECT_THROW(Model::ensemble(std::move(other_size)), std::invalid_argument);
+  std::vector<Model> other_words;
+  other_words.push_back(Model::from_bytes(tiny_model().to_bytes(), "a"));
+  o = tiny_options();
+  o.epochs = 1;
+  other_words.push_back(train(std::span(kTiny).first(3), {}, o));
+  EXPECT_THROW(Model::ensemble(std::move(other_words)), std::invalid_argument);
+  EXPECT_THROW(Model::ensemble({}), std::invalid_argument);
+}
+
+TEST(Ensemble, FileRoundTripKeepsEveryMember) {
+  const Model& model = tiny_ensemble();
+  const std::string bytes = model.to_bytes();
+  EXPECT_EQ(version_of(bytes), 2u);
+  const Model loaded = Model::from_bytes(bytes, "ensemble");
+  EXPECT_EQ(loaded.member_count(), 2);
+  EXPECT_EQ(loaded.to_bytes(), bytes);
+  expect_same_decodes(model, loaded, 4);
+  // A damaged member count is reported, not allocated: it sits right after
+  // the first member's tensors, i.e. where a single model's checksum would
+  // (the single model's metadata lacks the ensemble line).
+  const std::size_t count_at =
+      tiny_model().to_bytes().size() - 4 + (model.metadata().size() - tiny_model().metadata().size());
+  std::string bad = bytes;
+  put_u32(bad, count_at, 1000);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(bad)).rfind(
+                "model/robot.nlbtc: corrupt model: impossible ensemble member count 1000", 0),
+            0u)
+      << message_of_loading(with_valid_checksum(bad));
+  std::string zero = bytes;
+  put_u32(zero, count_at, 0);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(zero)).rfind(
+                "model/robot.nlbtc: corrupt model: impossible ensemble member count 0", 0),
+            0u);
+}
+
+TEST(Ensemble, SingleModelsStayInTheFirstFormat) {
+  // Files of one model are written as version 1, byte for byte as before
+  // ensembles existed, so older nlbtc builds still read them.
+  EXPECT_EQ(version_of(tiny_model().to_bytes()), 1u);
+  EXPECT_EQ(version_of(two_layer_model().to_bytes()), 1u);
+}
+
+TEST(AutoDev, EachMemberKeepsItsBestEpochOnItsOwnSlice) {
+  TrainOptions o = tiny_options();
+  o.epochs = 40;
+  o.ensemble = 2;
+  o.auto_dev = 0.2;
+  o.eval_every = 5;
+  const Model a = train(kTiny, {}, o);
+  const std::string& meta = a.metadata();
+  EXPECT_NE(meta.find("auto_dev=0.2"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("best_epoch.1="), std::string::npos) << meta;
+  EXPECT_NE(meta.find("best_epoch.2="), std::string::npos) << meta;
+  // Vocabularies cover the held-out pairs too (every member shares them).
+  EXPECT_EQ(a.source_vocabulary().tokens(), tiny_model().source_vocabulary().tokens());
+  const Model b = train(kTiny, {}, o);
+  EXPECT_EQ(a.to_bytes(), b.to_bytes());  // deterministic
+  o.auto_dev = 0.5;
+  EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument);
+  o.auto_dev = 0;
+  o.ensemble = TrainOptions::kMaxEnsemble + 1;
+  EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument);
 }
 
 }  // namespace
