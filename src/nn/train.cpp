@@ -173,7 +173,7 @@ struct TrainedNetwork {
 // vocabularies), keeping the best epoch on `dev_set` when it is not empty.
 TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<const TrainingPair> dev_set,
                              const Vocabulary& source, const Vocabulary& target, const TrainOptions& options,
-                             int member, int members, const ProgressFn& progress) {
+                             int member, int members, std::vector<Worker>& workers, const ProgressFn& progress) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
@@ -185,7 +185,6 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   detail::FloatBuffer grad(n_params), mean_square(n_params, 0.0f);
 
   const int threads = options.threads;
-  std::vector<Worker> workers(static_cast<std::size_t>(threads));
   for (Worker& w : workers) w.grad.assign(n_params, 0.0f);
 
   std::vector<std::size_t> order(data.size());
@@ -364,12 +363,15 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   }
 
   std::vector<TrainedNetwork> trained;
-  std::string dev_report;
+  // One set of workers for every member: their workspaces, grown by the
+  // first, are reused by the rest (an ensemble's peak memory stays that of
+  // one training plus the finished members' parameters).
+  std::vector<Worker> workers(static_cast<std::size_t>(options.threads));
   for (int k = 0; k < members; ++k) {
     TrainOptions member_options = options;
     member_options.seed = options.seed + static_cast<std::uint64_t>(k);
     if (held_out == 0) {
-      trained.push_back(train_network(data, dev_set, source, target, member_options, k + 1, members, progress));
+      trained.push_back(train_network(data, dev_set, source, target, member_options, k + 1, members, workers, progress));
     } else {
       const std::size_t begin = (static_cast<std::size_t>(k) * held_out) % data.size();
       std::vector<bool> is_dev(data.size(), false);
@@ -383,7 +385,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
           part.push_back(data[i]);
         }
       }
-      trained.push_back(train_network(part, dev_part, source, target, member_options, k + 1, members, progress));
+      trained.push_back(train_network(part, dev_part, source, target, member_options, k + 1, members, workers, progress));
     }
   }
 
