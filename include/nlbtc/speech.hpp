@@ -89,7 +89,7 @@ struct RecognizerOptions {
   std::string dictionary;      // its pronunciations; required
   double min_confidence = 0.2; // below it a transcript is Hearing::LowConfidence
   int alternatives = 1;        // how many distinct hypotheses (N-best) a Transcript lists, 1..64
-  // PocketSphinx settings on top of nlbtc's ({"-lw", "8"}), for tuning.
+  // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;
 };
 

@@ -45,8 +45,12 @@ void require_file(const std::string& path, const std::string& what, const std::s
 // pauses about 230 ms at a comma and at most about 140 ms between other words).
 constexpr int kPauseFrames = 18;
 
-// Settings for whole recordings (not a live stream); bench/speech/README.md says how they were chosen.
-const std::vector<std::pair<std::string, std::string>> kDecoderSettings = {};
+// Settings for whole recordings of synthetic and unfamiliar voices (bench/speech/README.md says how they were
+// chosen): beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48) keep the right word alive when the
+// voice is far from the acoustic model's speakers, and a language weight of 9 (default 6.5) leans on the
+// domain LM, which knows what the robot can be told. Costs about 30% more CPU (real-time factor ~0.1).
+const std::vector<std::pair<std::string, std::string>> kDecoderSettings = {
+    {"-beam", "1e-70"}, {"-wbeam", "1e-50"}, {"-pbeam", "1e-70"}, {"-lw", "9"}};
 
 // A word of a hypothesis with its frames and posterior probability.
 struct Segment {

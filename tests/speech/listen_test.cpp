@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "nlbtc/io.hpp"
 
@@ -124,6 +126,30 @@ TEST_F(Listen, SilenceNoiseAndMusicGiveNoTree) {
                             ": no command heard (the audio has sound but no words the robot knows); nothing compiled\n");
   expect_refused(music, "nlbtc: error: " + music +
                             ": no command heard (the audio has sound but no words the robot knows); nothing compiled\n");
+}
+
+// Louder and other noise, chords (three notes at once) and a 44.1 kHz stereo piece: the wide beams and the
+// N-best search must not turn any of them into words.
+TEST_F(Listen, OtherNoiseAndChordsGiveNoTree) {
+  const std::vector<std::pair<std::string, std::string>> sounds = {
+      {"loud-noise.wav", "-r 16000 -b 16 -c 1 {} synth 3 whitenoise vol 0.8"},
+      {"pink-noise.wav", "-r 16000 -b 16 -c 1 {} synth 3 pinknoise vol 0.5"},
+      {"chords.wav", "-r 16000 -b 16 -c 1 {} synth 1 pluck C4 pluck E4 pluck G4 : synth 1 pluck F4 pluck A4 pluck C5"},
+      {"stereo-music.wav", "-r 44100 -b 16 -c 2 {} synth 4 pluck C3 pluck G3 pluck E4 tremolo 5 40"},
+  };
+  for (const auto& [name, synth] : sounds) {
+    const std::string wav = path(name);
+    std::string args = synth;
+    args.replace(args.find("{}"), 2, wav);
+    shell(std::string(SOX) + " -n " + args);
+    const RunResult r = listen(wav + " --emit lf");
+    EXPECT_EQ(r.exit_code, 1) << name;
+    EXPECT_EQ(r.out, "") << name;  // never a tree
+    EXPECT_NE(r.err.find("nlbtc: error: " + wav +
+                         ": no command heard (the audio has sound but no words the robot knows); nothing compiled\n"),
+              std::string::npos)
+        << r.err;
+  }
 }
 
 TEST_F(Listen, TruncatedAndNonWavFilesGiveClearErrors) {
