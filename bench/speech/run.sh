@@ -36,7 +36,7 @@ while IFS=$'\t' read -r said category spoken flu frd; do
       wav="$out/wav/$n-${voice//+/_}-$speed.wav"
       if [ ! -s "$wav" ]; then
         espeak-ng -v "$voice" -s "$speed" -w "$out/raw.wav" "$said"
-        sox -q -V1 "$out/raw.wav" -r 16000 -c 1 -b 16 "$wav" pad 0.3 0.3
+        sox -R -q -V1 "$out/raw.wav" -r 16000 -c 1 -b 16 "$wav" pad 0.3 0.3
       fi
       printf '%s\t%s\t%s\t%s\t%s\n' "$wav" "$spoken" "$category" "$flu" "$frd" >> "$out/list.tsv"
     done
@@ -44,8 +44,10 @@ while IFS=$'\t' read -r said category spoken flu frd; do
 done < <(paste "$out/said.txt" "$out/spoken.tsv")
 
 echo "== recognition (speech_bench)"
+# As `nlbtc listen` does: the N best hypotheses judged by the compiler (nlbtc::speech::choose_command).
 "$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" \
-  --min-confidence "${NLBTC_BENCH_MIN_CONFIDENCE:-0.2}" 2> "$out/misheard.txt" | tee "$out/recognition.txt"
+  --min-confidence "${NLBTC_BENCH_MIN_CONFIDENCE:-0.2}" --alternatives "${NLBTC_BENCH_ALTERNATIVES:-10}" --alternatives-out "$out/alternatives.tsv" \
+  2> "$out/misheard.txt" | tee "$out/recognition.txt"
 
 # Heard rows as a score set: an unusable transcript (low confidence, nothing heard) compiles nothing,
 # which `nlbtc score` counts as a miss ("in-scope wrongly refused": the words "nothing heard" are refused).

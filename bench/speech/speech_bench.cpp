@@ -21,6 +21,7 @@
 #include <optional>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -112,6 +113,8 @@ int main(int argc, char** argv) {
   if (!all_path.empty()) all.open(all_path);
   double choose_seconds = 0;
   std::size_t errors = 0, reference_words = 0, utterances = 0, exact = 0, usable = 0;
+  // Per voice and speed: the file name without its leading "N-" and extension (run.sh names them so).
+  std::map<std::string, std::pair<std::size_t, std::size_t>> by_group;  // group -> (errors, reference words)
   double audio = 0, cpu = 0;
   for (std::string line; std::getline(list, line);) {
     if (line.empty()) continue;
@@ -140,6 +143,13 @@ int main(int argc, char** argv) {
     const std::size_t e = edit_distance(ref, hyp);
     errors += e;
     reference_words += ref.size();
+    {
+      std::string group = wav.substr(wav.find_last_of('/') + 1);
+      group = group.substr(group.find('-') + 1);
+      group = group.substr(0, group.rfind('.'));
+      by_group[group].first += e;
+      by_group[group].second += ref.size();
+    }
     exact += e == 0;
     usable += heard.usable();
     ++utterances;
@@ -155,6 +165,10 @@ int main(int argc, char** argv) {
               utterances ? 100.0 * exact / utterances : 0.0);
   std::printf("usable (confidence >= %.2f) %zu  audio %.1f s  recognition CPU %.1f s  real-time factor %.3f  peak RSS %ld MB\n",
               options.min_confidence, usable, audio, cpu, audio > 0 ? cpu / audio : 0.0, usage.ru_maxrss / 1024);
+  if (by_group.size() > 1)
+    for (const auto& [group, counts] : by_group)
+      std::printf("  WER %-22s %.2f%% (%zu / %zu words)\n", group.c_str(),
+                  counts.second ? 100.0 * counts.first / counts.second : 0.0, counts.first, counts.second);
   if (compiler)
     std::printf("hypotheses judged by the compiler: up to %d per recording, choosing took %.1f s (wall)\n",
                 options.alternatives, choose_seconds);

@@ -27,8 +27,8 @@ struct HeardCommand {
 // compiler compiles without an error, when there is one (a hypothesis the text
 // stage refuses, or with a unit that does not fit, is far more often a
 // misrecognition than what the operator meant), else the best hypothesis, whose
-// errors then say what is wrong. Only hypotheses at least `min_confidence` sure
-// are candidates; when none is, the result is Hearing::LowConfidence for the best.
+// errors then say what is wrong (or Hearing::LowConfidence when the best is less
+// than `min_confidence` sure). Only hypotheses at least that sure are candidates.
 // A transcript that is not a command (silence, nothing heard) is returned as it is.
 HeardCommand choose_command(const Compiler& compiler, const Transcript& heard, double min_confidence,
                             std::string_view source_name);

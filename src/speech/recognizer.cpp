@@ -213,7 +213,9 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   const std::lock_guard lock(decoder_->mutex);
   const double started = thread_cpu_seconds();
   ps_decoder_t* ps = decoder_->ps;
-  if (ps_start_utt(ps) < 0 || ps_process_raw(ps, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
+  // A new stream for every recording: the decoder's noise estimate (and its frame count) would otherwise carry
+  // over from the previous call, and what a server hears would depend on what it heard before.
+  if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0 || ps_process_raw(ps, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
       ps_end_utt(ps) < 0)
     throw SpeechError("PocketSphinx failed while decoding the audio");
   std::int32_t score = 0;

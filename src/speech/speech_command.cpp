@@ -11,8 +11,7 @@ HeardCommand choose_command(const Compiler& compiler, const Transcript& heard, d
   out.heard = heard;
   if (heard.alternatives.empty() || heard.hearing == Hearing::Silence) return out;
   const std::string name = std::string(source_name) + " (heard)";
-  std::optional<std::size_t> first_sure;
-  std::optional<CompileResult> first_result;
+  std::optional<CompileResult> best_result;  // the best hypothesis compiled, when it was a candidate
   for (std::size_t k = 0; k < heard.alternatives.size(); ++k) {
     if (heard.alternatives[k].confidence < min_confidence) continue;
     CompileResult result = compiler.compile_text(heard.alternatives[k].command, name);
@@ -22,14 +21,12 @@ HeardCommand choose_command(const Compiler& compiler, const Transcript& heard, d
       out.result = std::move(result);
       return out;
     }
-    if (!first_sure) {
-      first_sure = k;
-      first_result = std::move(result);
-    }
+    if (k == 0) best_result = std::move(result);
   }
-  out.chosen = first_sure.value_or(0);
-  out.heard = choose(heard, out.chosen, min_confidence);
-  if (first_sure) out.result = std::move(first_result);
+  // None compiles: the best hypothesis, refused when unsure, else compiled to show its errors.
+  out.chosen = 0;
+  out.heard = choose(heard, 0, min_confidence);
+  if (out.heard.usable()) out.result = std::move(best_result);
   return out;
 }
 

@@ -41,11 +41,12 @@ class Listen : public ::testing::Test {
         << command << "\n" << nlbtc::read_file(path("tool-stderr.txt"));
   }
 
-  // `words` said by espeak-ng `voice` at `speed` words per minute, as a 16 kHz mono 16-bit WAV.
+  // `words` said by espeak-ng `voice` at `speed` words per minute, as a 16 kHz mono 16-bit WAV. sox -R: its
+  // dither is random otherwise, and that noise alone moves a confidence by several points.
   std::string say(const std::string& words, const std::string& voice, int speed, int rate = 16000) const {
     const std::string raw = path("raw.wav"), wav = path(voice + "-" + std::to_string(speed) + ".wav");
     shell(std::string(ESPEAK_NG) + " -v " + voice + " -s " + std::to_string(speed) + " -w " + raw + " '" + words + "'");
-    shell(std::string(SOX) + " -q " + raw + " -r " + std::to_string(rate) + " -c 1 -b 16 " + wav + " pad 0.3 0.3");
+    shell(std::string(SOX) + " -R -q " + raw + " -r " + std::to_string(rate) + " -c 1 -b 16 " + wav + " pad 0.3 0.3");
     return wav;
   }
 
