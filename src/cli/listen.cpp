@@ -148,9 +148,12 @@ int run_listen(const ListenCommand& command) {
   if (!heard.words.empty()) {
     std::cerr << (heard.usable() ? "heard: " : "heard (unsure): ") << printable(heard.words) << "  ("
               << percent(heard.confidence) << " confident";
-    if (chosen.chosen > 0)
-      std::cerr << "; hypothesis " << chosen.chosen + 1 << ": the best, '" << printable(heard.alternatives[0].words)
-                << "', does not compile";
+    if (chosen.chosen > 0) {
+      const speech::Hypothesis& best = heard.alternatives[0];
+      std::cerr << "; hypothesis " << chosen.chosen + 1 << ": the best, '" << printable(best.words) << "', "
+                << (best.confidence < command.min_confidence ? "is only " + percent(best.confidence) + " sure"
+                                                             : std::string("does not compile"));
+    }
     std::cerr << ")\n";
   }
   if (!heard.usable()) {
