@@ -8,7 +8,7 @@
 
 (function () {
   const $ = (id) => document.getElementById(id);
-  const button = $("mic"), label = $("mic-label"), micStatus = $("mic-status"), meter = $("mic-level");
+  const button = $("mic"), label = $("mic-label"), clock = $("mic-time"), micStatus = $("mic-status");
   const RATE = 16000;           // what the recognizer hears
   const PAUSE_SECONDS = 1.2;    // a pause this long after speech ends the recording
   const MAX_SECONDS = 20;       // a spoken command is shorter
@@ -26,8 +26,9 @@
     button.setAttribute("aria-pressed", "false");
     button.classList.remove("recording");
     label.textContent = "Speak";
+    clock.textContent = "";
     button.title = "Say a command (Alt+M); it is put in the box for you to check";
-    meter.hidden = true;
+    button.style.setProperty("--level", "0%");
   }
 
   function unavailable(reason) {
@@ -78,20 +79,20 @@
     return Math.sqrt(energy / Math.max(1, block.length));
   }
 
-  // A block of the microphone: kept, shown on the level meter, and watched for the pause after speech.
+  // A block of the microphone: kept, shown as the icon's fill, and watched for the pause after speech.
   function take(r, block) {
     if (recording !== r) return;
     r.blocks.push(block);
     r.frames += block.length;
     const level = rms(block);
-    meter.value = Math.min(1, level * 4);
+    button.style.setProperty("--level", Math.round(Math.min(1, level * 4) * 100) + "%");
     r.noise = Math.min(r.noise, level);
     const loud = level > Math.max(0.01, 4 * r.noise);
     r.loudRun = loud ? r.loudRun + 1 : 0;
     if (r.loudRun >= 2) r.speaking = true;
     r.quiet = loud ? 0 : r.quiet + block.length / r.rate;
     const seconds = r.frames / r.rate;
-    label.textContent = `Stop (${seconds.toFixed(0)} s)`;
+    clock.textContent = ` (${seconds.toFixed(0)} s)`;  // seen, not read out every second (aria-hidden)
     if (r.speaking && r.quiet >= PAUSE_SECONDS) stop("pause");
     else if (seconds >= MAX_SECONDS) stop("limit");
   }
@@ -135,8 +136,6 @@
     button.classList.add("recording");
     label.textContent = "Stop";
     button.title = "Stop recording (it also stops at a pause); Escape discards it";
-    meter.hidden = false;
-    meter.value = 0;
     say("Listening\u2026 say the command; it stops at a pause, or press Stop.", "live");
   }
 

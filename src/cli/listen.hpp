@@ -31,6 +31,7 @@ struct ListenCommand {
   bool mic = false;
   std::string device = "default";
   double seconds = 15;  // longest recording
+  std::string save_recording;  // also write the recording here (a WAV), to replay or report it
 };
 
 struct SpeechModelCommand {

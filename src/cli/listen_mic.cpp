@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "nlbtc/io.hpp"
 #include "nlbtc/microphone.hpp"
 
 namespace nlbtc::cli {
@@ -45,6 +46,8 @@ void add_microphone_options(CLI::App& listen, ListenCommand& l, CLI::Option* inp
   listen.add_option("--seconds", l.seconds, "longest --mic recording in seconds")
       ->capture_default_str()
       ->check(CLI::Range(0.5, speech::kMaxSeconds));
+  listen.add_option("--save-recording", l.save_recording,
+                    "also write the --mic recording to this WAV file (replay it with `nlbtc listen FILE`)");
 }
 
 // The command recorded from the microphone, as WAV bytes: what follows is the
@@ -86,7 +89,16 @@ std::optional<std::string> record_command(const ListenCommand& command) {
   char recorded[48];
   std::snprintf(recorded, sizeof recorded, "recorded %.1f s\n", audio.seconds());
   std::cerr << recorded;
-  return speech::encode_wav(audio);
+  std::string wav = speech::encode_wav(audio);
+  if (!command.save_recording.empty()) {
+    try {
+      write_file_atomically(command.save_recording, wav);
+    } catch (const IoError& e) {
+      report_error(e.what());
+      return std::nullopt;
+    }
+  }
+  return wav;
 }
 
 }  // namespace nlbtc::cli

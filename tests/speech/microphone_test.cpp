@@ -117,7 +117,7 @@ TEST_F(Microphone, ACommandSpokenIntoAnAlsaDeviceIsHeardAndCompiled) {
   // ALSA's file plugin records its infile; after its end, the null slave's silence.
   std::ofstream(path(".asoundrc")) << "pcm.spoken {\n  type file\n  slave.pcm null\n  file \"/dev/null\"\n  infile \""
                                    << path("said.pcm") << "\"\n  format \"raw\"\n}\n";
-  const RunResult r = listen("--mic --device spoken --seconds 8 --emit lf");
+  const RunResult r = listen("--mic --device spoken --seconds 8 --emit lf --save-recording " + path("saved.wav"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");
   const std::string first =
@@ -125,6 +125,11 @@ TEST_F(Microphone, ACommandSpokenIntoAnAlsaDeviceIsHeardAndCompiled) {
       "most 8 s\n";
   EXPECT_EQ(r.err.substr(0, first.size()), first);
   EXPECT_NE(r.err.find("\nheard: dive two meters then turn left ninety degrees  ("), std::string::npos) << r.err;
+  // What ALSA delivered is the input, sample for sample, up to the pause that ended it.
+  const Audio saved = nlbtc::speech::decode_wav(nlbtc::read_file(path("saved.wav")), "saved.wav");
+  ASSERT_GT(saved.samples.size(), said.size() - kSampleRate / 2) << "the recording stopped before the words ended";
+  const std::size_t common = std::min(saved.samples.size(), said.size());
+  EXPECT_TRUE(std::equal(said.begin(), said.begin() + static_cast<std::ptrdiff_t>(common), saved.samples.begin()));
 }
 
 TEST_F(Microphone, TheNullDeviceIsSilenceAndAnUnknownDeviceIsNamed) {
