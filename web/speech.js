@@ -126,6 +126,7 @@
       r.node.connect(context.destination);  // its output is silence; connected so that it is run
       await context.resume();
     } catch (e) {
+      if (recording !== r) return;  // stopped (and released) while starting
       release(r);
       recording = null;
       say("Cannot record: " + e.message, "bad");
@@ -143,7 +144,7 @@
     for (const track of r.stream.getTracks()) track.stop();
     if (r.node) r.node.disconnect();
     r.source.disconnect();
-    r.context.close();
+    if (r.context.state !== "closed") r.context.close().catch(() => {});
   }
 
   async function stop(reason) {
@@ -162,16 +163,16 @@
     const wav = wavBlob(downsample(samples, r.rate, RATE), RATE);
     say(`Recognizing ${(r.frames / r.rate).toFixed(1)} s of speech\u2026`, "live");
     button.disabled = true;
-    let answer, body;
+    let answer, body = null;
     try {
       answer = await fetch("api/transcribe", { method: "POST", headers: { "Content-Type": "audio/wav" }, body: wav });
-      body = await answer.json();
     } catch (e) {
+      button.disabled = false;
       say("Cannot reach the nlbtc server (" + e.message + "); is it still running?", "bad");
       return done();
-    } finally {
-      button.disabled = false;
     }
+    button.disabled = false;
+    try { body = await answer.json(); } catch (e) { /* not JSON: said below by its status */ }
     show(answer.status, body);
     done();
   }
