@@ -37,6 +37,12 @@ set(NLBTC_HAVE_POCKETSPHINX "${POCKETSPHINX_FOUND}" CACHE INTERNAL "whether Pock
 target_include_directories(nlbtc_speech PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(nlbtc_speech PRIVATE nlbtc_speech_model nlbtc_warnings)
 
+# nlbtc_speech_command: the recognizer's N best hypotheses judged by the compiler (include/nlbtc/speech_command.hpp),
+# above both so that neither depends on the other; `nlbtc listen` and the server call it.
+add_library(nlbtc_speech_command speech_command.cpp)
+target_include_directories(nlbtc_speech_command PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(nlbtc_speech_command PUBLIC nlbtc_speech nlbtc_compiler PRIVATE nlbtc_warnings)
+
 # nlbtc_microphone: recording a command from ALSA for `nlbtc listen --mic` (include/nlbtc/microphone.hpp).
 # ALSA is optional (Debian: libasound2-dev): without it --mic says what to install. A cross build finds the
 # target's alsa.pc only if libasound2-dev:arm64 is installed, which CI does not do.
