@@ -42,7 +42,7 @@ struct ServerOptions {
 
 // What POST /api/transcribe hears with: a loaded recognizer, or why there is none.
 struct SpeechInput {
-  std::shared_ptr<const speech::Recognizer> recognizer;  // null: no speech input
+  std::shared_ptr<const speech::Recognizer> recognizer;  // null: no speech input (load it with alternatives > 1)
   std::string unavailable;  // why not (empty: "started without speech recognition")
 };
 
@@ -62,8 +62,10 @@ struct ApiResponse {
 ApiResponse api_compile(const Compiler& compiler, const ServerOptions& options, std::string_view content_type,
                         std::string_view body);
 ApiResponse api_schema(const Compiler& compiler);
-ApiResponse api_transcribe(const SpeechInput& speech, const ServerOptions& options, std::string_view content_type,
-                           std::string_view body);
+// Recognizes the WAV and lets `compiler` choose among the N best hypotheses (speech::hear_command, as
+// `nlbtc listen` does); returns the words only: the page puts them in the box, it does not compile them.
+ApiResponse api_transcribe(const SpeechInput& speech, const Compiler& compiler, const ServerOptions& options,
+                           std::string_view content_type, std::string_view body);
 ApiResponse api_speech(const SpeechInput& speech, const ServerOptions& options);
 
 class Server {

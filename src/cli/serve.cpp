@@ -21,6 +21,10 @@ void add_speech_options(CLI::App& serve, ServeCommand& command) {
   serve.add_option("--min-confidence", command.min_confidence, "below this confidence (0-1) nothing heard is used")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  serve.add_option("--alternatives", command.alternatives,
+                   "hypotheses of the recognizer the compiler chooses among (as nlbtc listen)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   serve.add_option("--max-audio", command.max_audio_bytes, "largest recording (POST /api/transcribe) in bytes")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{64} << 20));
@@ -35,6 +39,7 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
   }
   speech::RecognizerOptions options;
   options.min_confidence = command.min_confidence;
+  options.alternatives = command.alternatives;
   options.language_model = command.speech_lm;
   options.dictionary = command.speech_dict;
   if (!compiler.model_path().empty()) {

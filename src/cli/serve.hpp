@@ -20,6 +20,7 @@ struct ServeCommand {
   bool speech = true;
   std::string speech_lm, speech_dict;
   double min_confidence = 0.2;
+  int alternatives = 10;  // N-best hypotheses the compiler chooses among (as nlbtc listen)
   std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;
 };
 

@@ -21,4 +21,4 @@ add_library(nlbtc_server STATIC server.cpp api.cpp transcribe.cpp fixes.cpp tree
 target_include_directories(nlbtc_server PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nlbtc_server
   PUBLIC nlbtc_compiler nlbtc_speech
-  PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads nlbtc_warnings)
+  PRIVATE nlbtc_speech_command PkgConfig::HTTPLIB nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads nlbtc_warnings)

@@ -190,7 +190,7 @@ Server::Server(Compiler compiler, ServerOptions options, SpeechInput speech)
   // Recognition takes the same workers and time limit as compiling.
   s.http.Post("/api/transcribe", [&s](const httplib::Request& req, httplib::Response& res) {
     answer_from_pool(s.pool, s.options.time_limit, [&s, content_type = req.get_header_value("Content-Type"), body = req.body] {
-      return api_transcribe(s.speech, s.options, content_type, body);
+      return api_transcribe(s.speech, s.compiler, s.options, content_type, body);
     }, res);
   });
   s.http.Get("/api/speech", [&s](const httplib::Request&, httplib::Response& res) {

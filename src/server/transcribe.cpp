@@ -1,5 +1,6 @@
 // POST /api/transcribe and GET /api/speech: WAV bytes in, what was heard out,
-// through the same Recognizer::transcribe_wav as `nlbtc listen`.
+// chosen among the recognizer's N best by the compiler as `nlbtc listen` does
+// (speech::hear_command).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "nlbtc/server.hpp"
+#include "nlbtc/speech_command.hpp"
 #include "server_internal.hpp"
 
 namespace nlbtc {
@@ -54,8 +56,8 @@ ApiResponse api_speech(const SpeechInput& speech, const ServerOptions& options) 
                    "\n"};
 }
 
-ApiResponse api_transcribe(const SpeechInput& speech, const ServerOptions& options, std::string_view content_type,
-                           std::string_view body) {
+ApiResponse api_transcribe(const SpeechInput& speech, const Compiler& compiler, const ServerOptions& options,
+                           std::string_view content_type, std::string_view body) {
   if (!speech.recognizer)
     return server::error_response(501, "no speech input on this server: " + unavailable_reason(speech));
   if (!is_wav_content_type(content_type))
@@ -68,18 +70,20 @@ ApiResponse api_transcribe(const SpeechInput& speech, const ServerOptions& optio
                                            std::to_string(options.max_audio_bytes) + " are allowed (" + seconds +
                                            " s of 16 kHz mono 16-bit audio)");
   }
-  speech::Transcript heard;
+  speech::HeardCommand chosen;
   try {
-    heard = speech.recognizer->transcribe_wav(body, kRecordingName);
+    chosen = speech::hear_command(*speech.recognizer, compiler, body, kRecordingName);
   } catch (const speech::AudioError& e) {
     return server::error_response(400, e.what());
   }
+  const speech::Transcript& heard = chosen.heard;
   json out = {{"ok", heard.usable()},
               {"hearing", hearing_name(heard.hearing)},
               {"heard", heard.words},
               {"command", heard.command},
               {"confidence", rounded(heard.confidence, 1000)},
-              {"seconds", rounded(heard.audio_seconds, 100)}};
+              {"seconds", rounded(heard.audio_seconds, 100)},
+              {"hypothesis", chosen.chosen + 1}};  // 1: the recognizer's best; more: the best did not compile
   // Well-formed audio that holds no usable command is 422: the page shows why and compiles nothing.
   if (!heard.usable()) out["error"] = heard.problem;
   return {heard.usable() ? 200 : 422, out.dump(-1, ' ', false, json::error_handler_t::replace) + "\n"};

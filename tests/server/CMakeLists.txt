@@ -11,7 +11,7 @@ nlbtc_add_test(serve_cli_test SOURCES serve_cli_test.cpp
 add_dependencies(serve_cli_test nlbtc)
 # POST /api/transcribe: hears real audio when PocketSphinx is built (espeak-ng and sox make it at test time).
 nlbtc_add_test(transcribe_test SOURCES transcribe_test.cpp
-  LIBS nlbtc_server nlbtc_speech nlbtc_io PkgConfig::HTTPLIB_CLIENT nlohmann_json::nlohmann_json Threads::Threads)
+  LIBS nlbtc_server nlbtc_speech nlbtc_speech_command nlbtc_io PkgConfig::HTTPLIB_CLIENT nlohmann_json::nlohmann_json Threads::Threads)
 find_program(TRANSCRIBE_ESPEAK_NG espeak-ng)
 find_program(TRANSCRIBE_SOX sox)
 target_compile_definitions(transcribe_test PRIVATE ESPEAK_NG="${TRANSCRIBE_ESPEAK_NG}" SOX="${TRANSCRIBE_SOX}"

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "nlbtc/io.hpp"
+#include "nlbtc/speech_command.hpp"
 #include "running_server.hpp"
 
 namespace nlbtc {
@@ -47,6 +48,7 @@ SpeechInput shipped_speech() {
     speech::RecognizerOptions options;
     options.language_model = std::string(NLBTC_SOURCE_DIR) + "/model/robot.lm";
     options.dictionary = std::string(NLBTC_SOURCE_DIR) + "/model/robot.dic";
+    options.alternatives = 10;  // as nlbtc serve
     return std::make_shared<const speech::Recognizer>(speech::Recognizer::load(options));
   }();
   return {recognizer, ""};
@@ -103,11 +105,12 @@ TEST_F(ServerTranscribe, ASpokenCommandIsHeardAndItsWordsReturned) {
   EXPECT_GE(a.body["confidence"].get<double>(), 0.2);
   EXPECT_LE(a.body["confidence"].get<double>(), 1.0);
   EXPECT_FALSE(a.body.contains("error"));
+  EXPECT_EQ(a.body["hypothesis"], 1);
   // The same function as `nlbtc listen`. (Not its confidence: PocketSphinx's live cepstral mean carries over
   // from one recording to the next, so a second hearing of the same audio scores a little differently.)
-  const speech::Transcript direct =
-      shipped_speech().recognizer->transcribe_wav(said("dive two meters then turn left ninety degrees"), "x");
-  EXPECT_EQ(a.body["heard"], direct.words);
+  const speech::HeardCommand direct = speech::hear_command(
+      *shipped_speech().recognizer, test::shipped(), said("dive two meters then turn left ninety degrees"), "x");
+  EXPECT_EQ(a.body["heard"], direct.heard.words);
   const Answer speech = get(s, "/api/speech");
   EXPECT_EQ(speech.body, json({{"available", true}, {"sample_rate", 16000}, {"max_bytes", 3840044}, {"max_seconds", 120.0}}));
 }
