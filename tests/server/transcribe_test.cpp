@@ -73,7 +73,7 @@ class ServerTranscribe : public ::testing::Test {
   }
   std::string said(const std::string& words) const {
     (void)made(std::string(ESPEAK_NG) + " -v en-us+klatt2 -s 150 -w " + path("raw.wav") + " '" + words + "'", "raw.wav");
-    return made(std::string(SOX) + " -q " + path("raw.wav") + " -r 16000 -c 1 -b 16 " + path("said.wav") + " pad 0.3 0.3",
+    return made(std::string(SOX) + " -R -q " + path("raw.wav") + " -r 16000 -c 1 -b 16 " + path("said.wav") + " pad 0.3 0.3",
                 "said.wav");
   }
   std::string sox(const std::string& effects, const std::string& name) const {
@@ -95,22 +95,23 @@ class ServerTranscribe : public ::testing::Test {
 
 TEST_F(ServerTranscribe, ASpokenCommandIsHeardAndItsWordsReturned) {
   RunningServer s({}, shipped_speech());
-  const Answer a = transcribe(s, said("dive two meters then turn left ninety degrees"));
+  const Answer a = transcribe(s, said("go forward three meters then say hello"));
   ASSERT_EQ(a.status, 200) << a.raw;
   EXPECT_EQ(a.content_type, "application/json; charset=utf-8");
   EXPECT_EQ(a.body["ok"], true);
   EXPECT_EQ(a.body["hearing"], "command");
-  EXPECT_EQ(a.body["heard"], "dive two meters then turn left ninety degrees");
-  EXPECT_EQ(a.body["command"], "dive 2 meters then turn left 90 degrees");
+  EXPECT_EQ(a.body["heard"], "go forward three meters then say hello");
+  EXPECT_EQ(a.body["command"], "go forward 3 meters then say hello");
   EXPECT_GE(a.body["confidence"].get<double>(), 0.2);
   EXPECT_LE(a.body["confidence"].get<double>(), 1.0);
   EXPECT_FALSE(a.body.contains("error"));
   EXPECT_EQ(a.body["hypothesis"], 1);
-  // The same function as `nlbtc listen`. (Not its confidence: PocketSphinx's live cepstral mean carries over
-  // from one recording to the next, so a second hearing of the same audio scores a little differently.)
+  // The same function as `nlbtc listen`, to the confidence: each recording gets a fresh decoder stream, so
+  // what was heard before does not change how this one is heard.
   const speech::HeardCommand direct = speech::hear_command(
-      *shipped_speech().recognizer, test::shipped(), said("dive two meters then turn left ninety degrees"), "x");
+      *shipped_speech().recognizer, test::shipped(), said("go forward three meters then say hello"), "x");
   EXPECT_EQ(a.body["heard"], direct.heard.words);
+  EXPECT_NEAR(a.body["confidence"].get<double>(), direct.heard.confidence, 0.0005);  // JSON rounds to 3 places
   const Answer speech = get(s, "/api/speech");
   EXPECT_EQ(speech.body, json({{"available", true}, {"sample_rate", 16000}, {"max_bytes", 3840044}, {"max_seconds", 120.0}}));
 }

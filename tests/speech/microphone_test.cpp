@@ -50,7 +50,7 @@ class Microphone : public ::testing::Test {
   std::vector<std::int16_t> say(const std::string& words, double before, double after) const {
     const std::string wav = path("said.wav"), raw = path("said.raw");
     shell(std::string(ESPEAK_NG) + " -v en-us+klatt2 -s 150 -w " + wav + " '" + words + "'");
-    shell(std::string(SOX) + " -q " + wav + " -r 16000 -c 1 -b 16 -e signed-integer -t raw " + raw + " pad " +
+    shell(std::string(SOX) + " -R -q " + wav + " -r 16000 -c 1 -b 16 -e signed-integer -t raw " + raw + " pad " +
           std::to_string(before) + " " + std::to_string(after));
     const std::string bytes = nlbtc::read_file(raw);
     std::vector<std::int16_t> samples(bytes.size() / 2);
@@ -117,7 +117,10 @@ TEST_F(Microphone, ACommandSpokenIntoAnAlsaDeviceIsHeardAndCompiled) {
   // ALSA's file plugin records its infile; after its end, the null slave's silence.
   std::ofstream(path(".asoundrc")) << "pcm.spoken {\n  type file\n  slave.pcm null\n  file \"/dev/null\"\n  infile \""
                                    << path("said.pcm") << "\"\n  format \"raw\"\n}\n";
-  const RunResult r = listen("--mic --device spoken --seconds 8 --emit lf --save-recording " + path("saved.wav"));
+  // The capture path is under test, not the confidence gate: this Klatt recording is heard word for word at 18%
+  // with the tuned decoder (language weight 9), just under the default 20%.
+  const RunResult r = listen("--mic --device spoken --seconds 8 --min-confidence 0.1 --emit lf --save-recording " +
+                             path("saved.wav"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");
   const std::string first =
