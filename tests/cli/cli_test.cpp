@@ -13,46 +13,21 @@
 #include <sstream>
 
 #include "nlbtc/io.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
+using nlbtc::test::RunResult;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-class Cli : public ::testing::Test {
+class Cli : public nlbtc::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("nlbtc-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name), std::ios::binary) << text;
-    return path(name);
-  }
+  Cli() : ScratchDirTest("cli") {}
 
   // Runs nlbtc with `args` (already shell-quoted), stdin from `stdin_text`.
   RunResult run(const std::string& args, const std::string& stdin_text = "") const {
     const std::string in = write("stdin.txt", stdin_text);
-    const std::string command = std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc " + args + " <" + in + " >" +
-                                path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = nlbtc::read_file(path("stdout.txt"));
-    result.err = nlbtc::read_file(path("stderr.txt"));
-    return result;
+    return capture(std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc " + args + " <" + in);
   }
-
-  fs::path dir_;
 };
 
 const char* kGoodLf = "( seq ( move ( x lambda ( $0 ( 2.5 ) ) ) ) ( say ( words lambda ( $0 ( \"gate passed\" ) ) ) ) )\n";

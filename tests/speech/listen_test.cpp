@@ -12,34 +12,15 @@
 #include <vector>
 
 #include "nlbtc/io.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
+using nlbtc::test::RunResult;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-class Listen : public ::testing::Test {
+class Listen : public nlbtc::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("nlbtc-listen-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  // Runs a shell command; the test fails if it does.
-  void shell(const std::string& command) const {
-    const int status = std::system((command + " 2>" + path("tool-stderr.txt")).c_str());
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-        << command << "\n" << nlbtc::read_file(path("tool-stderr.txt"));
-  }
+  Listen() : ScratchDirTest("listen") {}
 
   // `words` said by espeak-ng `voice` at `speed` words per minute, as a 16 kHz mono 16-bit WAV. sox -R: its
   // dither is random otherwise, and that noise alone moves a confidence by several points.
@@ -51,14 +32,7 @@ class Listen : public ::testing::Test {
   }
 
   RunResult listen(const std::string& args) const {
-    const std::string command = std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc listen " + args +
-                                " </dev/null >" + path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = nlbtc::read_file(path("stdout.txt"));
-    result.err = nlbtc::read_file(path("stderr.txt"));
-    return result;
+    return capture(std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc listen " + args + " </dev/null");
   }
 
   void expect_heard(const std::string& wav, const std::string& words, const std::string& lf) const {
@@ -74,8 +48,6 @@ class Listen : public ::testing::Test {
     EXPECT_EQ(r.out, "");  // never a tree
     EXPECT_EQ(r.err, message);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Listen, CommandsInTwoVoicesAtTwoSpeeds) {

@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "nlbtc/io.hpp"
+#include "../support/scratch_dir.hpp"
 #include "nlbtc/microphone.hpp"
 
 namespace {
@@ -23,27 +24,11 @@ using nlbtc::speech::kSampleRate;
 using nlbtc::speech::RecordedFrames;
 using nlbtc::speech::RecordingRule;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using nlbtc::test::RunResult;
 
-class Microphone : public ::testing::Test {
+class Microphone : public nlbtc::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("nlbtc-mic-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  void shell(const std::string& command) const {
-    const int status = std::system((command + " 2>" + path("tool-stderr.txt")).c_str());
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-        << command << "\n" << nlbtc::read_file(path("tool-stderr.txt"));
-  }
+  Microphone() : ScratchDirTest("mic") {}
 
   // `words` said by espeak-ng's Klatt voice as 16 kHz mono 16-bit samples, with
   // `before` and `after` seconds of silence around them.
@@ -59,18 +44,9 @@ class Microphone : public ::testing::Test {
   }
 
   RunResult listen(const std::string& args) const {
-    const std::string command = "HOME=" + dir_.string() + " " + NLBTC_TEST_EMULATOR + NLBTC_BINARY_DIR +
-                                "/nlbtc listen " + args + " </dev/null >" + path("stdout.txt") + " 2>" +
-                                path("stderr.txt");
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = nlbtc::read_file(path("stdout.txt"));
-    result.err = nlbtc::read_file(path("stderr.txt"));
-    return result;
+    return capture("HOME=" + dir().string() + " " + NLBTC_TEST_EMULATOR + NLBTC_BINARY_DIR + "/nlbtc listen " + args +
+                   " </dev/null");
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Microphone, WithoutATerminalTheRecordingEndsAtThePauseAfterSpeech) {
