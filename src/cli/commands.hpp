@@ -73,6 +73,11 @@ int run_prompt(const Compiler& compiler, bool terminal);
 
 // The output --emit names (xml, ast, lf, dot, text) of a compile result.
 const std::string& chosen_output(const CompileResult& result, const std::string& emit);
+// The end of every command that compiles: print the diagnostics, then write the
+// chosen output atomically to `output` ("-": stdout) unless an error stops it
+// (with `keep_going`, what compiled is written and the exit status is still 1).
+int report_and_write(const CompileResult& result, const std::string& output, const std::string& emit,
+                     bool keep_going);
 // Reads an input file ("-": stdin); prints the I/O error and returns nullopt on failure.
 std::optional<std::string> read_input(const std::string& path);
 // Prints "nlbtc: error: MESSAGE" to stderr, each line of MESSAGE printable()

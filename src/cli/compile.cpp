@@ -91,8 +91,13 @@ int run_compile(const CompileCommand& command) {
 
   const CompileResult result =
       lf ? compiler->compile_lf(*text, display_name(input)) : compiler->compile_text(*text, display_name(input));
+  return report_and_write(result, command.output, command.emit, command.keep_going);
+}
+
+int report_and_write(const CompileResult& result, const std::string& output, const std::string& emit,
+                     bool keep_going) {
   std::cerr << result.rendered_diagnostics();
-  if (!result.ok() && !command.keep_going) {
+  if (!result.ok() && !keep_going) {
     std::cerr << "nlbtc: " << result.diagnostics.error_count() << " error(s); nothing written\n";
     return kExitInputErrors;
   }
@@ -101,7 +106,7 @@ int run_compile(const CompileCommand& command) {
     return kExitInputErrors;
   }
   try {
-    write_file_atomically(command.output, chosen_output(result, command.emit));
+    write_file_atomically(output, chosen_output(result, emit));
   } catch (const IoError& e) {
     report_error(e.what());
     return kExitUsage;

@@ -168,19 +168,7 @@ int run_listen(const ListenCommand& command) {
     std::cout << heard.command << "\n";
     return kExitOk;
   }
-  const CompileResult& result = *chosen.result;
-  std::cerr << result.rendered_diagnostics();
-  if (!result.ok() || !result.has_output()) {
-    std::cerr << "nlbtc: " << result.diagnostics.error_count() << " error(s); nothing written\n";
-    return kExitInputErrors;
-  }
-  try {
-    write_file_atomically(command.output, chosen_output(result, command.emit));
-  } catch (const IoError& e) {
-    report_error(e.what());
-    return kExitUsage;
-  }
-  return kExitOk;
+  return report_and_write(*chosen.result, command.output, command.emit, /*keep_going=*/false);
 }
 
 int run_speech_model(const SpeechModelCommand& command) {
