@@ -66,7 +66,9 @@ class ServerBinary : public ::testing::TestWithParam<int> {};
 
 TEST_P(ServerBinary, AnswersInFlightRequestsThenExitsZero) {
   Child child;
-  start_binary(child);
+  // The time limit is not what this test is about: a loaded CI machine once took
+  // over the default 10 s for this mission and answered 503.
+  start_binary(child, "--time-limit 300000");
   ASSERT_NE(child.port, 0) << "startup line: " << child.first_line;
   EXPECT_EQ(child.first_line, "nlbtc serve: listening on http://127.0.0.1:" + std::to_string(child.port) +
                                   "/ (loopback only: reachable from this machine alone)\n");
@@ -77,17 +79,21 @@ TEST_P(ServerBinary, AnswersInFlightRequestsThenExitsZero) {
   // stopped; the signal then comes while that request is in flight.
   httplib::Client c("127.0.0.1", child.port);
   c.set_keep_alive(true);
-  c.set_read_timeout(60, 0);
+  c.set_read_timeout(300, 0);
   auto health = c.Get("/healthz");
   ASSERT_TRUE(health && health->status == 200);
   int status = 0;
+  std::string body;
   std::thread request([&] {
-    if (auto res = c.Post("/api/compile", text_request(mission).dump(), "application/json")) status = res->status;
+    if (auto res = c.Post("/api/compile", text_request(mission).dump(), "application/json")) {
+      status = res->status;
+      body = res->body;
+    }
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the request is sent and being compiled
   ::kill(child.pid, GetParam());
   request.join();
-  EXPECT_EQ(status, 200) << "the in-flight request was not answered";
+  EXPECT_EQ(status, 200) << "the in-flight request was not answered: " << body.substr(0, 300);
   EXPECT_EQ(exit_status(child), 0);
 }
 

@@ -330,7 +330,9 @@ TEST(ServerStartup, APortInUseIsAClearError) {
 // Several clients at once get exactly the answers one client gets in turn:
 // the model and schema are shared read-only (run under ThreadSanitizer in CI).
 TEST(ServerLoad, ConcurrentClientsGetTheSerialAnswers) {
-  RunningServer s;
+  ServerOptions patient;  // a loaded sanitizer build must not turn queueing into 503s
+  patient.time_limit = std::chrono::minutes(5);
+  RunningServer s(patient);
   const std::vector<std::string> commands = {
       "find the red buoy then say \"done\"", "dive 2 m then go forward 6 feet", "turn left 90 degrees",
       "keep trying to grab object marker up to 3 times", "find the orange buoy, otherwise say \"no\"",
