@@ -111,5 +111,8 @@ struct SpeechModelPaths {
   std::string dictionary;
 };
 SpeechModelPaths speech_model_paths(const std::string& model_path);
+// `given` with each empty path taken from speech_model_paths(model_path): what
+// --speech-lm / --speech-dict the user left out comes from beside the model.
+SpeechModelPaths speech_model_paths(SpeechModelPaths given, const std::string& model_path);
 
 }  // namespace nlbtc::speech

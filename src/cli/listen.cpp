@@ -122,9 +122,10 @@ int run_listen(const ListenCommand& command) {
   if (options.language_model.empty() || options.dictionary.empty()) {
     const std::optional<std::string> model = default_model_path(command.decoding.model);
     if (!model) return kExitUsage;
-    const speech::SpeechModelPaths beside = speech::speech_model_paths(*model);
-    if (options.language_model.empty()) options.language_model = beside.language_model;
-    if (options.dictionary.empty()) options.dictionary = beside.dictionary;
+    const speech::SpeechModelPaths paths =
+        speech::speech_model_paths({options.language_model, options.dictionary}, *model);
+    options.language_model = paths.language_model;
+    options.dictionary = paths.dictionary;
   }
   options.alternatives = command.alternatives;
   std::optional<speech::Recognizer> recognizer;

@@ -40,13 +40,10 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
   speech::RecognizerOptions options;
   options.min_confidence = command.min_confidence;
   options.alternatives = command.alternatives;
-  options.language_model = command.speech_lm;
-  options.dictionary = command.speech_dict;
-  if (!compiler.model_path().empty()) {
-    const speech::SpeechModelPaths beside = speech::speech_model_paths(compiler.model_path());
-    if (options.language_model.empty()) options.language_model = beside.language_model;
-    if (options.dictionary.empty()) options.dictionary = beside.dictionary;
-  }
+  speech::SpeechModelPaths paths{command.speech_lm, command.speech_dict};
+  if (!compiler.model_path().empty()) paths = speech::speech_model_paths(paths, compiler.model_path());
+  options.language_model = paths.language_model;
+  options.dictionary = paths.dictionary;
   try {
     speech.recognizer = std::make_shared<const speech::Recognizer>(speech::Recognizer::load(options));
   } catch (const speech::SpeechError& e) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <map>
@@ -61,43 +62,77 @@ struct Segment {
 
 bool is_filler(const std::string& word) { return word.empty() || word[0] == '<' || word[0] == '['; }
 
-// The words of the best hypothesis, with the posteriors PocketSphinx computed on the lattice.
+// The words of the best hypothesis with their frames (posteriors are filled in from the lattice by SoundMass).
 std::vector<Segment> best_segments(ps_decoder_t* ps) {
-  logmath_t* logmath = ps_get_logmath(ps);
   std::vector<Segment> out;
   for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
     Segment s;
     s.word = ps_seg_word(seg);
     ps_seg_frames(seg, &s.start, &s.end);
-    std::int32_t acoustic = 0, language = 0, backoff = 0;
-    s.posterior = logmath_exp(logmath, ps_seg_prob(seg, &acoustic, &language, &backoff));
     out.push_back(std::move(s));
   }
   return out;
 }
 
-// The posterior of each lattice node, by (word, first frame): the N-best search does not fill the posteriors
-// of its segments, and each of its words is a node of this lattice.
-std::map<std::pair<std::string, int>, double> node_posteriors(ps_decoder_t* ps) {
-  std::map<std::pair<std::string, int>, double> out;
-  ps_lattice_t* dag = ps_get_lattice(ps);
-  if (!dag) return out;
-  logmath_t* logmath = ps_lattice_get_logmath(dag);
-  for (ps_latnode_iter_t* it = ps_latnode_iter(dag); it; it = ps_latnode_iter_next(it)) {
-    ps_latnode_t* node = ps_latnode_iter_node(it);
-    std::int16_t first_end = 0, last_end = 0;
-    const int start = ps_latnode_times(node, &first_end, &last_end);
-    ps_latlink_t* link = nullptr;
-    double& p = out[{ps_latnode_word(dag, node), start}];
-    p = std::max(p, logmath_exp(logmath, ps_latnode_prob(dag, node, &link)));
+// How sure the lattice is that a sound was said at each frame: for every pronunciation, the summed posterior
+// of the lattice's links of words with that pronunciation that span the frame. A word's confidence is the
+// largest such sum over its frames (Wessel et al. 2001, "C_max"). Summing matters: the lattice often holds the
+// same word several times with slightly different boundaries, and homophones ("two", "to", "too") share the
+// sound; the posterior of one link alone (what PocketSphinx gives a segment) splits that mass and once made a
+// clearly heard "dive two meters" 18% sure. Which of the homophones was meant is the language model's choice,
+// and the compiler judges the sentence.
+class SoundMass {
+ public:
+  explicit SoundMass(ps_decoder_t* ps) : ps_(ps) {
+    ps_lattice_t* dag = ps_get_lattice(ps);
+    if (!dag) return;
+    logmath_t* logmath = ps_lattice_get_logmath(dag);
+    for (ps_latnode_iter_t* it = ps_latnode_iter(dag); it; it = ps_latnode_iter_next(it)) {
+      ps_latnode_t* node = ps_latnode_iter_node(it);
+      const std::string word = ps_latnode_word(dag, node);
+      if (is_filler(word)) continue;
+      std::vector<double>& mass = frames_[sound_of(word)];
+      for (ps_latlink_iter_t* l = ps_latnode_exits(node); l; l = ps_latlink_iter_next(l)) {
+        ps_latlink_t* link = ps_latlink_iter_link(l);
+        std::int16_t start = 0;
+        const int end = ps_latlink_times(link, &start);
+        std::int32_t acoustic = 0;
+        const double p = logmath_exp(logmath, ps_latlink_prob(dag, link, &acoustic));
+        if (start < 0 || end < start) continue;
+        if (mass.size() <= static_cast<std::size_t>(end)) mass.resize(static_cast<std::size_t>(end) + 1, 0.0);
+        for (int t = start; t <= end; ++t) mass[static_cast<std::size_t>(t)] += p;
+      }
+    }
   }
-  return out;
-}
 
-// The lowest posterior probability of a word (fillers such as <sil> and [NOISE]
-// left out). The sentence posterior (ps_get_prob) is no use here: with many
-// near-equal paths it is small even when every word is right; the weakest word
-// says whether the sentence can be trusted.
+  double confidence(const Segment& segment) {
+    const auto found = frames_.find(sound_of(segment.word));
+    if (found == frames_.end()) return 0.0;
+    double best = 0;
+    for (int t = std::max(segment.start, 0); t <= segment.end && static_cast<std::size_t>(t) < found->second.size(); ++t)
+      best = std::max(best, found->second[static_cast<std::size_t>(t)]);
+    return std::min(best, 1.0);  // sums of rounded log-domain posteriors can pass 1 by a hair
+  }
+
+ private:
+  const std::string& sound_of(const std::string& word) {
+    auto [it, inserted] = sounds_.try_emplace(word);
+    if (inserted) {
+      char* phones = ps_lookup_word(ps_, word.c_str());
+      it->second = phones ? phones : word;
+      std::free(phones);
+    }
+    return it->second;
+  }
+
+  ps_decoder_t* ps_;
+  std::map<std::string, std::string> sounds_;              // word -> its phones
+  std::map<std::string, std::vector<double>> frames_;      // phones -> posterior mass per frame
+};
+
+// The lowest confidence of a word (fillers such as <sil> and [NOISE] left out). The sentence posterior
+// (ps_get_prob) is no use here: with many near-equal paths it is small even when every word is right; the
+// weakest word says whether the sentence can be trusted.
 double word_confidence(const std::vector<Segment>& segments) {
   double lowest = 1.0;
   bool any = false;
@@ -141,10 +176,9 @@ Hypothesis hypothesis(const std::vector<Segment>& segments) {
 
 // Up to `wanted` distinct hypotheses, best first. The N-best search lists word sequences that differ only in
 // fillers or pronunciation variants separately; those count once, and it is asked for a bounded number.
-std::vector<Hypothesis> distinct_hypotheses(ps_decoder_t* ps, const Hypothesis& best, int wanted) {
+std::vector<Hypothesis> distinct_hypotheses(ps_decoder_t* ps, SoundMass& mass, const Hypothesis& best, int wanted) {
   std::vector<Hypothesis> out = {best};
   if (wanted <= 1) return out;
-  const std::map<std::pair<std::string, int>, double> posteriors = node_posteriors(ps);
   int asked = 0;
   for (ps_nbest_t* nbest = ps_nbest(ps); nbest; nbest = ps_nbest_next(nbest)) {
     if (static_cast<int>(out.size()) >= wanted || ++asked > 8 * wanted) {
@@ -156,8 +190,7 @@ std::vector<Hypothesis> distinct_hypotheses(ps_decoder_t* ps, const Hypothesis& 
       Segment s;
       s.word = ps_seg_word(seg);
       ps_seg_frames(seg, &s.start, &s.end);
-      const auto found = posteriors.find({s.word, s.start});
-      s.posterior = found == posteriors.end() ? 0.0 : found->second;
+      if (!is_filler(s.word)) s.posterior = mass.confidence(s);
       segments.push_back(std::move(s));
     }
     Hypothesis h = hypothesis(segments);
@@ -221,10 +254,13 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   std::int32_t score = 0;
   const char* best_words = ps_get_hyp(ps, &score);
   if (best_words && *best_words) {
-    const std::vector<Segment> segments = best_segments(ps);
+    SoundMass mass(ps);
+    std::vector<Segment> segments = best_segments(ps);
+    for (Segment& s : segments)
+      if (!is_filler(s.word)) s.posterior = mass.confidence(s);
     Hypothesis best = hypothesis(segments);
     best.words = best_words;
-    out.alternatives = distinct_hypotheses(ps, best, options_.alternatives);
+    out.alternatives = distinct_hypotheses(ps, mass, best, options_.alternatives);
   }
   out.decode_seconds = thread_cpu_seconds() - started;
   if (out.alternatives.empty()) {

@@ -267,4 +267,11 @@ SpeechModelPaths speech_model_paths(const std::string& model_path) {
   return {stem + ".lm", stem + ".dic"};
 }
 
+SpeechModelPaths speech_model_paths(SpeechModelPaths given, const std::string& model_path) {
+  const SpeechModelPaths beside = speech_model_paths(model_path);
+  if (given.language_model.empty()) given.language_model = beside.language_model;
+  if (given.dictionary.empty()) given.dictionary = beside.dictionary;
+  return given;
+}
+
 }  // namespace nlbtc::speech

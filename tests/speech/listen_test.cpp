@@ -62,6 +62,16 @@ TEST_F(Listen, CommandsInTwoVoicesAtTwoSpeeds) {
                "( seq ( flatten ( num lambda ( $0 ( 1.5 m ) ) ) ) )\n");
 }
 
+// A word's confidence is the lattice's summed posterior for its sound over its frames. Taking one lattice link's
+// posterior (as before) split the mass between "two" and "to" and between near-identical word boundaries: this
+// recording, heard word for word, was 16% sure and refused at the default 20%.
+TEST_F(Listen, AClearlyHeardCommandIsSureDespiteHomophones) {
+  const RunResult r = listen(say("dive two meters then turn left ninety degrees", "en-us+klatt2", 140) +
+                             " --min-confidence 0.5 --emit lf");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");
+}
+
 TEST_F(Listen, OtherRatesAreResampled) {
   const std::string wav = say("go forward five meters", "en-us+klatt2", 140, 22050);
   const RunResult r = listen(wav + " --emit lf");

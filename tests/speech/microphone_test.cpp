@@ -93,9 +93,7 @@ TEST_F(Microphone, ACommandSpokenIntoAnAlsaDeviceIsHeardAndCompiled) {
   // ALSA's file plugin records its infile; after its end, the null slave's silence.
   std::ofstream(path(".asoundrc")) << "pcm.spoken {\n  type file\n  slave.pcm null\n  file \"/dev/null\"\n  infile \""
                                    << path("said.pcm") << "\"\n  format \"raw\"\n}\n";
-  // The capture path is under test, not the confidence gate: this Klatt recording is heard word for word at 18%
-  // with the tuned decoder (language weight 9), just under the default 20%.
-  const RunResult r = listen("--mic --device spoken --seconds 8 --min-confidence 0.1 --emit lf --save-recording " +
+  const RunResult r = listen("--mic --device spoken --seconds 8 --emit lf --save-recording " +
                              path("saved.wav"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");

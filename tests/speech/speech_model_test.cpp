@@ -255,5 +255,14 @@ TEST(SpeechModelPaths, BesideTheModel) {
   EXPECT_EQ(speech_model_paths("/a.b/robot").language_model, "/a.b/robot.lm");
 }
 
+TEST(SpeechModelPaths, OnlyWhatWasNotGivenComesFromBesideTheModel) {
+  const SpeechModelPaths lm_given = speech_model_paths({"my.lm", ""}, "model/robot.nlbtc");
+  EXPECT_EQ(lm_given.language_model, "my.lm");
+  EXPECT_EQ(lm_given.dictionary, "model/robot.dic");
+  const SpeechModelPaths dict_given = speech_model_paths({"", "my.dic"}, "model/robot.nlbtc");
+  EXPECT_EQ(dict_given.language_model, "model/robot.lm");
+  EXPECT_EQ(dict_given.dictionary, "my.dic");
+}
+
 }  // namespace
 }  // namespace nlbtc::speech
