@@ -80,6 +80,12 @@ class DiagnosticList {
   // Appends every diagnostic of `other` in order (see add()).
   void append(const DiagnosticList& other);
 
+  // Puts the diagnostics from index `from` on in order of the line they are
+  // about (stable: one line's keep the order they were reported in), each note
+  // staying after the error or warning it belongs to. A stage that reports in
+  // passes over a whole file uses it so the reader sees line 1's errors first.
+  void order_by_line(std::size_t from = 0);
+
   const std::vector<Diagnostic>& all() const { return items_; }
   std::size_t error_count() const;
   bool has_errors() const { return error_count() > 0; }

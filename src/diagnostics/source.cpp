@@ -71,6 +71,21 @@ void DiagnosticList::append(const DiagnosticList& other) {
   for (const Diagnostic& d : other.all()) add(d);
 }
 
+void DiagnosticList::order_by_line(std::size_t from) {
+  if (from >= items_.size()) return;
+  std::vector<std::vector<Diagnostic>> blocks;  // an error or warning, then its notes
+  for (std::size_t k = from; k < items_.size(); ++k) {
+    if (items_[k].severity != Severity::Note || blocks.empty()) blocks.emplace_back();
+    blocks.back().push_back(std::move(items_[k]));
+  }
+  std::stable_sort(blocks.begin(), blocks.end(), [](const std::vector<Diagnostic>& a, const std::vector<Diagnostic>& b) {
+    return a.front().range.begin.line < b.front().range.begin.line;
+  });
+  items_.resize(from);
+  for (std::vector<Diagnostic>& block : blocks)
+    for (Diagnostic& d : block) items_.push_back(std::move(d));
+}
+
 std::size_t DiagnosticList::error_count() const {
   return static_cast<std::size_t>(std::count_if(items_.begin(), items_.end(),
                                                 [](const Diagnostic& d) { return d.severity == Severity::Error; }));

@@ -316,6 +316,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
   // routine may be called before the line that defines it (BehaviorTree.CPP
   // does not care about order). Pass 2 reads each line again knowing them, so
   // their names reach the model as r0, r1, ... as it was trained.
+  const std::size_t first_diagnostic = diagnostics.all().size();
   std::vector<Command> commands;
   text::AnonymizeOptions text_options;
   std::vector<std::string>& routines = text_options.routines;
@@ -450,6 +451,7 @@ ast::Program compile_commands(const SourceFile& file, const nn::Model& model, co
     const auto found = lf_of_line.find(d.range.begin.line);
     report_on_line(one, file, d.range.begin.line, found == lf_of_line.end() ? std::string() : found->second, diagnostics);
   }
+  diagnostics.order_by_line(first_diagnostic);  // the passes above each report over the whole file
   return program;
 }
 

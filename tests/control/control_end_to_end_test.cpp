@@ -46,7 +46,8 @@ TEST(ControlEndToEnd, EachConstructHasTheLogicalFormItsWordsSay) {
   EXPECT_EQ(result.xml, read_file(golden));
 }
 
-// Nonsense in a construct is refused with an error at the words, never guessed.
+// Nonsense in a construct is refused with an error at the words, never guessed;
+// the errors come in line order although different passes find them.
 TEST(ControlEndToEnd, BadControlWordingIsRefusedAtTheWords) {
   const CompileResult result = shipped().compile_text(
       "if banana, wait\n"
@@ -63,13 +64,13 @@ TEST(ControlEndToEnd, BadControlWordingIsRefusedAtTheWords) {
             "bad.txt:2:6: error: expected a duration (seconds, milliseconds or minutes), found \"5 meters\"\n"
             "wait 5 meters\n"
             "     ^\n"
-            "bad.txt:4:23: error: a duration must be more than zero, found \"0 seconds\"\n"
-            "find the flare within 0 seconds\n"
-            "                      ^\n"
             "bad.txt:3:22: error: cannot understand \"stop\": could not place \"stop\"; the actions this robot has are: "
             "move, flatten, say, clean, bring, find, grab, goal, gate\n"
             "if you see the gate, stop\n"
             "                     ^~~~\n"
+            "bad.txt:4:23: error: a duration must be more than zero, found \"0 seconds\"\n"
+            "find the flare within 0 seconds\n"
+            "                      ^\n"
             "bad.txt:5:4: error: cannot understand \"banana\": could not place \"banana\"; the actions this robot has "
             "are: move, flatten, say, clean, bring, find, grab, goal, gate\n"
             "if banana, say hi\n"

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "nlbtc/source.hpp"
 
 namespace nlbtc {
@@ -80,6 +83,22 @@ TEST(DiagnosticList, EachDiagnosticKnowsItsFileAndNotesCanPointElsewhere) {
             "mission.txt:1:1: warning: unused\n"
             "say hi\n"
             "^~~\n");
+}
+
+TEST(DiagnosticList, OrderByLineKeepsNotesWithTheirErrorAndSameLineOrder) {
+  DiagnosticList diags;
+  diags.error({{9, 1}, {9, 2}}, "before: stays first");
+  diags.error({{6, 1}, {6, 2}}, "six");
+  diags.error({{3, 4}, {3, 5}}, "three, reported first");
+  diags.note({{1, 1}, {1, 2}}, "note of three, on line 1 of another text");
+  diags.warning({{1, 2}, {1, 3}}, "one");
+  diags.error({{3, 1}, {3, 2}}, "three, reported second");
+  diags.order_by_line(1);
+  std::vector<std::string> messages;
+  for (const Diagnostic& d : diags.all()) messages.push_back(d.message);
+  EXPECT_EQ(messages, (std::vector<std::string>{"before: stays first", "one", "three, reported first",
+                                                "note of three, on line 1 of another text", "three, reported second",
+                                                "six"}));
 }
 
 TEST(Render, WholeFileDiagnosticHasNoLocation) {
