@@ -136,6 +136,12 @@ std::string normalize_anonymized(std::string_view utterance, const AnonymizeOpti
 // verbs, for did-you-mean suggestions.
 bool is_action_verb(std::string_view word);
 std::vector<std::string> action_verbs();
+// For a verb that moves or turns the robot ("dive", "surface", "rotate"), the
+// words `said` with it completed by a distance or an angle ("pitch up" -> "pitch
+// up 30 degrees"; a bare verb gets a direction where it needs one: "tilt" ->
+// "tilt up 30 degrees"); nullopt for any other word. The front end's advice
+// when such a verb comes without a number.
+std::optional<std::string> motion_example(std::string_view verb, std::string_view said);
 
 // Adds each error as a diagnostic on `line` of a file (column = offset + 1 +
 // column_offset, for text that starts mid-line).

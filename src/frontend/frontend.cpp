@@ -264,6 +264,28 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       return false;
     }
   }
+  // "surface", "dive", "go forward": a motion with no number. The robot only moves by distances and angles,
+  // so say that, with the command in the form that works, rather than "could not place".
+  const bool has_value = std::any_of(utterance.tokens.begin() + static_cast<std::ptrdiff_t>(group.begin),
+                                     utterance.tokens.begin() + static_cast<std::ptrdiff_t>(group.end),
+                                     [](const std::string& token) { return is_value_token(token); });
+  // Only when nothing else is unknown: "go to the kitchen" is about "kitchen".
+  const bool only_motion_unplaced = std::all_of(unplaced.begin(), unplaced.end(), [](const std::string& word) {
+    std::string lower = word;
+    for (char& c : lower)
+      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return text::motion_example(lower, lower).has_value();
+  });
+  for (std::size_t k = group.begin; k < group.end && !has_value && only_motion_unplaced; ++k) {
+    const text::ByteRange source = utterance.token_sources[k];
+    const std::string_view said = line_text.substr(source.begin, bytes.end - source.begin);
+    const std::optional<std::string> example = text::motion_example(utterance.tokens[k], said);
+    if (!example) continue;
+    diagnostics.error(range_of(line, {source.begin, bytes.end}),
+                      "\"" + std::string(said) + "\" needs how far: this robot moves by distances and turns by angles (for example \"" +
+                          *example + "\")");
+    return false;
+  }
   std::string message = "cannot understand \"" + clause + "\": ";
   if (!unplaced.empty()) {
     message += "could not place " + quoted_list(unplaced);

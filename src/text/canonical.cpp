@@ -832,3 +832,21 @@ void canonicalize(std::vector<Item>& items, bool placeholders_are_numbers) {
 }
 
 }  // namespace nlbtc::text::detail
+
+namespace nlbtc::text {
+
+std::optional<std::string> motion_example(std::string_view verb, std::string_view said) {
+  for (const detail::Verb& known : detail::verbs) {
+    if (known.words != verb) continue;
+    const bool translate = known.motion == detail::Motion::Translate;
+    const std::string amount = translate ? " 2 meters" : " 30 degrees";
+    if (said.size() > verb.size()) return std::string(said) + amount;
+    std::string direction;
+    if (translate && known.implied.empty()) direction = " forward";
+    else if (!translate && known.needs_direction) direction = known.motion == detail::Motion::Pitch ? " up" : " left";
+    return std::string(said) + direction + amount;
+  }
+  return std::nullopt;
+}
+
+}  // namespace nlbtc::text

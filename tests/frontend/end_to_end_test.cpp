@@ -132,20 +132,38 @@ TEST_F(EndToEnd, OutOfScopeCommandsAreRefusedNamingTheWords) {
 }
 
 // A motion with no number gives the model nothing to place ("pitch up" came out
-// as the gate task), and "and VERB it" with an unknown verb is a clause of its own.
+// as the gate task; "surface" was "could not place"): it is refused with the
+// command completed the way that works. A clause with nothing to act on, and
+// "and VERB it" with an unknown verb, are refused too.
 TEST_F(EndToEnd, AClauseWithNothingToActOnOrAnUnknownVerbIsRefused) {
-  Compiled c = compile("r.txt", "pitch up\nfind the buoy and photograph it\n");
+  Compiled c = compile("r.txt", "pitch up\nfind the buoy and photograph it\nSurface\ndive, then say hi\ntilt\nfind the\n");
   EXPECT_TRUE(c.program.forms.empty());
   EXPECT_EQ(c.rendered,
-            "r.txt:1:1: error: cannot understand \"pitch up\": it gives no number, object or words to act on (say how "
-            "far or what, e.g. \"pitch up 10 degrees\", \"find the red buoy\"); the actions this robot has are: move, "
-            "flatten, say, clean, bring, find, grab, goal, gate\n"
+            "r.txt:1:1: error: \"pitch up\" needs how far: this robot moves by distances and turns by angles (for "
+            "example \"pitch up 30 degrees\")\n"
             "pitch up\n"
             "^~~~~~~~\n"
             "r.txt:2:19: error: cannot understand \"find the buoy and photograph it\": could not place \"photograph\" "
             "and \"it\"; the actions this robot has are: move, flatten, say, clean, bring, find, grab, goal, gate\n"
             "find the buoy and photograph it\n"
-            "                  ^~~~~~~~~~\n");
+            "                  ^~~~~~~~~~\n"
+            "r.txt:3:1: error: \"Surface\" needs how far: this robot moves by distances and turns by angles (for "
+            "example \"Surface 2 meters\")\n"
+            "Surface\n"
+            "^~~~~~~\n"
+            "r.txt:4:1: error: \"dive\" needs how far: this robot moves by distances and turns by angles (for example "
+            "\"dive 2 meters\")\n"
+            "dive, then say hi\n"
+            "^~~~\n"
+            "r.txt:5:1: error: \"tilt\" needs how far: this robot moves by distances and turns by angles (for example "
+            "\"tilt up 30 degrees\")\n"
+            "tilt\n"
+            "^~~~\n"
+            "r.txt:6:1: error: cannot understand \"find\": it gives no number, object or words to act on (say how "
+            "far or what, e.g. \"pitch up 10 degrees\", \"find the red buoy\"); the actions this robot has are: move, "
+            "flatten, say, clean, bring, find, grab, goal, gate\n"
+            "find the\n"
+            "^~~~\n");
 }
 
 // Each clause group is decoded on its own, so twelve steps read like one.
