@@ -1,4 +1,4 @@
-// The neural front end: a GRU encoder-decoder with dot attention (Dong &
+// The neural front end: a GRU (or LSTM) encoder-decoder with dot attention (Dong &
 // Lapata 2016) that maps an anonymized utterance to a logical form, its
 // trainer, beam search with an optional constraint, and the model file.
 #pragma once
@@ -50,14 +50,20 @@ class Vocabulary {
   std::map<std::string, int, std::less<>> ids_;
 };
 
+// The recurrent cell of every encoder and decoder layer.
+enum class Cell { gru, lstm };
+
 struct Hyperparameters {
   int embedding = 200;
   int hidden = 200;            // decoder state; each encoder direction gets hidden/2 when bidirectional
   // Chosen on a dev split of the robot corpus: 92% vs 19% exact match after 30 epochs.
   bool bidirectional = true;
-  // Stacked GRU layers in the encoder and in the decoder (the paper: 1).
+  // Stacked recurrent layers in the encoder and in the decoder (the paper: 1).
   int layers = 1;
   static constexpr int kMaxLayers = 8;
+  // GRU (the default) or LSTM, whose memory cell is carried like the state:
+  // each decoder layer starts from its encoder layer's final state and cell.
+  Cell cell = Cell::gru;
 };
 
 struct TrainOptions {

@@ -188,12 +188,15 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
   sub->add_option("--epochs", c.epochs, "Training epochs")->capture_default_str();
   sub->add_option("--hidden", c.hidden, "Hidden size (decoder; encoder directions get half when bidirectional)")
       ->capture_default_str();
-  sub->add_option("--layers", c.layers, "Stacked GRU layers in the encoder and in the decoder")
+  sub->add_option("--layers", c.layers, "Stacked recurrent layers in the encoder and in the decoder")
       ->capture_default_str()
       ->check(CLI::Range(1, nn::Hyperparameters::kMaxLayers));
   sub->add_option("--embedding", c.embedding, "Token embedding size")->capture_default_str();
   sub->add_flag("--bidirectional,!--unidirectional", c.bidirectional,
                 "Bidirectional encoder (the default) or a unidirectional one");
+  sub->add_option("--cell", c.cell, "Recurrent cell of the encoder and the decoder: gru or lstm (recorded in the model)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gru", "lstm"}));
   sub->add_option("--batch", c.batch, "Batch size")->capture_default_str();
   sub->add_option("--lr", c.lr, "RMSProp learning rate")->capture_default_str();
   sub->add_option("--lr-decay", c.lr_decay, "Learning-rate factor applied after each epoch")->capture_default_str();
@@ -307,6 +310,7 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.model.layers = c.layers;
   o.model.embedding = c.embedding;
   o.model.bidirectional = c.bidirectional;
+  o.model.cell = c.cell == "lstm" ? nn::Cell::lstm : nn::Cell::gru;
   o.epochs = c.epochs;
   o.batch_size = c.batch;
   o.learning_rate = c.lr;
@@ -488,11 +492,12 @@ std::vector<Trial> tune_trials() {
   };
 }
 
-// Rough training cost relative to the base settings: epochs x (layers x size^2).
+// Rough training cost relative to the base settings: epochs x (layers x size^2 x gate blocks).
 double relative_cost(const nn::TrainOptions& o, const nn::TrainOptions& base) {
   auto cost = [](const nn::TrainOptions& x) {
     const double h = x.model.hidden, e = x.model.embedding;
-    return static_cast<double>(x.epochs) * x.model.layers * (h * h + h * e) * x.ensemble;
+    const double gates = x.model.cell == nn::Cell::lstm ? 4.0 / 3.0 : 1.0;  // an LSTM has 4 gate blocks, a GRU 3
+    return static_cast<double>(x.epochs) * x.model.layers * (h * h + h * e) * x.ensemble * gates;
   };
   return cost(o) / std::max(1.0, cost(base));
 }

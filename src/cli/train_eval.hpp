@@ -24,6 +24,7 @@ struct TrainCommand {
   int layers = 1;
   int embedding = 200;
   bool bidirectional = true;
+  std::string cell = "gru";      // gru or lstm
   int batch = 20;
   double lr = 0.01;
   double lr_decay = 0.98;

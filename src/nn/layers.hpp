@@ -68,40 +68,60 @@ void dropout_apply(Mat<T>& x, Eigen::Index cols, const Mat<T>& mask) {
   x.leftCols(cols).array() *= mask.leftCols(cols).array();
 }
 
-// ---------------------------------------------------------------- GRU
+// ---------------------------------------------------------------- recurrent layers (GRU, LSTM)
 
+// A GRU's or an LSTM's weights: G gate blocks of H rows each, G = 3 for a GRU
+// (gate order r, z, n) and 4 for an LSTM (i, f, g, o), as PyTorch stores them.
 template <class T>
-struct GruWeights {
-  ConstMatMap<T> wx{nullptr, 0, 0};  // 3H x D, gate order r, z, n
-  ConstMatMap<T> wh{nullptr, 0, 0};  // 3H x H
-  ConstMatMap<T> bx{nullptr, 0, 0};  // 3H x 1
-  ConstMatMap<T> bh{nullptr, 0, 0};  // 3H x 1
+struct RecurrentWeights {
+  ConstMatMap<T> wx{nullptr, 0, 0};  // GH x D
+  ConstMatMap<T> wh{nullptr, 0, 0};  // GH x H
+  ConstMatMap<T> bx{nullptr, 0, 0};  // GH x 1
+  ConstMatMap<T> bh{nullptr, 0, 0};  // GH x 1
   Eigen::Index hidden() const { return wh.cols(); }
 };
 
 template <class T>
-struct GruGrads {
+struct RecurrentGrads {
   MatMap<T> wx{nullptr, 0, 0}, wh{nullptr, 0, 0}, bx{nullptr, 0, 0}, bh{nullptr, 0, 0};
 };
 
 // Everything the backward pass needs, kept from the forward pass.
 template <class T>
-struct GruCache {
-  Mat<T> xproj;    // 3H x TB: wx x + bx, all steps in one GEMM
-  Mat<T> hproj;    // 3H x TB: wh h_prev + bh
-  Mat<T> gates;    // 3H x TB: r, z, n after their nonlinearities
+struct RecurrentCache {
+  Mat<T> xproj;    // GH x TB: wx x + bx, all steps in one GEMM
+  Mat<T> hproj;    // 3H x TB: wh h_prev + bh (GRU only)
+  Mat<T> gates;    // GH x TB: the gates after their nonlinearities
   Mat<T> h_prev;   // H x TB: state each step started from
   Mat<T> out;      // H x TB: state after each step (carried through padding)
-  Mat<T> d_xproj;  // 3H x TB
-  Mat<T> d_hproj;  // 3H x TB
+  Mat<T> d_xproj;  // GH x TB
+  Mat<T> d_hproj;  // 3H x TB (GRU only)
   Mat<T> d_carry;  // H x B
   Mat<T> d_h0;     // H x B
+  // LSTM only: its memory cell, carried like the state.
+  Mat<T> c_prev;        // H x TB: memory cell each step started from
+  Mat<T> cell;          // H x TB: memory cell after each step (carried through padding)
+  Mat<T> cell_tanh;     // H x TB: tanh(cell)
+  Mat<T> d_cell;        // H x B: scratch, gradient of this step's cell
+  Mat<T> d_cell_carry;  // H x B
+  Mat<T> d_c0;          // H x B
   // wh and its transpose packed once per batch for the per-step products
   // (a few columns each; see packed_matrix.hpp).
   BasicPackedMatrix<T> wh, wh_t;
   Eigen::Index steps = 0, batch = 0;
   bool reverse = false;
 };
+
+// Where step s (in running order) of a recurrence over `steps` steps of
+// `batch` columns sits: time step t, its first column, and the first column of
+// the step run before it (meaningless for s == 0).
+struct RecurrenceStep {
+  Eigen::Index t, col, prev;
+};
+inline RecurrenceStep recurrence_step(Eigen::Index s, Eigen::Index steps, Eigen::Index batch, bool reverse) {
+  const Eigen::Index t = reverse ? steps - 1 - s : s;
+  return {t, t * batch, reverse ? (t + 1) * batch : (t - 1) * batch};
+}
 
 template <class T>
 inline T sigmoid(T x) {
@@ -110,18 +130,18 @@ inline T sigmoid(T x) {
 
 // Input projections of all steps at once: one GEMM, xproj = wx x + bx.
 template <class T>
-void gru_project(const GruWeights<T>& w, const Mat<T>& x, Eigen::Index n, GruCache<T>& c) {
+void recurrent_project(const RecurrentWeights<T>& w, const Mat<T>& x, Eigen::Index n, RecurrentCache<T>& c) {
   reserve(c.xproj, w.wx.rows(), n);
   c.xproj.leftCols(n).noalias() = w.wx * x.leftCols(n);
   c.xproj.leftCols(n).colwise() += w.bx.col(0);
 }
 
 // Embedding lookup fused with the input projection, for inputs without
-// dropout: project the whole vocabulary once (3H x V, V is small), then every
-// step's projection is a column copy instead of a 3H x D GEMV.
+// dropout: project the whole vocabulary once (GH x V, V is small), then every
+// step's projection is a column copy instead of a GH x D GEMV.
 template <class T>
-void gru_project_vocabulary(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
-                            Mat<T>& table, GruCache<T>& c) {
+void recurrent_project_vocabulary(const RecurrentWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                            Mat<T>& table, RecurrentCache<T>& c) {
   table.noalias() = w.wx * embedding;
   table.colwise() += w.bx.col(0);
   const Eigen::Index n = static_cast<Eigen::Index>(ids.size());
@@ -136,8 +156,8 @@ void gru_project_vocabulary(const GruWeights<T>& w, const ConstMatMap<T>& embedd
 // the first (the backward direction of a bidirectional encoder). The final
 // state is out's block of the last step run.
 template <class T>
-void gru_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eigen::Index steps, Eigen::Index batch,
-               bool reverse, GruCache<T>& c) {
+void gru_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eigen::Index steps, Eigen::Index batch,
+               bool reverse, RecurrentCache<T>& c) {
   const Eigen::Index H = w.hidden();
   const Eigen::Index n = steps * batch;
   c.steps = steps;
@@ -149,9 +169,7 @@ void gru_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eig
   reserve(c.out, H, n);
   c.wh.pack(w.wh);
   for (Eigen::Index s = 0; s < steps; ++s) {
-    const Eigen::Index t = reverse ? steps - 1 - s : s;
-    const Eigen::Index col = t * batch;
-    const Eigen::Index prev = reverse ? (t + 1) * batch : (t - 1) * batch;
+    const auto [t, col, prev] = recurrence_step(s, steps, batch, reverse);
     auto h_prev = c.h_prev.middleCols(col, batch);
     if (s == 0) {
       h_prev = h0.leftCols(batch);
@@ -175,9 +193,9 @@ void gru_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eig
 }
 
 template <class T>
-void gru_forward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& h0,
-                 Eigen::Index steps, Eigen::Index batch, bool reverse, GruCache<T>& c) {
-  gru_project(w, x, steps * batch, c);
+void gru_forward(const RecurrentWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& h0,
+                 Eigen::Index steps, Eigen::Index batch, bool reverse, RecurrentCache<T>& c) {
+  recurrent_project(w, x, steps * batch, c);
   gru_recur(w, mask, h0, steps, batch, reverse, c);
 }
 
@@ -186,8 +204,8 @@ void gru_forward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, co
 // Accumulates wh/bh gradients into `g`; leaves d xproj in c.d_xproj and the
 // initial state's gradient in c.d_h0 (H x B).
 template <class T>
-void gru_backward_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, GruCache<T>& c,
-                        GruGrads<T>& g) {
+void gru_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, RecurrentCache<T>& c,
+                        RecurrentGrads<T>& g) {
   const Eigen::Index H = w.hidden();
   const Eigen::Index steps = c.steps, batch = c.batch, n = steps * batch;
   reserve(c.d_xproj, 3 * H, n);
@@ -197,8 +215,7 @@ void gru_backward_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>
   c.d_carry.leftCols(batch).setZero();
   c.wh_t.pack(w.wh.transpose());
   for (Eigen::Index s = steps - 1; s >= 0; --s) {
-    const Eigen::Index t = c.reverse ? steps - 1 - s : s;
-    const Eigen::Index col = t * batch;
+    const auto [t, col, prev] = recurrence_step(s, steps, batch, c.reverse);
     auto carry = c.d_carry.leftCols(batch);
     carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
     const auto gates = c.gates.middleCols(col, batch);
@@ -231,9 +248,9 @@ void gru_backward_recur(const GruWeights<T>& w, const Mat<T>& mask, const Mat<T>
   g.bh += c.d_hproj.leftCols(n).rowwise().sum();
 }
 
-// Backward through gru_project: accumulates wx/bx gradients, writes d_x (D x TB).
+// Backward through recurrent_project: accumulates wx/bx gradients, writes d_x (D x TB).
 template <class T>
-void gru_backward_project(const GruWeights<T>& w, const Mat<T>& x, GruCache<T>& c, GruGrads<T>& g, Mat<T>& d_x) {
+void recurrent_backward_project(const RecurrentWeights<T>& w, const Mat<T>& x, RecurrentCache<T>& c, RecurrentGrads<T>& g, Mat<T>& d_x) {
   const Eigen::Index n = c.steps * c.batch;
   g.wx.noalias() += c.d_xproj.leftCols(n) * x.leftCols(n).transpose();
   g.bx += c.d_xproj.leftCols(n).rowwise().sum();
@@ -241,11 +258,11 @@ void gru_backward_project(const GruWeights<T>& w, const Mat<T>& x, GruCache<T>& 
   d_x.leftCols(n).noalias() = w.wx.transpose() * c.d_xproj.leftCols(n);
 }
 
-// Backward through gru_project_vocabulary: gradients are summed per token id
-// first (3H x V), so the GEMMs are vocabulary-sized, not sequence-sized.
+// Backward through recurrent_project_vocabulary: gradients are summed per token id
+// first (GH x V), so the GEMMs are vocabulary-sized, not sequence-sized.
 template <class T>
-void gru_backward_vocabulary(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
-                             GruCache<T>& c, Mat<T>& d_table, GruGrads<T>& g, MatMap<T>& d_embedding) {
+void recurrent_backward_vocabulary(const RecurrentWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                             RecurrentCache<T>& c, Mat<T>& d_table, RecurrentGrads<T>& g, MatMap<T>& d_embedding) {
   d_table.setZero(w.wx.rows(), embedding.cols());
   for (std::size_t j = 0; j < ids.size(); ++j) d_table.col(ids[j]) += c.d_xproj.col(static_cast<Eigen::Index>(j));
   g.wx.noalias() += d_table * embedding.transpose();
@@ -254,10 +271,124 @@ void gru_backward_vocabulary(const GruWeights<T>& w, const ConstMatMap<T>& embed
 }
 
 template <class T>
-void gru_backward(const GruWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& d_out,
-                  GruCache<T>& c, GruGrads<T>& g, Mat<T>& d_x) {
+void gru_backward(const RecurrentWeights<T>& w, const Mat<T>& x, const Mat<T>& mask, const Mat<T>& d_out,
+                  RecurrentCache<T>& c, RecurrentGrads<T>& g, Mat<T>& d_x) {
   gru_backward_recur(w, mask, d_out, c, g);
-  gru_backward_project(w, x, c, g, d_x);
+  recurrent_backward_project(w, x, c, g, d_x);
+}
+
+// ---------------------------------------------------------------- LSTM
+
+// Runs an LSTM over `steps` time steps of `batch` columns (PyTorch's
+// formulation: i, f, o = sigmoid, g = tanh of wx x + bx + wh h + bh;
+// c = f * c_prev + i * g; h = o * tanh(c)), from projections in c.xproj,
+// starting from state h0 and memory cell c0. Padding carries both h and c
+// through unchanged, as gru_recur does h. The final state and cell are out's
+// and cell's blocks of the last step run.
+template <class T>
+void lstm_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, const Mat<T>& c0,
+                Eigen::Index steps, Eigen::Index batch, bool reverse, RecurrentCache<T>& c) {
+  const Eigen::Index H = w.hidden();
+  const Eigen::Index n = steps * batch;
+  c.steps = steps;
+  c.batch = batch;
+  c.reverse = reverse;
+  reserve(c.gates, 4 * H, n);
+  reserve(c.h_prev, H, n);
+  reserve(c.c_prev, H, n);
+  reserve(c.cell, H, n);
+  reserve(c.cell_tanh, H, n);
+  reserve(c.out, H, n);
+  c.wh.pack(w.wh);
+  for (Eigen::Index s = 0; s < steps; ++s) {
+    const auto [t, col, prev] = recurrence_step(s, steps, batch, reverse);
+    auto h_prev = c.h_prev.middleCols(col, batch);
+    auto c_prev = c.c_prev.middleCols(col, batch);
+    if (s == 0) {
+      h_prev = h0.leftCols(batch);
+      c_prev = c0.leftCols(batch);
+    } else {
+      h_prev = c.out.middleCols(prev, batch);
+      c_prev = c.cell.middleCols(prev, batch);
+    }
+    auto g = c.gates.middleCols(col, batch);
+    c.wh.multiply(h_prev, static_cast<int>(batch), g);
+    g += c.xproj.middleCols(col, batch);
+    g.colwise() += w.bh.col(0);
+    g.topRows(2 * H) = g.topRows(2 * H).array().logistic().matrix();  // i, f
+    g.middleRows(2 * H, H) = g.middleRows(2 * H, H).array().tanh().matrix();
+    g.bottomRows(H) = g.bottomRows(H).array().logistic().matrix();  // o
+    auto cell = c.cell.middleCols(col, batch);
+    cell = (g.middleRows(H, H).array() * c_prev.array() + g.topRows(H).array() * g.middleRows(2 * H, H).array())
+               .matrix();
+    auto cell_tanh = c.cell_tanh.middleCols(col, batch);
+    cell_tanh = cell.array().tanh().matrix();
+    auto out = c.out.middleCols(col, batch);
+    out = (g.bottomRows(H).array() * cell_tanh.array()).matrix();
+    for (Eigen::Index b = 0; b < batch; ++b) {
+      if (mask(t, b) == T(0)) {
+        out.col(b) = h_prev.col(b);
+        cell.col(b) = c_prev.col(b);
+      }
+    }
+  }
+}
+
+// Backward through lstm_recur, as gru_backward_recur; d_cell_final (H x B, or
+// null for none) is the gradient that flows into the final memory cell (a
+// decoder's initial cell is the encoder's final one). Leaves the initial
+// state's and cell's gradients in c.d_h0 and c.d_c0.
+template <class T>
+void lstm_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out,
+                         const Mat<T>* d_cell_final, RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+  const Eigen::Index H = w.hidden();
+  const Eigen::Index steps = c.steps, batch = c.batch, n = steps * batch;
+  reserve(c.d_xproj, 4 * H, n);
+  reserve(c.d_carry, H, batch);
+  reserve(c.d_cell, H, batch);
+  reserve(c.d_cell_carry, H, batch);
+  reserve(c.d_h0, H, batch);
+  reserve(c.d_c0, H, batch);
+  c.d_carry.leftCols(batch).setZero();
+  if (d_cell_final) {
+    c.d_cell_carry.leftCols(batch) = d_cell_final->leftCols(batch);
+  } else {
+    c.d_cell_carry.leftCols(batch).setZero();
+  }
+  c.wh_t.pack(w.wh.transpose());
+  for (Eigen::Index s = steps - 1; s >= 0; --s) {
+    const auto [t, col, prev] = recurrence_step(s, steps, batch, c.reverse);
+    auto carry = c.d_carry.leftCols(batch);
+    auto cell_carry = c.d_cell_carry.leftCols(batch);
+    carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
+    const auto gates = c.gates.middleCols(col, batch);
+    const auto i = gates.topRows(H).array();
+    const auto f = gates.middleRows(H, H).array();
+    const auto gg = gates.middleRows(2 * H, H).array();
+    const auto o = gates.bottomRows(H).array();
+    const auto cell_tanh = c.cell_tanh.middleCols(col, batch).array();
+    auto d_cell = c.d_cell.leftCols(batch);
+    d_cell = (cell_carry.array() + carry.array() * o * (T(1) - cell_tanh.square())).matrix();
+    // Gradients of the pre-activations.
+    auto dx = c.d_xproj.middleCols(col, batch);
+    dx.topRows(H) = (d_cell.array() * gg * i * (T(1) - i)).matrix();
+    dx.middleRows(H, H) = (d_cell.array() * c.c_prev.middleCols(col, batch).array() * f * (T(1) - f)).matrix();
+    dx.middleRows(2 * H, H) = (d_cell.array() * i * (T(1) - gg.square())).matrix();
+    dx.bottomRows(H) = (carry.array() * cell_tanh * o * (T(1) - o)).matrix();
+    for (Eigen::Index b = 0; b < batch; ++b) {
+      if (mask(t, b) == T(0)) {
+        dx.col(b).setZero();  // padding: h and c pass through untouched
+      } else {
+        cell_carry.col(b) = (d_cell.col(b).array() * f.col(b)).matrix();
+        carry.col(b).setZero();  // h_prev reaches h only through wh
+      }
+    }
+    c.wh_t.multiply(dx, static_cast<int>(batch), carry, true);
+  }
+  c.d_h0.leftCols(batch) = c.d_carry.leftCols(batch);
+  c.d_c0.leftCols(batch) = c.d_cell_carry.leftCols(batch);
+  g.wh.noalias() += c.d_xproj.leftCols(n) * c.h_prev.leftCols(n).transpose();
+  g.bh += c.d_xproj.leftCols(n).rowwise().sum();
 }
 
 // ---------------------------------------------------------------- attention

@@ -108,14 +108,14 @@ void Model::Impl::prepare_inference() {
   dec_up_wh.clear();
   dec_up_wx.clear();
   for (int l = 1; l < s.layers; ++l) {
-    enc_fwd_up_wh.emplace_back(detail::gru_weights(w.enc_fwd_up, l).wh);
-    enc_fwd_up_wx.emplace_back(detail::gru_weights(w.enc_fwd_up, l).wx);
+    enc_fwd_up_wh.emplace_back(detail::recurrent_weights(w.enc_fwd_up, l).wh);
+    enc_fwd_up_wx.emplace_back(detail::recurrent_weights(w.enc_fwd_up, l).wx);
     if (s.bidirectional) {
-      enc_bwd_up_wh.emplace_back(detail::gru_weights(w.enc_bwd_up, l).wh);
-      enc_bwd_up_wx.emplace_back(detail::gru_weights(w.enc_bwd_up, l).wx);
+      enc_bwd_up_wh.emplace_back(detail::recurrent_weights(w.enc_bwd_up, l).wh);
+      enc_bwd_up_wx.emplace_back(detail::recurrent_weights(w.enc_bwd_up, l).wx);
     }
-    dec_up_wh.emplace_back(detail::gru_weights(w.dec_up, l).wh);
-    dec_up_wx.emplace_back(detail::gru_weights(w.dec_up, l).wx);
+    dec_up_wh.emplace_back(detail::recurrent_weights(w.dec_up, l).wh);
+    dec_up_wx.emplace_back(detail::recurrent_weights(w.dec_up, l).wx);
   }
 }
 
@@ -158,7 +158,7 @@ Model Model::ensemble(std::vector<Model> members) {
     Impl& m = *members[k].impl_;
     const Hyperparameters &a = first.hyper, &b = m.hyper;
     if (a.embedding != b.embedding || a.hidden != b.hidden || a.bidirectional != b.bidirectional ||
-        a.layers != b.layers)
+        a.layers != b.layers || a.cell != b.cell)
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other hyperparameters");
     if (m.source.tokens() != first.source.tokens() || m.target.tokens() != first.target.tokens())
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other vocabularies");
@@ -232,7 +232,7 @@ void apply_tanh(Block&& block) {
 // h.col(parent_of[k]) (identity when parent_of is null): beam hypotheses
 // extended from the same parent share its state, and its recurrent product
 // is computed once for the `parents` distinct columns of h.
-void gru_step(const detail::GruWeights<float>& w, const detail::PackedMatrix& wh, const Mat<float>& xproj_table,
+void gru_step(const detail::RecurrentWeights<float>& w, const detail::PackedMatrix& wh, const Mat<float>& xproj_table,
               const int* tokens, int cols, const Mat<float>& h, int parents, const int* parent_of,
               Mat<float>& xproj, Mat<float>& hproj_parents, Mat<float>& hproj, Mat<float>& h_next) {
   const Eigen::Index H = w.hidden();
@@ -255,6 +255,29 @@ void gru_step(const detail::GruWeights<float>& w, const detail::PackedMatrix& wh
   }
 }
 
+// One LSTM step, as gru_step: state k is h.col(parent_of[k]) with memory
+// cell c.col(parent_of[k]); writes the new states and cells to h_next, c_next.
+void lstm_step(const detail::RecurrentWeights<float>& w, const detail::PackedMatrix& wh, const Mat<float>& xproj_table,
+               const int* tokens, int cols, const Mat<float>& h, const Mat<float>& c, int parents, const int* parent_of,
+               Mat<float>& hproj_parents, Mat<float>& gates, Mat<float>& h_next, Mat<float>& c_next) {
+  const Eigen::Index H = w.hidden();
+  auto parent = [&](int k) { return parent_of ? parent_of[k] : k; };
+  wh.multiply(h, parents, hproj_parents);
+  for (int k = 0; k < cols; ++k) gates.col(k) = xproj_table.col(tokens[k]) + hproj_parents.col(parent(k)) + w.bh.col(0);
+  auto g = gates.leftCols(cols);
+  apply_logistic(g.topRows(2 * H));  // i, f
+  apply_tanh(g.middleRows(2 * H, H));
+  apply_logistic(g.bottomRows(H));  // o
+  for (int k = 0; k < cols; ++k) {
+    c_next.col(k) = (g.col(k).segment(H, H).array() * c.col(parent(k)).array() +
+                     g.col(k).head(H).array() * g.col(k).segment(2 * H, H).array())
+                        .matrix();
+  }
+  h_next.leftCols(cols) = c_next.leftCols(cols);
+  apply_tanh(h_next.leftCols(cols));
+  h_next.leftCols(cols).array() *= g.bottomRows(H).array();
+}
+
 struct Candidate {
   double log_prob;
   int parent;
@@ -267,46 +290,55 @@ struct Candidate {
 class MemberDecoder {
  public:
   MemberDecoder(const Model::Impl& m, const std::vector<int>& src, int K)
-      : m_(m), s_(m.shapes()), w_(m.weights()), K_(K), Tx_(static_cast<int>(src.size())), L_(s_.layers) {
-    const Eigen::Index H = s_.hidden, he = s_.encoder_hidden();
+      : m_(m), s_(m.shapes()), w_(m.weights()), K_(K), Tx_(static_cast<int>(src.size())), L_(s_.layers),
+        lstm_(s_.cell == Cell::lstm) {
+    const Eigen::Index H = s_.hidden, he = s_.encoder_hidden(), G = s_.gates();
     const int Tx = Tx_, L = L_;
     // One encoder direction of one layer: step k reads column ids[k] of its
     // input-projection table (token ids for the first layer, positions above),
-    // writes rows [row, row + he) of enc and returns the final state.
+    // writes rows [row, row + he) of enc and its final state (and an LSTM's
+    // final memory cell) to rows [row, row + he) of layer_h0[l] (layer_c0[l]).
     position_.resize(static_cast<std::size_t>(std::max(Tx, K)));
     std::iota(position_.begin(), position_.end(), 0);
     Mat<float> enc(H, Tx);
-    Mat<float> h(he, 1), enc_xproj(3 * he, 1), enc_hproj(3 * he, 1), enc_hproj_parent(3 * he, 1), step_out(he, 1);
-    auto run_direction = [&](const detail::GruWeights<float>& gw, const detail::PackedMatrix& wh,
-                             const Mat<float>& table, const int* ids, bool reverse, Eigen::Index row) {
+    Mat<float> h(he, 1), c(lstm_ ? he : 0, 1), enc_xproj(G * he, 1), enc_hproj(G * he, 1),
+        enc_hproj_parent(G * he, 1), step_out(he, 1), cell_out(c.rows(), 1);
+    // Each decoder layer starts from its encoder layer's final states.
+    std::vector<Mat<float>> layer_h0(static_cast<std::size_t>(L), Mat<float>(H, 1));
+    std::vector<Mat<float>> layer_c0(static_cast<std::size_t>(L), Mat<float>(lstm_ ? H : 0, 1));
+    auto run_direction = [&](const detail::RecurrentWeights<float>& gw, const detail::PackedMatrix& wh,
+                             const Mat<float>& table, const int* ids, bool reverse, Eigen::Index row, int l) {
       h.setZero();
+      c.setZero();
       for (int k = 0; k < Tx; ++k) {
         const int t = reverse ? Tx - 1 - k : k;
-        gru_step(gw, wh, table, &ids[t], 1, h, 1, nullptr, enc_xproj, enc_hproj_parent, enc_hproj, step_out);
+        if (lstm_) {
+          lstm_step(gw, wh, table, &ids[t], 1, h, c, 1, nullptr, enc_hproj_parent, enc_xproj, step_out, cell_out);
+          c = cell_out;
+        } else {
+          gru_step(gw, wh, table, &ids[t], 1, h, 1, nullptr, enc_xproj, enc_hproj_parent, enc_hproj, step_out);
+        }
         h = step_out;
         enc.col(t).segment(row, he) = h;
       }
-      return Mat<float>(h);
+      layer_h0[static_cast<std::size_t>(l)].middleRows(row, he) = h;
+      if (lstm_) layer_c0[static_cast<std::size_t>(l)].middleRows(row, he) = c;
     };
-    // Each decoder layer starts from its encoder layer's final states.
-    std::vector<Mat<float>> layer_h0(static_cast<std::size_t>(L), Mat<float>(H, 1));
-    layer_h0[0].topRows(he) = run_direction(detail::gru_weights(w_.enc_fwd), m.enc_fwd_wh, m.enc_fwd_table,
-                                            src.data(), false, 0);
+    run_direction(detail::recurrent_weights(w_.enc_fwd), m.enc_fwd_wh, m.enc_fwd_table, src.data(), false, 0, 0);
     if (s_.bidirectional)
-      layer_h0[0].bottomRows(he) = run_direction(detail::gru_weights(w_.enc_bwd), m.enc_bwd_wh, m.enc_bwd_table,
-                                                 src.data(), true, he);
+      run_direction(detail::recurrent_weights(w_.enc_bwd), m.enc_bwd_wh, m.enc_bwd_table, src.data(), true, he, 0);
     // Layers above the first read the whole output of the layer below: its
     // input projection is one product per layer, looked up by position.
     for (int l = 1; l < L; ++l) {
       const auto i = static_cast<std::size_t>(l - 1);
       const Mat<float> below = enc;
-      const auto fwd = detail::gru_weights(w_.enc_fwd_up, l);
+      const auto fwd = detail::recurrent_weights(w_.enc_fwd_up, l);
       Mat<float> table = input_projection(m.enc_fwd_up_wx[i], fwd.bx, below);
-      layer_h0[i + 1].topRows(he) = run_direction(fwd, m.enc_fwd_up_wh[i], table, position_.data(), false, 0);
+      run_direction(fwd, m.enc_fwd_up_wh[i], table, position_.data(), false, 0, l);
       if (s_.bidirectional) {
-        const auto bwd = detail::gru_weights(w_.enc_bwd_up, l);
+        const auto bwd = detail::recurrent_weights(w_.enc_bwd_up, l);
         table = input_projection(m.enc_bwd_up_wx[i], bwd.bx, below);
-        layer_h0[i + 1].bottomRows(he) = run_direction(bwd, m.enc_bwd_up_wh[i], table, position_.data(), true, he);
+        run_direction(bwd, m.enc_bwd_up_wh[i], table, position_.data(), true, he, l);
       }
     }
     // wc * context = (wc * enc) * attention: Tx columns once instead of K per step.
@@ -318,16 +350,23 @@ class MemberDecoder {
     enc_t_ = detail::PackedMatrix(enc.transpose());
 
     // state_ holds the distinct parent states of the live hypotheses.
+    // cell_ the same for an LSTM's memory cells (empty for a GRU).
     for (Mat<float>* mat : {&state_, &next_, &combined_}) mat->resize(H, K);
-    for (Mat<float>* mat : {&xproj_, &hproj_, &hproj_parents_, &upper_xproj_}) mat->resize(3 * H, K);
+    for (Mat<float>* mat : {&cell_, &cell_next_}) mat->resize(lstm_ ? H : 0, K);
+    for (Mat<float>* mat : {&xproj_, &hproj_, &hproj_parents_, &upper_xproj_}) mat->resize(G * H, K);
     scores_.resize(Tx, K);
     logits_.resize(s_.tgt_vocab, K);
     state_.col(0) = layer_h0[0];
+    if (lstm_) cell_.col(0) = layer_c0[0];
     // The same for layers 1.. of the decoder; the top one is what attention reads.
     upper_state_.assign(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
     upper_next_.assign(static_cast<std::size_t>(L - 1), Mat<float>(H, K));
-    for (int l = 1; l < L; ++l)
+    upper_cell_.assign(static_cast<std::size_t>(L - 1), Mat<float>(lstm_ ? H : 0, K));
+    upper_cell_next_.assign(static_cast<std::size_t>(L - 1), Mat<float>(lstm_ ? H : 0, K));
+    for (int l = 1; l < L; ++l) {
       upper_state_[static_cast<std::size_t>(l - 1)].col(0) = layer_h0[static_cast<std::size_t>(l)];
+      if (lstm_) upper_cell_[static_cast<std::size_t>(l - 1)].col(0) = layer_c0[static_cast<std::size_t>(l)];
+    }
   }
 
   // Output logits (columns 0..n-1 of logits()) for n hypotheses whose last
@@ -335,15 +374,15 @@ class MemberDecoder {
   void step(const int* last_token, int n, int parents, const int* parent_of) {
     const int L = L_;
     const int Tx = Tx_;
-    gru_step(detail::gru_weights(w_.dec), m_.dec_wh, m_.dec_table, last_token, n, state_, parents, parent_of, xproj_,
-             hproj_parents_, hproj_, next_);
+    decoder_step(detail::recurrent_weights(w_.dec), m_.dec_wh, m_.dec_table, last_token, n, state_, cell_, parents,
+                 parent_of, next_, cell_next_);
     for (int l = 1; l < L; ++l) {
       const auto i = static_cast<std::size_t>(l - 1);
-      const auto upper = detail::gru_weights(w_.dec_up, l);
+      const auto upper = detail::recurrent_weights(w_.dec_up, l);
       m_.dec_up_wx[i].multiply(l == 1 ? next_ : upper_next_[i - 1], n, upper_xproj_);
       upper_xproj_.leftCols(n).colwise() += upper.bx.col(0);
-      gru_step(upper, m_.dec_up_wh[i], upper_xproj_, position_.data(), n, upper_state_[i], parents, parent_of,
-               xproj_, hproj_parents_, hproj_, upper_next_[i]);
+      decoder_step(upper, m_.dec_up_wh[i], upper_xproj_, position_.data(), n, upper_state_[i], upper_cell_[i], parents,
+                   parent_of, upper_next_[i], upper_cell_next_[i]);
     }
     const Mat<float>& top = L == 1 ? next_ : upper_next_.back();
     // Attention, combination, output distribution for all n hypotheses at once.
@@ -369,17 +408,33 @@ class MemberDecoder {
   void keep(int slot, int from) {
     state_.col(slot) = next_.col(from);
     for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L_); ++i) upper_state_[i].col(slot) = upper_next_[i].col(from);
+    if (!lstm_) return;
+    cell_.col(slot) = cell_next_.col(from);
+    for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L_); ++i) upper_cell_[i].col(slot) = upper_cell_next_[i].col(from);
   }
 
  private:
+  // One decoder layer's step for n hypotheses, with the model's cell.
+  void decoder_step(const detail::RecurrentWeights<float>& w, const detail::PackedMatrix& wh, const Mat<float>& table,
+                    const int* tokens, int n, const Mat<float>& h, const Mat<float>& c, int parents,
+                    const int* parent_of, Mat<float>& h_next, Mat<float>& c_next) {
+    if (lstm_) {
+      lstm_step(w, wh, table, tokens, n, h, c, parents, parent_of, hproj_parents_, xproj_, h_next, c_next);
+    } else {
+      gru_step(w, wh, table, tokens, n, h, parents, parent_of, xproj_, hproj_parents_, hproj_, h_next);
+    }
+  }
+
   const Model::Impl& m_;
   detail::Shapes s_;
   detail::WeightViews<float> w_;
   int K_, Tx_, L_;
+  bool lstm_;
   std::vector<int> position_;
   detail::PackedMatrix wc_enc_, enc_t_;
-  Mat<float> state_, next_, xproj_, hproj_, hproj_parents_, scores_, combined_, logits_, upper_xproj_;
-  std::vector<Mat<float>> upper_state_, upper_next_;
+  Mat<float> state_, next_, cell_, cell_next_, xproj_, hproj_, hproj_parents_, scores_, combined_, logits_,
+      upper_xproj_;
+  std::vector<Mat<float>> upper_state_, upper_next_, upper_cell_, upper_cell_next_;
 };
 
 // log sum exp of a column of logits, the same bits on every CPU.

@@ -3,8 +3,9 @@
 //   "NLBTC\0"                 6 bytes magic
 //   u32 format version        kFormatVersion
 //   u64 file size             total bytes, checksum included (tells truncation from damage)
-//   u32 embedding, u32 hidden, u32 flags (bit 0: bidirectional; bits 8-15:
-//   layers - 1, so one-layer files are those of the first format version)
+//   u32 embedding, u32 hidden, u32 flags (bit 0: bidirectional; bit 1: LSTM
+//   cells, GRU without; bits 8-15: layers - 1; so one-layer GRU files are
+//   those of the first format version; any other bit is refused)
 //   u32 metadata length, bytes
 //   2 x vocabulary:           u32 count, then per token u32 length, bytes
 //   u32 tensor count, then per tensor u32 rows, u32 cols, rows*cols f32 (column-major)
@@ -20,6 +21,7 @@
 #include <zlib.h>
 
 #include <bit>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -36,7 +38,9 @@ constexpr std::uint32_t kSingleModelVersion = 1;
 constexpr std::uint32_t kMaxMembers = 64;
 constexpr std::size_t kPreambleSize = 6 + 4 + 8;
 constexpr std::uint32_t kMaxDimension = 1u << 20;
+constexpr std::uint32_t kBidirectionalFlag = 1u, kLstmFlag = 1u << 1;
 constexpr std::uint32_t kLayerShift = 8, kLayerMask = 0xFFu << kLayerShift;
+constexpr std::uint32_t kKnownFlags = kBidirectionalFlag | kLstmFlag | kLayerMask;
 
 class Writer {
  public:
@@ -185,7 +189,8 @@ std::string serialize_model(const Model::Impl& impl) {
   w.u64(0);  // file size, patched below
   w.u32(static_cast<std::uint32_t>(impl.hyper.embedding));
   w.u32(static_cast<std::uint32_t>(impl.hyper.hidden));
-  w.u32((impl.hyper.bidirectional ? 1u : 0u) | (static_cast<std::uint32_t>(impl.hyper.layers - 1) << kLayerShift));
+  w.u32((impl.hyper.bidirectional ? kBidirectionalFlag : 0u) | (impl.hyper.cell == Cell::lstm ? kLstmFlag : 0u) |
+        (static_cast<std::uint32_t>(impl.hyper.layers - 1) << kLayerShift));
   w.text(impl.metadata);
   write_vocabulary(w, impl.source);
   write_vocabulary(w, impl.target);
@@ -232,19 +237,27 @@ Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   Hyperparameters hyper;
   const std::uint32_t embedding = r.u32("embedding size"), hidden = r.u32("hidden size"), flags = r.u32("flags");
   const std::uint32_t layers = ((flags & kLayerMask) >> kLayerShift) + 1;
+  // A bit this reader does not know is a setting it cannot run: refuse it
+  // rather than decode with another network than the one trained.
+  if ((flags & ~kKnownFlags) != 0) {
+    char unknown[16];
+    std::snprintf(unknown, sizeof unknown, "0x%x", flags & ~kKnownFlags);
+    r.fail(std::string("unknown model flags ") + unknown + " (written by a newer nlbtc?)");
+  }
   if (embedding == 0 || embedding > kMaxDimension || hidden == 0 || hidden > kMaxDimension ||
-      (flags & ~(1u | kLayerMask)) != 0 || layers > static_cast<std::uint32_t>(Hyperparameters::kMaxLayers))
+      layers > static_cast<std::uint32_t>(Hyperparameters::kMaxLayers))
     r.fail("impossible hyperparameters");
   hyper.embedding = static_cast<int>(embedding);
   hyper.hidden = static_cast<int>(hidden);
-  hyper.bidirectional = (flags & 1u) != 0;
+  hyper.bidirectional = (flags & kBidirectionalFlag) != 0;
+  hyper.cell = (flags & kLstmFlag) != 0 ? Cell::lstm : Cell::gru;
   hyper.layers = static_cast<int>(layers);
   if (hyper.bidirectional && hidden % 2 != 0) r.fail("bidirectional model with odd hidden size");
   std::string metadata = r.text("metadata");
   Vocabulary source = read_vocabulary(r, "source");
   Vocabulary target = read_vocabulary(r, "target");
   const detail::Shapes shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
-                              hyper.layers};
+                              hyper.layers, hyper.cell};
   const std::vector<detail::TensorShape> expected = detail::parameter_shapes(shapes);
   detail::FloatBuffer params = read_tensors(r, expected);
   std::vector<detail::FloatBuffer> more;

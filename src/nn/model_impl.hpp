@@ -38,7 +38,7 @@ struct Model::Impl {
 
   detail::Shapes shapes() const {
     return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
-                          hyper.layers};
+                          hyper.layers, hyper.cell};
   }
   detail::WeightViews<float> weights() const {
     return detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes());

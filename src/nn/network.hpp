@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "layers.hpp"
+#include "nlbtc/nn.hpp"
 
 namespace nlbtc::nn::detail {
 
@@ -37,7 +38,9 @@ struct Shapes {
   int embedding = 200;
   int hidden = 200;
   bool bidirectional = false;
-  int layers = 1;  // stacked GRU layers, in the encoder and in the decoder
+  int layers = 1;  // stacked recurrent layers, in the encoder and in the decoder
+  Cell cell = Cell::gru;
+  int gates() const { return cell == Cell::lstm ? 4 : 3; }  // gate blocks per recurrent weight matrix
   int encoder_hidden() const { return bidirectional ? hidden / 2 : hidden; }
   int encoder_output() const { return bidirectional ? 2 * encoder_hidden() : encoder_hidden(); }
 };
@@ -51,29 +54,30 @@ struct TensorShape {
 // Every parameter tensor, in storage order. The file format stores the same list.
 inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
   const int he = s.encoder_hidden(), h = s.hidden, e = s.embedding;
+  const int ge = s.gates() * he, gd = s.gates() * h;  // rows of an encoder's, a decoder's gate matrices
   std::vector<TensorShape> t = {
       {"src_embedding", e, s.src_vocab},
-      {"enc_fwd.wx", 3 * he, e}, {"enc_fwd.wh", 3 * he, he}, {"enc_fwd.bx", 3 * he, 1}, {"enc_fwd.bh", 3 * he, 1}};
+      {"enc_fwd.wx", ge, e}, {"enc_fwd.wh", ge, he}, {"enc_fwd.bx", ge, 1}, {"enc_fwd.bh", ge, 1}};
   if (s.bidirectional) {
-    t.insert(t.end(), {{"enc_bwd.wx", 3 * he, e}, {"enc_bwd.wh", 3 * he, he},
-                       {"enc_bwd.bx", 3 * he, 1}, {"enc_bwd.bh", 3 * he, 1}});
+    t.insert(t.end(), {{"enc_bwd.wx", ge, e}, {"enc_bwd.wh", ge, he},
+                       {"enc_bwd.bx", ge, 1}, {"enc_bwd.bh", ge, 1}});
   }
   t.insert(t.end(), {{"tgt_embedding", e, s.tgt_vocab},
-                     {"dec.wx", 3 * h, e}, {"dec.wh", 3 * h, h}, {"dec.bx", 3 * h, 1}, {"dec.bh", 3 * h, 1},
+                     {"dec.wx", gd, e}, {"dec.wh", gd, h}, {"dec.bx", gd, 1}, {"dec.bh", gd, 1},
                      {"combine.ws", h, h}, {"combine.wc", h, h}, {"combine.b", h, 1},
                      {"out.w", s.tgt_vocab, h}, {"out.b", s.tgt_vocab, 1}});
   // Layers above the first come last, so a one-layer model's layout is that
   // of the format's first version. Layer l reads layer l-1's outputs.
   for (int l = 1; l < s.layers; ++l) {
     const std::string n = std::to_string(l);
-    t.insert(t.end(), {{"enc_fwd." + n + ".wx", 3 * he, s.encoder_output()}, {"enc_fwd." + n + ".wh", 3 * he, he},
-                       {"enc_fwd." + n + ".bx", 3 * he, 1}, {"enc_fwd." + n + ".bh", 3 * he, 1}});
+    t.insert(t.end(), {{"enc_fwd." + n + ".wx", ge, s.encoder_output()}, {"enc_fwd." + n + ".wh", ge, he},
+                       {"enc_fwd." + n + ".bx", ge, 1}, {"enc_fwd." + n + ".bh", ge, 1}});
     if (s.bidirectional) {
-      t.insert(t.end(), {{"enc_bwd." + n + ".wx", 3 * he, s.encoder_output()}, {"enc_bwd." + n + ".wh", 3 * he, he},
-                         {"enc_bwd." + n + ".bx", 3 * he, 1}, {"enc_bwd." + n + ".bh", 3 * he, 1}});
+      t.insert(t.end(), {{"enc_bwd." + n + ".wx", ge, s.encoder_output()}, {"enc_bwd." + n + ".wh", ge, he},
+                         {"enc_bwd." + n + ".bx", ge, 1}, {"enc_bwd." + n + ".bh", ge, 1}});
     }
-    t.insert(t.end(), {{"dec." + n + ".wx", 3 * h, h}, {"dec." + n + ".wh", 3 * h, h}, {"dec." + n + ".bx", 3 * h, 1},
-                       {"dec." + n + ".bh", 3 * h, 1}});
+    t.insert(t.end(), {{"dec." + n + ".wx", gd, h}, {"dec." + n + ".wh", gd, h}, {"dec." + n + ".bx", gd, 1},
+                       {"dec." + n + ".bh", gd, 1}});
   }
   return t;
 }
@@ -132,23 +136,23 @@ template <class T>
 using GradViews = Views<T, MatMap<T>>;
 
 template <class T>
-GruWeights<T> gru_weights(const ConstMatMap<T> (&m)[4]) {
-  return GruWeights<T>{m[0], m[1], m[2], m[3]};
+RecurrentWeights<T> recurrent_weights(const ConstMatMap<T> (&m)[4]) {
+  return RecurrentWeights<T>{m[0], m[1], m[2], m[3]};
 }
 template <class T>
-GruGrads<T> gru_grads(MatMap<T> (&m)[4]) {
-  return GruGrads<T>{m[0], m[1], m[2], m[3]};
+RecurrentGrads<T> recurrent_grads(MatMap<T> (&m)[4]) {
+  return RecurrentGrads<T>{m[0], m[1], m[2], m[3]};
 }
 // Layer l >= 1 of a stack stored as in Views::enc_fwd_up.
 template <class T>
-GruWeights<T> gru_weights(const std::vector<ConstMatMap<T>>& up, int l) {
+RecurrentWeights<T> recurrent_weights(const std::vector<ConstMatMap<T>>& up, int l) {
   const std::size_t i = 4 * static_cast<std::size_t>(l - 1);
-  return GruWeights<T>{up[i], up[i + 1], up[i + 2], up[i + 3]};
+  return RecurrentWeights<T>{up[i], up[i + 1], up[i + 2], up[i + 3]};
 }
 template <class T>
-GruGrads<T> gru_grads(std::vector<MatMap<T>>& up, int l) {
+RecurrentGrads<T> recurrent_grads(std::vector<MatMap<T>>& up, int l) {
   const std::size_t i = 4 * static_cast<std::size_t>(l - 1);
-  return GruGrads<T>{up[i], up[i + 1], up[i + 2], up[i + 3]};
+  return RecurrentGrads<T>{up[i], up[i + 1], up[i + 2], up[i + 3]};
 }
 
 // A padded, time-major batch. Target step t predicts tgt_out from tgt_in
@@ -172,8 +176,8 @@ struct DropoutMasks {
 template <class T>
 struct Workspace {
   Mat<T> src_x, tgt_x, d_src_x, d_tgt_x, d_src_x_bwd;
-  GruCache<T> enc_fwd, enc_bwd, dec;
-  Mat<T> enc_out, dec_h0, d_enc_out, d_enc_half, d_dec_out;
+  RecurrentCache<T> enc_fwd, enc_bwd, dec;
+  Mat<T> enc_out, dec_h0, dec_c0, d_enc_out, d_enc_half, d_enc_cell, d_dec_out;
   AttentionCache<T> attention;
   Mat<T> context, combined, d_combined, d_context, d_dec_from_combine;
   OutputCache<T> output;
@@ -181,36 +185,58 @@ struct Workspace {
   Mat<T> enc_fwd_table, enc_bwd_table, dec_table, d_table;
   // Layers 1..: their caches (index l - 1), every encoder layer's output and
   // the decoder's initial state for it (index l), and gradient buffers.
-  std::vector<GruCache<T>> enc_fwd_up, enc_bwd_up, dec_up;
-  std::vector<Mat<T>> enc_layer_out, dec_layer_h0, d_enc_layer, d_dec_layer;
+  std::vector<RecurrentCache<T>> enc_fwd_up, enc_bwd_up, dec_up;
+  std::vector<Mat<T>> enc_layer_out, dec_layer_h0, dec_layer_c0, d_enc_layer, d_dec_layer;
   Mat<T> d_x_fwd, d_x_bwd;
 };
 
+// One recurrent layer's recurrence and its backward pass, for either cell.
+// The GRU has no memory cell: c0 and d_cell_final are ignored.
+template <class T>
+void recur(Cell cell, const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, const Mat<T>& c0,
+           Eigen::Index steps, Eigen::Index batch, bool reverse, RecurrentCache<T>& c) {
+  if (cell == Cell::lstm) {
+    lstm_recur(w, mask, h0, c0, steps, batch, reverse, c);
+  } else {
+    gru_recur(w, mask, h0, steps, batch, reverse, c);
+  }
+}
+
+template <class T>
+void backward_recur(Cell cell, const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out,
+                    const Mat<T>* d_cell_final, RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+  if (cell == Cell::lstm) {
+    lstm_backward_recur(w, mask, d_out, d_cell_final, c, g);
+  } else {
+    gru_backward_recur(w, mask, d_out, c, g);
+  }
+}
+
 // The encoder or decoder input: with dropout on the embeddings, embed, drop
 // and project per step; without, project the vocabulary once (see
-// gru_project_vocabulary).
+// recurrent_project_vocabulary).
 template <class T>
-void project_inputs(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
-                    const Mat<T>& drop, Mat<T>& x, Mat<T>& table, GruCache<T>& c) {
+void project_inputs(const RecurrentWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                    const Mat<T>& drop, Mat<T>& x, Mat<T>& table, RecurrentCache<T>& c) {
   const Eigen::Index n = static_cast<Eigen::Index>(ids.size());
   if (drop.size() == 0) {
-    gru_project_vocabulary(w, embedding, ids, table, c);
+    recurrent_project_vocabulary(w, embedding, ids, table, c);
     return;
   }
   embedding_forward(embedding, ids, x);
   dropout_apply(x, n, drop);
-  gru_project(w, x, n, c);
+  recurrent_project(w, x, n, c);
 }
 
 template <class T>
-void project_inputs_backward(const GruWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
-                             const Mat<T>& drop, const Mat<T>& x, Mat<T>& d_x, Mat<T>& d_table, GruCache<T>& c,
-                             GruGrads<T>& g, MatMap<T>& d_embedding) {
+void project_inputs_backward(const RecurrentWeights<T>& w, const ConstMatMap<T>& embedding, const std::vector<int>& ids,
+                             const Mat<T>& drop, const Mat<T>& x, Mat<T>& d_x, Mat<T>& d_table, RecurrentCache<T>& c,
+                             RecurrentGrads<T>& g, MatMap<T>& d_embedding) {
   if (drop.size() == 0) {
-    gru_backward_vocabulary(w, embedding, ids, c, d_table, g, d_embedding);
+    recurrent_backward_vocabulary(w, embedding, ids, c, d_table, g, d_embedding);
     return;
   }
-  gru_backward_project(w, x, c, g, d_x);
+  recurrent_backward_project(w, x, c, g, d_x);
   dropout_apply(d_x, static_cast<Eigen::Index>(ids.size()), drop);
   embedding_backward(ids, d_x, d_embedding);
 }
@@ -233,64 +259,74 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   ws.dec_up.resize(up);
   ws.enc_layer_out.resize(static_cast<std::size_t>(L));
   ws.dec_layer_h0.resize(static_cast<std::size_t>(L));
+  ws.dec_layer_c0.resize(static_cast<std::size_t>(L));
   ws.d_enc_layer.resize(static_cast<std::size_t>(L));
   ws.d_dec_layer.resize(static_cast<std::size_t>(L));
   auto layer = [](int l) { return static_cast<std::size_t>(l); };
-  auto enc_fwd_w = [&](int l) { return l == 0 ? gru_weights(w.enc_fwd) : gru_weights(w.enc_fwd_up, l); };
-  auto enc_bwd_w = [&](int l) { return l == 0 ? gru_weights(w.enc_bwd) : gru_weights(w.enc_bwd_up, l); };
-  auto dec_w = [&](int l) { return l == 0 ? gru_weights(w.dec) : gru_weights(w.dec_up, l); };
-  auto enc_fwd_c = [&](int l) -> GruCache<T>& { return l == 0 ? ws.enc_fwd : ws.enc_fwd_up[layer(l - 1)]; };
-  auto enc_bwd_c = [&](int l) -> GruCache<T>& { return l == 0 ? ws.enc_bwd : ws.enc_bwd_up[layer(l - 1)]; };
-  auto dec_c = [&](int l) -> GruCache<T>& { return l == 0 ? ws.dec : ws.dec_up[layer(l - 1)]; };
+  auto enc_fwd_w = [&](int l) { return l == 0 ? recurrent_weights(w.enc_fwd) : recurrent_weights(w.enc_fwd_up, l); };
+  auto enc_bwd_w = [&](int l) { return l == 0 ? recurrent_weights(w.enc_bwd) : recurrent_weights(w.enc_bwd_up, l); };
+  auto dec_w = [&](int l) { return l == 0 ? recurrent_weights(w.dec) : recurrent_weights(w.dec_up, l); };
+  auto enc_fwd_c = [&](int l) -> RecurrentCache<T>& { return l == 0 ? ws.enc_fwd : ws.enc_fwd_up[layer(l - 1)]; };
+  auto enc_bwd_c = [&](int l) -> RecurrentCache<T>& { return l == 0 ? ws.enc_bwd : ws.enc_bwd_up[layer(l - 1)]; };
+  auto dec_c = [&](int l) -> RecurrentCache<T>& { return l == 0 ? ws.dec : ws.dec_up[layer(l - 1)]; };
   auto enc_out = [&](int l) -> Mat<T>& { return l == L - 1 ? ws.enc_out : ws.enc_layer_out[layer(l)]; };
   auto dec_h0 = [&](int l) -> Mat<T>& { return l == 0 ? ws.dec_h0 : ws.dec_layer_h0[layer(l)]; };
+  auto dec_c0 = [&](int l) -> Mat<T>& { return l == 0 ? ws.dec_c0 : ws.dec_layer_c0[layer(l)]; };
+  const bool lstm = s.cell == Cell::lstm;
 
   // Encoder.
   reserve(ws.zero_state, he, B);
   ws.zero_state.setZero();
   for (int l = 0; l < L; ++l) {
-    const GruWeights<T> fwd = enc_fwd_w(l);
+    const RecurrentWeights<T> fwd = enc_fwd_w(l);
     if (l == 0) {
       project_inputs(fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.enc_fwd_table, ws.enc_fwd);
     } else {
-      gru_project(fwd, enc_out(l - 1), nx, enc_fwd_c(l));
+      recurrent_project(fwd, enc_out(l - 1), nx, enc_fwd_c(l));
     }
-    gru_recur(fwd, batch.src_mask, ws.zero_state, Tx, B, false, enc_fwd_c(l));
+    recur(s.cell, fwd, batch.src_mask, ws.zero_state, ws.zero_state, Tx, B, false, enc_fwd_c(l));
     Mat<T>& out = enc_out(l);
     Mat<T>& h0 = dec_h0(l);
+    Mat<T>& c0 = dec_c0(l);
     reserve(out, H, nx);
     reserve(h0, H, B);
+    if (lstm) reserve(c0, H, B);
     const Mat<T>& fwd_out = enc_fwd_c(l).out;
     if (s.bidirectional) {
-      const GruWeights<T> bwd = enc_bwd_w(l);
+      const RecurrentWeights<T> bwd = enc_bwd_w(l);
       if (l > 0) {
-        gru_project(bwd, enc_out(l - 1), nx, enc_bwd_c(l));
+        recurrent_project(bwd, enc_out(l - 1), nx, enc_bwd_c(l));
       } else if (drop.src.size() == 0) {
-        gru_project_vocabulary(bwd, w.src_embedding, batch.src, ws.enc_bwd_table, ws.enc_bwd);
+        recurrent_project_vocabulary(bwd, w.src_embedding, batch.src, ws.enc_bwd_table, ws.enc_bwd);
       } else {
-        gru_project(bwd, ws.src_x, nx, ws.enc_bwd);  // same dropped embeddings as the forward direction
+        recurrent_project(bwd, ws.src_x, nx, ws.enc_bwd);  // same dropped embeddings as the forward direction
       }
-      gru_recur(bwd, batch.src_mask, ws.zero_state, Tx, B, true, enc_bwd_c(l));
+      recur(s.cell, bwd, batch.src_mask, ws.zero_state, ws.zero_state, Tx, B, true, enc_bwd_c(l));
       const Mat<T>& bwd_out = enc_bwd_c(l).out;
       out.topRows(he).leftCols(nx) = fwd_out.leftCols(nx);
       out.bottomRows(he).leftCols(nx) = bwd_out.leftCols(nx);
       h0.topRows(he).leftCols(B) = fwd_out.middleCols((Tx - 1) * B, B);
       h0.bottomRows(he).leftCols(B) = bwd_out.leftCols(B);
+      if (lstm) {  // the memory cell goes the same way as the state
+        c0.topRows(he).leftCols(B) = enc_fwd_c(l).cell.middleCols((Tx - 1) * B, B);
+        c0.bottomRows(he).leftCols(B) = enc_bwd_c(l).cell.leftCols(B);
+      }
     } else {
       out.leftCols(nx) = fwd_out.leftCols(nx);
       h0.leftCols(B) = fwd_out.middleCols((Tx - 1) * B, B);
+      if (lstm) c0.leftCols(B) = enc_fwd_c(l).cell.middleCols((Tx - 1) * B, B);
     }
   }
 
   // Decoder, attention, combination, output.
   for (int l = 0; l < L; ++l) {
-    const GruWeights<T> dec = dec_w(l);
+    const RecurrentWeights<T> dec = dec_w(l);
     if (l == 0) {
       project_inputs(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
     } else {
-      gru_project(dec, dec_c(l - 1).out, ny, dec_c(l));
+      recurrent_project(dec, dec_c(l - 1).out, ny, dec_c(l));
     }
-    gru_recur(dec, batch.tgt_mask, dec_h0(l), Ty, B, false, dec_c(l));
+    recur(s.cell, dec, batch.tgt_mask, dec_h0(l), dec_c0(l), Ty, B, false, dec_c(l));
   }
   const Mat<T>& dec_top = dec_c(L - 1).out;
   attention_forward(ws.enc_out, batch.src_mask, Tx, dec_top, Ty, B, ws.attention, ws.context);
@@ -313,55 +349,62 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
   const Mat<T>* d_dec = &ws.d_dec_out;
   for (int l = L - 1; l >= 0; --l) {
-    const GruWeights<T> dec = dec_w(l);
-    GruGrads<T> g_dec = l == 0 ? gru_grads(g.dec) : gru_grads(g.dec_up, l);
-    gru_backward_recur(dec, batch.tgt_mask, *d_dec, dec_c(l), g_dec);
+    const RecurrentWeights<T> dec = dec_w(l);
+    RecurrentGrads<T> g_dec = l == 0 ? recurrent_grads(g.dec) : recurrent_grads(g.dec_up, l);
+    backward_recur<T>(s.cell, dec, batch.tgt_mask, *d_dec, nullptr, dec_c(l), g_dec);
     if (l == 0) {
       project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
                               g_dec, g.tgt_embedding);
     } else {
-      gru_backward_project(dec, dec_c(l - 1).out, dec_c(l), g_dec, ws.d_dec_layer[layer(l - 1)]);
+      recurrent_backward_project(dec, dec_c(l - 1).out, dec_c(l), g_dec, ws.d_dec_layer[layer(l - 1)]);
       d_dec = &ws.d_dec_layer[layer(l - 1)];
     }
   }
 
-  // Each decoder layer's initial state is its encoder layer's final state.
+  // Each decoder layer's initial state (and an LSTM's memory cell) is its
+  // encoder layer's final one.
   for (int l = L - 1; l >= 0; --l) {
     Mat<T>& d_out = l == L - 1 ? ws.d_enc_out : ws.d_enc_layer[layer(l)];
     const Mat<T>& d_h0 = dec_c(l).d_h0;
-    const GruWeights<T> enc_fwd = enc_fwd_w(l);
-    GruGrads<T> g_fwd = l == 0 ? gru_grads(g.enc_fwd) : gru_grads(g.enc_fwd_up, l);
+    const Mat<T>& d_c0 = dec_c(l).d_c0;
+    const RecurrentWeights<T> enc_fwd = enc_fwd_w(l);
+    RecurrentGrads<T> g_fwd = l == 0 ? recurrent_grads(g.enc_fwd) : recurrent_grads(g.enc_fwd_up, l);
     if (s.bidirectional) {
       d_out.topRows(he).middleCols((Tx - 1) * B, B) += d_h0.topRows(he).leftCols(B);
       d_out.bottomRows(he).leftCols(B) += d_h0.bottomRows(he).leftCols(B);
       reserve(ws.d_enc_half, he, nx);
       ws.d_enc_half.leftCols(nx) = d_out.topRows(he).leftCols(nx);
-      gru_backward_recur(enc_fwd, batch.src_mask, ws.d_enc_half, enc_fwd_c(l), g_fwd);
+      if (lstm) {
+        reserve(ws.d_enc_cell, he, B);
+        ws.d_enc_cell.leftCols(B) = d_c0.topRows(he).leftCols(B);
+      }
+      backward_recur(s.cell, enc_fwd, batch.src_mask, ws.d_enc_half, &ws.d_enc_cell, enc_fwd_c(l), g_fwd);
       ws.d_enc_half.leftCols(nx) = d_out.bottomRows(he).leftCols(nx);
-      const GruWeights<T> enc_bwd = enc_bwd_w(l);
-      GruGrads<T> g_bwd = l == 0 ? gru_grads(g.enc_bwd) : gru_grads(g.enc_bwd_up, l);
-      gru_backward_recur(enc_bwd, batch.src_mask, ws.d_enc_half, enc_bwd_c(l), g_bwd);
+      if (lstm) ws.d_enc_cell.leftCols(B) = d_c0.bottomRows(he).leftCols(B);
+      const RecurrentWeights<T> enc_bwd = enc_bwd_w(l);
+      RecurrentGrads<T> g_bwd = l == 0 ? recurrent_grads(g.enc_bwd) : recurrent_grads(g.enc_bwd_up, l);
+      backward_recur(s.cell, enc_bwd, batch.src_mask, ws.d_enc_half, &ws.d_enc_cell, enc_bwd_c(l), g_bwd);
       if (l > 0) {
-        gru_backward_project(enc_fwd, enc_out(l - 1), enc_fwd_c(l), g_fwd, ws.d_x_fwd);
-        gru_backward_project(enc_bwd, enc_out(l - 1), enc_bwd_c(l), g_bwd, ws.d_x_bwd);
+        recurrent_backward_project(enc_fwd, enc_out(l - 1), enc_fwd_c(l), g_fwd, ws.d_x_fwd);
+        recurrent_backward_project(enc_bwd, enc_out(l - 1), enc_bwd_c(l), g_bwd, ws.d_x_bwd);
         Mat<T>& d_below = ws.d_enc_layer[layer(l - 1)];
         reserve(d_below, H, nx);
         d_below.leftCols(nx) = ws.d_x_fwd.leftCols(nx) + ws.d_x_bwd.leftCols(nx);
       } else if (drop.src.size() == 0) {
-        gru_backward_vocabulary(enc_fwd, w.src_embedding, batch.src, ws.enc_fwd, ws.d_table, g_fwd, g.src_embedding);
-        gru_backward_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd, ws.d_table, g_bwd, g.src_embedding);
+        recurrent_backward_vocabulary(enc_fwd, w.src_embedding, batch.src, ws.enc_fwd, ws.d_table, g_fwd, g.src_embedding);
+        recurrent_backward_vocabulary(enc_bwd, w.src_embedding, batch.src, ws.enc_bwd, ws.d_table, g_bwd, g.src_embedding);
       } else {
-        gru_backward_project(enc_fwd, ws.src_x, ws.enc_fwd, g_fwd, ws.d_src_x);
-        gru_backward_project(enc_bwd, ws.src_x, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
+        recurrent_backward_project(enc_fwd, ws.src_x, ws.enc_fwd, g_fwd, ws.d_src_x);
+        recurrent_backward_project(enc_bwd, ws.src_x, ws.enc_bwd, g_bwd, ws.d_src_x_bwd);
         ws.d_src_x.leftCols(nx) += ws.d_src_x_bwd.leftCols(nx);
         dropout_apply(ws.d_src_x, nx, drop.src);
         embedding_backward(batch.src, ws.d_src_x, g.src_embedding);
       }
     } else {
       d_out.middleCols((Tx - 1) * B, B) += d_h0.leftCols(B);
-      gru_backward_recur(enc_fwd, batch.src_mask, d_out, enc_fwd_c(l), g_fwd);
+      backward_recur(s.cell, enc_fwd, batch.src_mask, d_out, &d_c0, enc_fwd_c(l), g_fwd);
       if (l > 0) {
-        gru_backward_project(enc_fwd, enc_out(l - 1), enc_fwd_c(l), g_fwd, ws.d_enc_layer[layer(l - 1)]);
+        recurrent_backward_project(enc_fwd, enc_out(l - 1), enc_fwd_c(l), g_fwd, ws.d_enc_layer[layer(l - 1)]);
       } else {
         project_inputs_backward(enc_fwd, w.src_embedding, batch.src, drop.src, ws.src_x, ws.d_src_x, ws.d_table,
                                 ws.enc_fwd, g_fwd, g.src_embedding);

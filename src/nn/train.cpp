@@ -137,6 +137,26 @@ void shuffle(std::vector<std::size_t>& v, std::mt19937_64& rng) {
   for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[detail::uniform_below(rng, i)]);
 }
 
+// An LSTM's forget-gate input bias starts at 1 instead of near 0 (common
+// practice since Gers et al. 2000; Jozefowicz et al. 2015 measured it), so the
+// memory cell keeps what it holds from the first batches on. Applied after
+// every weight is drawn, so the random stream is that of a GRU of the same size.
+void start_forget_gates_open(detail::FloatBuffer& params, const detail::Shapes& shapes) {
+  auto v = detail::bind_views<float, detail::MatMap<float>>(params.data(), shapes);
+  auto open = [](detail::MatMap<float> bx) {  // a view: writes go to params
+    const Eigen::Index H = bx.rows() / 4;
+    bx.middleRows(H, H).setOnes();  // gate order i, f, g, o
+  };
+  open(v.enc_fwd[2]);
+  if (shapes.bidirectional) open(v.enc_bwd[2]);
+  open(v.dec[2]);
+  for (int l = 1; l < shapes.layers; ++l) {
+    open(detail::recurrent_grads(v.enc_fwd_up, l).bx);
+    if (shapes.bidirectional) open(detail::recurrent_grads(v.enc_bwd_up, l).bx);
+    open(detail::recurrent_grads(v.dec_up, l).bx);
+  }
+}
+
 void validate(const TrainOptions& o) {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(what);
@@ -177,11 +197,12 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
-                              options.model.bidirectional, options.model.layers};
+                              options.model.bidirectional, options.model.layers, options.model.cell};
   const std::size_t n_params = detail::parameter_count(shapes);
   std::mt19937_64 rng(options.seed);
   detail::FloatBuffer params(n_params);
   for (float& p : params) p = static_cast<float>((2.0 * detail::uniform01(rng) - 1.0) * options.init_scale);
+  if (shapes.cell == Cell::lstm) start_forget_gates_open(params, shapes);
   detail::FloatBuffer grad(n_params), mean_square(n_params, 0.0f);
 
   const int threads = options.threads;
@@ -403,6 +424,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   meta += "embedding_dropout=" + std::to_string(options.embedding_dropout) + "\n";
   meta += "bidirectional=" + std::to_string(options.model.bidirectional) + "\n";
   meta += "hidden=" + std::to_string(options.model.hidden) + "\n";
+  if (options.model.cell == Cell::lstm) meta += "cell=lstm\n";  // a GRU's metadata stays as it was
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
   if (members > 1) meta += "ensemble=" + std::to_string(members) + "\n";
   if (held_out > 0) meta += "auto_dev=" + std::to_string(options.auto_dev) + "\n";

@@ -124,7 +124,7 @@ struct GruSetup {
     mask(3, 2) = 0;
     upstream = rng.matrix(H, T * B);
   }
-  GruWeights<double> weights() const {
+  RecurrentWeights<double> weights() const {
     return {ConstMatMap<double>(wx.data(), wx.rows(), wx.cols()), ConstMatMap<double>(wh.data(), wh.rows(), wh.cols()),
             ConstMatMap<double>(bx.data(), bx.rows(), 1), ConstMatMap<double>(bh.data(), bh.rows(), 1)};
   }
@@ -134,15 +134,15 @@ void check_gru(bool reverse) {
   Rng rng;
   GruSetup s(rng);
   auto loss = [&] {
-    GruCache<double> cache;
+    RecurrentCache<double> cache;
     gru_forward(s.weights(), s.x, s.mask, s.h0, s.T, s.B, reverse, cache);
     return weighted_sum(cache.out, s.T * s.B, s.upstream);
   };
-  GruCache<double> cache;
+  RecurrentCache<double> cache;
   gru_forward(s.weights(), s.x, s.mask, s.h0, s.T, s.B, reverse, cache);
   M gwx = M::Zero(s.wx.rows(), s.wx.cols()), gwh = M::Zero(s.wh.rows(), s.wh.cols());
   M gbx = M::Zero(s.bx.rows(), 1), gbh = M::Zero(s.bh.rows(), 1), dx;
-  GruGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
+  RecurrentGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
                      MatMap<double>(gwh.data(), gwh.rows(), gwh.cols()), MatMap<double>(gbx.data(), gbx.rows(), 1),
                      MatMap<double>(gbh.data(), gbh.rows(), 1)};
   gru_backward(s.weights(), s.x, s.mask, s.upstream, cache, g, dx);
@@ -157,6 +157,68 @@ void check_gru(bool reverse) {
 TEST(GradientCheck, GruForwardDirectionWithPadding) { check_gru(false); }
 TEST(GradientCheck, GruReverseDirectionWithPadding) { check_gru(true); }
 
+// An LSTM over the same padded batch (4 gate blocks): every weight, the
+// inputs, the initial state and memory cell, with gradient flowing into the
+// final memory cell too (as it does from the decoder into the encoder).
+struct LstmSetup : GruSetup {
+  M c0, upstream_cell;
+  explicit LstmSetup(Rng& rng) : GruSetup(rng) {
+    wx = rng.matrix(4 * H, D);
+    wh = rng.matrix(4 * H, H);
+    bx = rng.matrix(4 * H, 1);
+    bh = rng.matrix(4 * H, 1);
+    c0 = rng.matrix(H, B);
+    upstream_cell = rng.matrix(H, B);
+  }
+};
+
+void check_lstm(bool reverse) {
+  Rng rng;
+  LstmSetup s(rng);
+  // The final memory cell: the last step run's block (padding carries it).
+  const Eigen::Index final_col = reverse ? 0 : (s.T - 1) * s.B;
+  auto loss = [&] {
+    RecurrentCache<double> cache;
+    recurrent_project(s.weights(), s.x, s.T * s.B, cache);
+    lstm_recur(s.weights(), s.mask, s.h0, s.c0, s.T, s.B, reverse, cache);
+    const M final_cell = cache.cell.middleCols(final_col, s.B);
+    return weighted_sum(cache.out, s.T * s.B, s.upstream) + weighted_sum(final_cell, s.B, s.upstream_cell);
+  };
+  RecurrentCache<double> cache;
+  recurrent_project(s.weights(), s.x, s.T * s.B, cache);
+  lstm_recur(s.weights(), s.mask, s.h0, s.c0, s.T, s.B, reverse, cache);
+  M gwx = M::Zero(s.wx.rows(), s.wx.cols()), gwh = M::Zero(s.wh.rows(), s.wh.cols());
+  M gbx = M::Zero(s.bx.rows(), 1), gbh = M::Zero(s.bh.rows(), 1), dx;
+  RecurrentGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
+                           MatMap<double>(gwh.data(), gwh.rows(), gwh.cols()),
+                           MatMap<double>(gbx.data(), gbx.rows(), 1), MatMap<double>(gbh.data(), gbh.rows(), 1)};
+  lstm_backward_recur(s.weights(), s.mask, s.upstream, &s.upstream_cell, cache, g);
+  recurrent_backward_project(s.weights(), s.x, cache, g, dx);
+  expect_gradient("lstm wx", s.wx.data(), s.wx.size(), as_vector(gwx, gwx.cols()), loss);
+  expect_gradient("lstm wh", s.wh.data(), s.wh.size(), as_vector(gwh, gwh.cols()), loss);
+  expect_gradient("lstm bx", s.bx.data(), s.bx.size(), as_vector(gbx, 1), loss);
+  expect_gradient("lstm bh", s.bh.data(), s.bh.size(), as_vector(gbh, 1), loss);
+  expect_gradient("lstm input", s.x.data(), s.x.size(), as_vector(dx, s.T * s.B), loss);
+  expect_gradient("lstm initial state", s.h0.data(), s.h0.size(), as_vector(cache.d_h0, s.B), loss);
+  expect_gradient("lstm initial memory cell", s.c0.data(), s.c0.size(), as_vector(cache.d_c0, s.B), loss);
+}
+
+TEST(GradientCheck, LstmForwardDirectionWithPadding) { check_lstm(false); }
+TEST(GradientCheck, LstmReverseDirectionWithPadding) { check_lstm(true); }
+
+TEST(GradientCheck, LstmPaddingCarriesStateAndMemoryCell) {
+  Rng rng;
+  LstmSetup s(rng);
+  RecurrentCache<double> cache;
+  recurrent_project(s.weights(), s.x, s.T * s.B, cache);
+  lstm_recur(s.weights(), s.mask, s.h0, s.c0, s.T, s.B, false, cache);
+  // Item 1 has length 2: its state and cell after step 1 are carried to steps 2 and 3.
+  for (Eigen::Index i = 0; i < s.H; ++i) {
+    EXPECT_EQ(cache.out(i, 3 * s.B + 1), cache.out(i, 1 * s.B + 1));
+    EXPECT_EQ(cache.cell(i, 3 * s.B + 1), cache.cell(i, 1 * s.B + 1));
+  }
+}
+
 TEST(GradientCheck, GruVocabularyProjection) {
   Rng rng;
   GruSetup s(rng);
@@ -164,24 +226,24 @@ TEST(GradientCheck, GruVocabularyProjection) {
   const std::vector<int> ids = {0, 4, 2, 2, 1, 3, 4, 0, 0, 1, 1, 2};  // T * B
   auto emap = [&] { return ConstMatMap<double>(embedding.data(), s.D, 5); };
   auto loss = [&] {
-    GruCache<double> cache;
+    RecurrentCache<double> cache;
     M table;
-    gru_project_vocabulary(s.weights(), emap(), ids, table, cache);
+    recurrent_project_vocabulary(s.weights(), emap(), ids, table, cache);
     gru_recur(s.weights(), s.mask, s.h0, s.T, s.B, false, cache);
     return weighted_sum(cache.out, s.T * s.B, s.upstream);
   };
-  GruCache<double> cache;
+  RecurrentCache<double> cache;
   M table, d_table;
-  gru_project_vocabulary(s.weights(), emap(), ids, table, cache);
+  recurrent_project_vocabulary(s.weights(), emap(), ids, table, cache);
   gru_recur(s.weights(), s.mask, s.h0, s.T, s.B, false, cache);
   M gwx = M::Zero(s.wx.rows(), s.wx.cols()), gwh = M::Zero(s.wh.rows(), s.wh.cols());
   M gbx = M::Zero(s.bx.rows(), 1), gbh = M::Zero(s.bh.rows(), 1), ge = M::Zero(s.D, 5);
-  GruGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
+  RecurrentGrads<double> g{MatMap<double>(gwx.data(), gwx.rows(), gwx.cols()),
                      MatMap<double>(gwh.data(), gwh.rows(), gwh.cols()), MatMap<double>(gbx.data(), gbx.rows(), 1),
                      MatMap<double>(gbh.data(), gbh.rows(), 1)};
   MatMap<double> ge_map(ge.data(), s.D, 5);
   gru_backward_recur(s.weights(), s.mask, s.upstream, cache, g);
-  gru_backward_vocabulary(s.weights(), emap(), ids, cache, d_table, g, ge_map);
+  recurrent_backward_vocabulary(s.weights(), emap(), ids, cache, d_table, g, ge_map);
   expect_gradient("vocabulary projection wx", s.wx.data(), s.wx.size(), as_vector(gwx, gwx.cols()), loss);
   expect_gradient("vocabulary projection bx", s.bx.data(), s.bx.size(), as_vector(gbx, 1), loss);
   expect_gradient("vocabulary projection embedding", embedding.data(), embedding.size(), as_vector(ge, 5), loss);
@@ -190,7 +252,7 @@ TEST(GradientCheck, GruVocabularyProjection) {
 TEST(GradientCheck, PaddingNeitherChangesNorReceives) {
   Rng rng;
   GruSetup s(rng);
-  GruCache<double> cache;
+  RecurrentCache<double> cache;
   gru_forward(s.weights(), s.x, s.mask, s.h0, s.T, s.B, false, cache);
   // Item 1 has length 2: its state after step 1 is carried to steps 2 and 3.
   for (Eigen::Index i = 0; i < s.H; ++i) {
@@ -270,9 +332,9 @@ TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
 }
 
 // The whole model on a tiny padded batch, dropout masks fixed.
-void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1) {
+void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1, Cell cell = Cell::gru) {
   Rng rng;
-  const Shapes shapes{7, 8, 3, 4, bidirectional, layers};
+  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
   Batch<double> batch;
   batch.size = 2;
@@ -312,7 +374,7 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
     return run(scratch);
   };
   const std::string what = std::string(bidirectional ? "bidirectional" : "unidirectional") + " model, " +
-                           std::to_string(layers) + " layers";
+                           std::to_string(layers) + " layers" + (cell == Cell::lstm ? ", LSTM" : ", GRU");
   expect_gradient(what.c_str(), params.data(), params.size(), grad, loss);
 }
 
@@ -326,6 +388,15 @@ TEST(GradientCheck, WholeModelBidirectionalEmbeddingDropout) { check_whole_model
 TEST(GradientCheck, WholeModelUnidirectionalThreeLayers) { check_whole_model(false, false, 3); }
 TEST(GradientCheck, WholeModelBidirectionalThreeLayers) { check_whole_model(true, false, 3); }
 TEST(GradientCheck, WholeModelBidirectionalTwoLayersEmbeddingDropout) { check_whole_model(true, true, 2); }
+// The same with LSTM cells: every parameter group, the memory cell's path
+// from each encoder layer into its decoder layer included.
+TEST(GradientCheck, WholeModelLstmUnidirectional) { check_whole_model(false, false, 1, Cell::lstm); }
+TEST(GradientCheck, WholeModelLstmBidirectional) { check_whole_model(true, false, 1, Cell::lstm); }
+TEST(GradientCheck, WholeModelLstmBidirectionalEmbeddingDropout) { check_whole_model(true, true, 1, Cell::lstm); }
+TEST(GradientCheck, WholeModelLstmUnidirectionalThreeLayers) { check_whole_model(false, false, 3, Cell::lstm); }
+TEST(GradientCheck, WholeModelLstmBidirectionalTwoLayersEmbeddingDropout) {
+  check_whole_model(true, true, 2, Cell::lstm);
+}
 
 }  // namespace
 }  // namespace nlbtc::nn::detail

@@ -218,15 +218,19 @@ const Model& two_layer_model() {
   return model;
 }
 
-TEST(Layers, TwoLayerModelLearnsTheTinyCorpus) {
-  const Model& model = two_layer_model();
-  EXPECT_EQ(model.hyperparameters().layers, 2);
+void expect_tiny_corpus_learned_greedy_and_beam(const Model& model) {
   DecodeOptions beam;
   beam.beam_size = 5;
   for (const TrainingPair& p : kTiny) {
     EXPECT_EQ(model.translate(p.source), p.target) << p.source;
     EXPECT_EQ(model.translate(p.source, beam), p.target) << p.source;
   }
+}
+
+TEST(Layers, TwoLayerModelLearnsTheTinyCorpus) {
+  const Model& model = two_layer_model();
+  EXPECT_EQ(model.hyperparameters().layers, 2);
+  expect_tiny_corpus_learned_greedy_and_beam(model);
 }
 
 TEST(Layers, ForcedDecodingMatchesTrainingLoss) {
@@ -477,8 +481,9 @@ TEST(ModelFile, LayerCountInTheFlagsWord) {
   put_u32(nine_layers, 26, 0x801u);
   EXPECT_EQ(message_of_loading(with_valid_checksum(nine_layers)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
   std::string unknown_flag = tiny_model().to_bytes();
-  put_u32(unknown_flag, 26, 0x3u);
-  EXPECT_EQ(message_of_loading(with_valid_checksum(unknown_flag)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
+  put_u32(unknown_flag, 26, 0x5u);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(unknown_flag)),
+            "model/robot.nlbtc: corrupt model: unknown model flags 0x4 (written by a newer nlbtc?) (at byte 30)");
 
   TrainOptions o = tiny_options();
   o.model.layers = Hyperparameters::kMaxLayers + 1;
@@ -620,6 +625,140 @@ TEST(AutoDev, EachMemberKeepsItsBestEpochOnItsOwnSlice) {
   o.auto_dev = 0;
   o.ensemble = TrainOptions::kMaxEnsemble + 1;
   EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- LSTM cells
+
+const Model& tiny_lstm() {
+  static const Model model = [] {
+    TrainOptions o = tiny_options();
+    o.model.cell = Cell::lstm;
+    return train(kTiny, {}, o);
+  }();
+  return model;
+}
+
+TEST(Lstm, LearnsTheTinyCorpusGreedyAndBeam) {
+  const Model& model = tiny_lstm();
+  EXPECT_EQ(model.hyperparameters().cell, Cell::lstm);
+  EXPECT_NE(model.metadata().find("cell=lstm\n"), std::string::npos) << model.metadata();
+  EXPECT_EQ(tiny_model().metadata().find("cell="), std::string::npos);  // a GRU's metadata is as before
+  expect_tiny_corpus_learned_greedy_and_beam(model);
+}
+
+// The decoder's LSTM steps (memory cells carried from the encoder, per beam
+// hypothesis) compute the trainer's network: one layer and three.
+TEST(Lstm, ForcedDecodingMatchesTrainingLoss) {
+  expect_forced_decoding_matches_training_loss(tiny_lstm());
+  TrainOptions o = tiny_options();
+  o.model.cell = Cell::lstm;
+  o.model.layers = 3;
+  o.epochs = 5;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+  o.model.bidirectional = false;
+  o.model.layers = 2;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+}
+
+TEST(Lstm, SameSeedGivesIdenticalBytes) {
+  TrainOptions o = tiny_options();
+  o.model.cell = Cell::lstm;
+  o.epochs = 3;
+  o.dropout = 0.5;
+  o.embedding_dropout = 0.2;
+  const std::string a = train(kTiny, {}, o).to_bytes();
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), a);
+  o.seed = 8;
+  EXPECT_NE(train(kTiny, {}, o).to_bytes(), a);
+}
+
+TEST(Lstm, ForgetGateBiasStartsAtOne) {
+  TrainOptions o = tiny_options();
+  o.model.cell = Cell::lstm;
+  o.epochs = 0;
+  const Model model = train(kTiny, {}, o);
+  const Model::Impl impl = deserialize_model(model.to_bytes(), "lstm");
+  const auto w = impl.weights();
+  const Eigen::Index he = impl.shapes().encoder_hidden(), H = impl.hyper.hidden;
+  for (const auto* bx : {&w.enc_fwd[2], &w.enc_bwd[2]}) {
+    ASSERT_EQ(bx->rows(), 4 * he);
+    EXPECT_EQ(bx->col(0).segment(he, he), detail::Mat<float>::Ones(he, 1)) << "forget gate";
+    EXPECT_LE(bx->col(0).head(he).cwiseAbs().maxCoeff(), 0.08f) << "input gate: drawn as every weight";
+  }
+  EXPECT_EQ(w.dec[2].col(0).segment(H, H), detail::Mat<float>::Ones(H, 1));
+  // The recurrent bias is drawn like every other weight.
+  EXPECT_LE(w.dec[3].cwiseAbs().maxCoeff(), 0.08f);
+}
+
+// Bit 1 of the flags word (offset 26) marks LSTM cells; a GRU file keeps
+// flags 1 (bidirectional), as before the option existed.
+TEST(Lstm, FileRoundTripKeepsTheCellBytesAndPredictions) {
+  const Model& model = tiny_lstm();
+  const std::string bytes = model.to_bytes();
+  std::uint32_t flags = 0;
+  for (int i = 0; i < 4; ++i) flags |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[26 + i])) << (8 * i);
+  EXPECT_EQ(flags, 0x3u);
+  EXPECT_EQ(version_of(bytes), 1u);
+  const std::string path = temp_path("lstm.nlbtc");
+  model.save(path);
+  const Model loaded = Model::load(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(loaded.hyperparameters().cell, Cell::lstm);
+  EXPECT_EQ(loaded.to_bytes(), bytes);
+  expect_same_decodes(model, loaded, 1);
+  expect_same_decodes(model, loaded, 5);
+  // The same file read as a GRU would have other tensor shapes: refused, not misread.
+  std::string as_gru = bytes;
+  put_u32(as_gru, 26, 0x1u);
+  EXPECT_EQ(message_of_loading(with_valid_checksum(as_gru)).rfind(
+                "model/robot.nlbtc: corrupt model: tensor enc_fwd.wx is 64x24, expected 48x24", 0),
+            0u)
+      << message_of_loading(with_valid_checksum(as_gru));
+}
+
+TEST(Lstm, AFileWithFlagsThisReaderDoesNotKnowIsRefused) {
+  std::string bytes = tiny_lstm().to_bytes();
+  put_u32(bytes, 26, 0x3u | (1u << 7));
+  EXPECT_EQ(message_of_loading(with_valid_checksum(bytes)),
+            "model/robot.nlbtc: corrupt model: unknown model flags 0x80 (written by a newer nlbtc?) (at byte 30)");
+  put_u32(bytes, 26, 0x3u | (1u << 31) | (1u << 16));
+  EXPECT_EQ(message_of_loading(with_valid_checksum(bytes)),
+            "model/robot.nlbtc: corrupt model: unknown model flags 0x80010000 (written by a newer nlbtc?) (at byte 30)");
+}
+
+TEST(Lstm, EnsemblesAverageLstmsAndRefuseMixedCells) {
+  std::vector<Model> twice;
+  twice.push_back(Model::from_bytes(tiny_lstm().to_bytes(), "a"));
+  twice.push_back(Model::from_bytes(tiny_lstm().to_bytes(), "b"));
+  const Model doubled = Model::ensemble(std::move(twice));
+  expect_same_decodes(tiny_lstm(), doubled, 3);
+  const Model loaded = Model::from_bytes(doubled.to_bytes(), "ensemble");
+  EXPECT_EQ(loaded.hyperparameters().cell, Cell::lstm);
+  expect_same_decodes(doubled, loaded, 3);
+  std::vector<Model> mixed;
+  mixed.push_back(Model::from_bytes(tiny_model().to_bytes(), "gru"));
+  mixed.push_back(Model::from_bytes(tiny_lstm().to_bytes(), "lstm"));
+  EXPECT_THROW(Model::ensemble(std::move(mixed)), std::invalid_argument);
+}
+
+TEST(Lstm, ConstrainedDecodingOnlyEmitsAllowedTokens) {
+  const Model& model = tiny_lstm();
+  const int say = model.target_vocabulary().id("say");
+  ASSERT_NE(say, Vocabulary::kUnknown);
+  DecodeOptions d;
+  d.beam_size = 3;
+  d.n_best = 3;
+  d.max_length = 6;
+  d.constraint = prefix_constraint([&](std::span<const int> prefix, std::vector<std::uint8_t>& allowed) {
+    for (int v = 4; v < static_cast<int>(allowed.size()); ++v) allowed[static_cast<std::size_t>(v)] = v != say;
+    allowed[Vocabulary::kEnd] = prefix.size() >= 2;
+  });
+  const std::vector<Hypothesis> best = model.decode(tokenize("say s0"), d);
+  ASSERT_FALSE(best.empty());
+  for (const Hypothesis& h : best) {
+    EXPECT_EQ(std::count(h.tokens.begin(), h.tokens.end(), say), 0);
+    EXPECT_GE(h.tokens.size(), 2u);
+  }
 }
 
 }  // namespace

@@ -60,6 +60,16 @@ TEST(ShippedModel, ExactMatchOnTheSeedTestSet) {
   EXPECT_EQ(exact_matches(model, audited, 1), kExactAuditedGreedy);
 }
 
+// The shipped GRU model is written back byte for byte: the writer's format for
+// one-layer GRU models (flags word included) is the one the file was made with.
+TEST(ShippedModel, IsWrittenBackByteForByte) {
+  const std::string model_path = std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc";
+  const std::string bytes = read_file(model_path);
+  const nn::Model model = nn::Model::from_bytes(bytes, model_path);
+  EXPECT_EQ(model.hyperparameters().cell, nn::Cell::gru);
+  EXPECT_TRUE(model.to_bytes() == bytes);  // not EXPECT_EQ: a 2 MB diff is no help
+}
+
 // Every product kernel this CPU runs (NLBTC_NN_KERNEL picks one) decodes the
 // shipped model to the same hypotheses with the same log-probabilities, to the
 // bit; and so does every architecture: the fingerprint is the x86-64 result
