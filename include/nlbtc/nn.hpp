@@ -64,6 +64,9 @@ struct Hyperparameters {
   // GRU (the default) or LSTM, whose memory cell is carried like the state:
   // each decoder layer starts from its encoder layer's final state and cell.
   Cell cell = Cell::gru;
+  // Input feeding (Luong et al. 2015): the first decoder layer also reads the
+  // previous step's attentional vector, so attention informs what comes next.
+  bool input_feeding = false;
 };
 
 struct TrainOptions {

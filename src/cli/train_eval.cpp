@@ -197,6 +197,8 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
   sub->add_option("--cell", c.cell, "Recurrent cell of the encoder and the decoder: gru or lstm (recorded in the model)")
       ->capture_default_str()
       ->check(CLI::IsMember({"gru", "lstm"}));
+  sub->add_flag("--input-feeding", c.input_feeding,
+                "Feed the previous attentional vector to the decoder with its input (recorded in the model)");
   sub->add_option("--batch", c.batch, "Batch size")->capture_default_str();
   sub->add_option("--lr", c.lr, "RMSProp learning rate")->capture_default_str();
   sub->add_option("--lr-decay", c.lr_decay, "Learning-rate factor applied after each epoch")->capture_default_str();
@@ -311,6 +313,7 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.model.embedding = c.embedding;
   o.model.bidirectional = c.bidirectional;
   o.model.cell = c.cell == "lstm" ? nn::Cell::lstm : nn::Cell::gru;
+  o.model.input_feeding = c.input_feeding;
   o.epochs = c.epochs;
   o.batch_size = c.batch;
   o.learning_rate = c.lr;

@@ -25,6 +25,7 @@ struct TrainCommand {
   int embedding = 200;
   bool bidirectional = true;
   std::string cell = "gru";      // gru or lstm
+  bool input_feeding = false;
   int batch = 20;
   double lr = 0.01;
   double lr_decay = 0.98;

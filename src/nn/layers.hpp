@@ -149,15 +149,11 @@ void recurrent_project_vocabulary(const RecurrentWeights<T>& w, const ConstMatMa
   for (Eigen::Index j = 0; j < n; ++j) c.xproj.col(j) = table.col(ids[static_cast<std::size_t>(j)]);
 }
 
-// Runs a GRU over `steps` time steps of `batch` columns (PyTorch's formulation:
-// n = tanh(Wxn x + bxn + r * (Whn h + bhn))), from projections in c.xproj.
-// Where mask(t, b) is 0 the state is carried through unchanged, so padding
-// neither changes nor receives anything. `reverse` runs from the last step to
-// the first (the backward direction of a bidirectional encoder). The final
-// state is out's block of the last step run.
+// gru_recur in parts, for a caller that interleaves other work between the
+// steps (input feeding): begin, then steps s = 0, 1, ... in running order.
 template <class T>
-void gru_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eigen::Index steps, Eigen::Index batch,
-               bool reverse, RecurrentCache<T>& c) {
+void gru_recur_begin(const RecurrentWeights<T>& w, Eigen::Index steps, Eigen::Index batch, bool reverse,
+                     RecurrentCache<T>& c) {
   const Eigen::Index H = w.hidden();
   const Eigen::Index n = steps * batch;
   c.steps = steps;
@@ -168,28 +164,45 @@ void gru_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h
   reserve(c.h_prev, H, n);
   reserve(c.out, H, n);
   c.wh.pack(w.wh);
-  for (Eigen::Index s = 0; s < steps; ++s) {
-    const auto [t, col, prev] = recurrence_step(s, steps, batch, reverse);
-    auto h_prev = c.h_prev.middleCols(col, batch);
-    if (s == 0) {
-      h_prev = h0.leftCols(batch);
-    } else {
-      h_prev = c.out.middleCols(prev, batch);
-    }
-    auto hp = c.hproj.middleCols(col, batch);
-    c.wh.multiply(h_prev, static_cast<int>(batch), hp);
-    hp.colwise() += w.bh.col(0);
-    auto xp = c.xproj.middleCols(col, batch);
-    auto g = c.gates.middleCols(col, batch);
-    // Vectorized over the whole H x batch block.
-    g.topRows(2 * H) = (xp.topRows(2 * H) + hp.topRows(2 * H)).array().logistic().matrix();
-    g.bottomRows(H) = (xp.bottomRows(H).array() + g.topRows(H).array() * hp.bottomRows(H).array()).tanh().matrix();
-    auto out = c.out.middleCols(col, batch);
-    out = ((T(1) - g.middleRows(H, H).array()) * g.bottomRows(H).array() + g.middleRows(H, H).array() * h_prev.array())
-              .matrix();
-    for (Eigen::Index b = 0; b < batch; ++b)
-      if (mask(t, b) == T(0)) out.col(b) = h_prev.col(b);
+}
+
+template <class T>
+void gru_recur_step(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eigen::Index s,
+                    RecurrentCache<T>& c) {
+  const Eigen::Index H = w.hidden(), batch = c.batch;
+  const auto [t, col, prev] = recurrence_step(s, c.steps, batch, c.reverse);
+  auto h_prev = c.h_prev.middleCols(col, batch);
+  if (s == 0) {
+    h_prev = h0.leftCols(batch);
+  } else {
+    h_prev = c.out.middleCols(prev, batch);
   }
+  auto hp = c.hproj.middleCols(col, batch);
+  c.wh.multiply(h_prev, static_cast<int>(batch), hp);
+  hp.colwise() += w.bh.col(0);
+  auto xp = c.xproj.middleCols(col, batch);
+  auto g = c.gates.middleCols(col, batch);
+  // Vectorized over the whole H x batch block.
+  g.topRows(2 * H) = (xp.topRows(2 * H) + hp.topRows(2 * H)).array().logistic().matrix();
+  g.bottomRows(H) = (xp.bottomRows(H).array() + g.topRows(H).array() * hp.bottomRows(H).array()).tanh().matrix();
+  auto out = c.out.middleCols(col, batch);
+  out = ((T(1) - g.middleRows(H, H).array()) * g.bottomRows(H).array() + g.middleRows(H, H).array() * h_prev.array())
+            .matrix();
+  for (Eigen::Index b = 0; b < batch; ++b)
+    if (mask(t, b) == T(0)) out.col(b) = h_prev.col(b);
+}
+
+// Runs a GRU over `steps` time steps of `batch` columns (PyTorch's formulation:
+// n = tanh(Wxn x + bxn + r * (Whn h + bhn))), from projections in c.xproj.
+// Where mask(t, b) is 0 the state is carried through unchanged, so padding
+// neither changes nor receives anything. `reverse` runs from the last step to
+// the first (the backward direction of a bidirectional encoder). The final
+// state is out's block of the last step run.
+template <class T>
+void gru_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, Eigen::Index steps, Eigen::Index batch,
+               bool reverse, RecurrentCache<T>& c) {
+  gru_recur_begin(w, steps, batch, reverse, c);
+  for (Eigen::Index s = 0; s < steps; ++s) gru_recur_step(w, mask, h0, s, c);
 }
 
 template <class T>
@@ -202,50 +215,67 @@ void gru_forward(const RecurrentWeights<T>& w, const Mat<T>& x, const Mat<T>& ma
 // Backward through the recurrence. d_out: gradient of the loss w.r.t. every
 // output column (H x TB), including whatever flows into the final state.
 // Accumulates wh/bh gradients into `g`; leaves d xproj in c.d_xproj and the
-// initial state's gradient in c.d_h0 (H x B).
+// initial state's gradient in c.d_h0 (H x B). In parts as gru_recur: begin,
+// steps s = steps - 1, ..., 0 (each reads only its own columns of d_out), end.
 template <class T>
-void gru_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, RecurrentCache<T>& c,
-                        RecurrentGrads<T>& g) {
+void gru_backward_begin(const RecurrentWeights<T>& w, RecurrentCache<T>& c) {
   const Eigen::Index H = w.hidden();
-  const Eigen::Index steps = c.steps, batch = c.batch, n = steps * batch;
+  const Eigen::Index batch = c.batch, n = c.steps * batch;
   reserve(c.d_xproj, 3 * H, n);
   reserve(c.d_hproj, 3 * H, n);
   reserve(c.d_carry, H, batch);
   reserve(c.d_h0, H, batch);
   c.d_carry.leftCols(batch).setZero();
   c.wh_t.pack(w.wh.transpose());
-  for (Eigen::Index s = steps - 1; s >= 0; --s) {
-    const auto [t, col, prev] = recurrence_step(s, steps, batch, c.reverse);
-    auto carry = c.d_carry.leftCols(batch);
-    carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
-    const auto gates = c.gates.middleCols(col, batch);
-    const auto r = gates.topRows(H).array();
-    const auto z = gates.middleRows(H, H).array();
-    const auto nn = gates.bottomRows(H).array();
-    const auto h_prev = c.h_prev.middleCols(col, batch).array();
-    auto dx = c.d_xproj.middleCols(col, batch);
-    auto dhp = c.d_hproj.middleCols(col, batch);
-    // dn, then d pre-activation of n.
-    dx.bottomRows(H) = (carry.array() * (T(1) - z) * (T(1) - nn.square())).matrix();
-    dx.middleRows(H, H) = (carry.array() * (h_prev - nn) * z * (T(1) - z)).matrix();
-    dx.topRows(H) = (dx.bottomRows(H).array() * c.hproj.middleCols(col, batch).bottomRows(H).array() * r *
-                     (T(1) - r)).matrix();
-    dhp.topRows(2 * H) = dx.topRows(2 * H);
-    dhp.bottomRows(H) = (dx.bottomRows(H).array() * r).matrix();
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      if (mask(t, b) == T(0)) {
-        dx.col(b).setZero();
-        dhp.col(b).setZero();
-      } else {
-        carry.col(b).array() *= z.col(b);  // the z * h_prev path
-      }
+}
+
+template <class T>
+void gru_backward_step(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, Eigen::Index s,
+                       RecurrentCache<T>& c) {
+  const Eigen::Index H = w.hidden(), batch = c.batch;
+  const auto [t, col, prev] = recurrence_step(s, c.steps, batch, c.reverse);
+  auto carry = c.d_carry.leftCols(batch);
+  carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
+  const auto gates = c.gates.middleCols(col, batch);
+  const auto r = gates.topRows(H).array();
+  const auto z = gates.middleRows(H, H).array();
+  const auto nn = gates.bottomRows(H).array();
+  const auto h_prev = c.h_prev.middleCols(col, batch).array();
+  auto dx = c.d_xproj.middleCols(col, batch);
+  auto dhp = c.d_hproj.middleCols(col, batch);
+  // dn, then d pre-activation of n.
+  dx.bottomRows(H) = (carry.array() * (T(1) - z) * (T(1) - nn.square())).matrix();
+  dx.middleRows(H, H) = (carry.array() * (h_prev - nn) * z * (T(1) - z)).matrix();
+  dx.topRows(H) =
+      (dx.bottomRows(H).array() * c.hproj.middleCols(col, batch).bottomRows(H).array() * r * (T(1) - r)).matrix();
+  dhp.topRows(2 * H) = dx.topRows(2 * H);
+  dhp.bottomRows(H) = (dx.bottomRows(H).array() * r).matrix();
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    if (mask(t, b) == T(0)) {
+      dx.col(b).setZero();
+      dhp.col(b).setZero();
+    } else {
+      carry.col(b).array() *= z.col(b);  // the z * h_prev path
     }
-    c.wh_t.multiply(dhp, static_cast<int>(batch), carry, true);
   }
+  c.wh_t.multiply(dhp, static_cast<int>(batch), carry, true);
+}
+
+template <class T>
+void gru_backward_end(RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+  const Eigen::Index batch = c.batch, n = c.steps * batch;
   c.d_h0.leftCols(batch) = c.d_carry.leftCols(batch);
   // Weight gradients for all steps at once: one big GEMM instead of T small ones.
   g.wh.noalias() += c.d_hproj.leftCols(n) * c.h_prev.leftCols(n).transpose();
   g.bh += c.d_hproj.leftCols(n).rowwise().sum();
+}
+
+template <class T>
+void gru_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, RecurrentCache<T>& c,
+                        RecurrentGrads<T>& g) {
+  gru_backward_begin(w, c);
+  for (Eigen::Index s = c.steps - 1; s >= 0; --s) gru_backward_step(w, mask, d_out, s, c);
+  gru_backward_end(c, g);
 }
 
 // Backward through recurrent_project: accumulates wx/bx gradients, writes d_x (D x TB).
@@ -284,10 +314,10 @@ void gru_backward(const RecurrentWeights<T>& w, const Mat<T>& x, const Mat<T>& m
 // c = f * c_prev + i * g; h = o * tanh(c)), from projections in c.xproj,
 // starting from state h0 and memory cell c0. Padding carries both h and c
 // through unchanged, as gru_recur does h. The final state and cell are out's
-// and cell's blocks of the last step run.
+// and cell's blocks of the last step run. In parts as gru_recur.
 template <class T>
-void lstm_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, const Mat<T>& c0,
-                Eigen::Index steps, Eigen::Index batch, bool reverse, RecurrentCache<T>& c) {
+void lstm_recur_begin(const RecurrentWeights<T>& w, Eigen::Index steps, Eigen::Index batch, bool reverse,
+                      RecurrentCache<T>& c) {
   const Eigen::Index H = w.hidden();
   const Eigen::Index n = steps * batch;
   c.steps = steps;
@@ -300,49 +330,58 @@ void lstm_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& 
   reserve(c.cell_tanh, H, n);
   reserve(c.out, H, n);
   c.wh.pack(w.wh);
-  for (Eigen::Index s = 0; s < steps; ++s) {
-    const auto [t, col, prev] = recurrence_step(s, steps, batch, reverse);
-    auto h_prev = c.h_prev.middleCols(col, batch);
-    auto c_prev = c.c_prev.middleCols(col, batch);
-    if (s == 0) {
-      h_prev = h0.leftCols(batch);
-      c_prev = c0.leftCols(batch);
-    } else {
-      h_prev = c.out.middleCols(prev, batch);
-      c_prev = c.cell.middleCols(prev, batch);
-    }
-    auto g = c.gates.middleCols(col, batch);
-    c.wh.multiply(h_prev, static_cast<int>(batch), g);
-    g += c.xproj.middleCols(col, batch);
-    g.colwise() += w.bh.col(0);
-    g.topRows(2 * H) = g.topRows(2 * H).array().logistic().matrix();  // i, f
-    g.middleRows(2 * H, H) = g.middleRows(2 * H, H).array().tanh().matrix();
-    g.bottomRows(H) = g.bottomRows(H).array().logistic().matrix();  // o
-    auto cell = c.cell.middleCols(col, batch);
-    cell = (g.middleRows(H, H).array() * c_prev.array() + g.topRows(H).array() * g.middleRows(2 * H, H).array())
-               .matrix();
-    auto cell_tanh = c.cell_tanh.middleCols(col, batch);
-    cell_tanh = cell.array().tanh().matrix();
-    auto out = c.out.middleCols(col, batch);
-    out = (g.bottomRows(H).array() * cell_tanh.array()).matrix();
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      if (mask(t, b) == T(0)) {
-        out.col(b) = h_prev.col(b);
-        cell.col(b) = c_prev.col(b);
-      }
+}
+
+template <class T>
+void lstm_recur_step(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, const Mat<T>& c0,
+                     Eigen::Index s, RecurrentCache<T>& c) {
+  const Eigen::Index H = w.hidden(), batch = c.batch;
+  const auto [t, col, prev] = recurrence_step(s, c.steps, batch, c.reverse);
+  auto h_prev = c.h_prev.middleCols(col, batch);
+  auto c_prev = c.c_prev.middleCols(col, batch);
+  if (s == 0) {
+    h_prev = h0.leftCols(batch);
+    c_prev = c0.leftCols(batch);
+  } else {
+    h_prev = c.out.middleCols(prev, batch);
+    c_prev = c.cell.middleCols(prev, batch);
+  }
+  auto g = c.gates.middleCols(col, batch);
+  c.wh.multiply(h_prev, static_cast<int>(batch), g);
+  g += c.xproj.middleCols(col, batch);
+  g.colwise() += w.bh.col(0);
+  g.topRows(2 * H) = g.topRows(2 * H).array().logistic().matrix();  // i, f
+  g.middleRows(2 * H, H) = g.middleRows(2 * H, H).array().tanh().matrix();
+  g.bottomRows(H) = g.bottomRows(H).array().logistic().matrix();  // o
+  auto cell = c.cell.middleCols(col, batch);
+  cell = (g.middleRows(H, H).array() * c_prev.array() + g.topRows(H).array() * g.middleRows(2 * H, H).array()).matrix();
+  auto cell_tanh = c.cell_tanh.middleCols(col, batch);
+  cell_tanh = cell.array().tanh().matrix();
+  auto out = c.out.middleCols(col, batch);
+  out = (g.bottomRows(H).array() * cell_tanh.array()).matrix();
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    if (mask(t, b) == T(0)) {
+      out.col(b) = h_prev.col(b);
+      cell.col(b) = c_prev.col(b);
     }
   }
 }
 
-// Backward through lstm_recur, as gru_backward_recur; d_cell_final (H x B, or
-// null for none) is the gradient that flows into the final memory cell (a
-// decoder's initial cell is the encoder's final one). Leaves the initial
-// state's and cell's gradients in c.d_h0 and c.d_c0.
 template <class T>
-void lstm_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out,
-                         const Mat<T>* d_cell_final, RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+void lstm_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, const Mat<T>& c0,
+                Eigen::Index steps, Eigen::Index batch, bool reverse, RecurrentCache<T>& c) {
+  lstm_recur_begin(w, steps, batch, reverse, c);
+  for (Eigen::Index s = 0; s < steps; ++s) lstm_recur_step(w, mask, h0, c0, s, c);
+}
+
+// Backward through lstm_recur, as gru_backward_recur (and in the same parts);
+// d_cell_final (H x B, or null for none) is the gradient that flows into the
+// final memory cell (a decoder's initial cell is the encoder's final one).
+// Leaves the initial state's and cell's gradients in c.d_h0 and c.d_c0.
+template <class T>
+void lstm_backward_begin(const RecurrentWeights<T>& w, const Mat<T>* d_cell_final, RecurrentCache<T>& c) {
   const Eigen::Index H = w.hidden();
-  const Eigen::Index steps = c.steps, batch = c.batch, n = steps * batch;
+  const Eigen::Index batch = c.batch, n = c.steps * batch;
   reserve(c.d_xproj, 4 * H, n);
   reserve(c.d_carry, H, batch);
   reserve(c.d_cell, H, batch);
@@ -356,39 +395,56 @@ void lstm_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const
     c.d_cell_carry.leftCols(batch).setZero();
   }
   c.wh_t.pack(w.wh.transpose());
-  for (Eigen::Index s = steps - 1; s >= 0; --s) {
-    const auto [t, col, prev] = recurrence_step(s, steps, batch, c.reverse);
-    auto carry = c.d_carry.leftCols(batch);
-    auto cell_carry = c.d_cell_carry.leftCols(batch);
-    carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
-    const auto gates = c.gates.middleCols(col, batch);
-    const auto i = gates.topRows(H).array();
-    const auto f = gates.middleRows(H, H).array();
-    const auto gg = gates.middleRows(2 * H, H).array();
-    const auto o = gates.bottomRows(H).array();
-    const auto cell_tanh = c.cell_tanh.middleCols(col, batch).array();
-    auto d_cell = c.d_cell.leftCols(batch);
-    d_cell = (cell_carry.array() + carry.array() * o * (T(1) - cell_tanh.square())).matrix();
-    // Gradients of the pre-activations.
-    auto dx = c.d_xproj.middleCols(col, batch);
-    dx.topRows(H) = (d_cell.array() * gg * i * (T(1) - i)).matrix();
-    dx.middleRows(H, H) = (d_cell.array() * c.c_prev.middleCols(col, batch).array() * f * (T(1) - f)).matrix();
-    dx.middleRows(2 * H, H) = (d_cell.array() * i * (T(1) - gg.square())).matrix();
-    dx.bottomRows(H) = (carry.array() * cell_tanh * o * (T(1) - o)).matrix();
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      if (mask(t, b) == T(0)) {
-        dx.col(b).setZero();  // padding: h and c pass through untouched
-      } else {
-        cell_carry.col(b) = (d_cell.col(b).array() * f.col(b)).matrix();
-        carry.col(b).setZero();  // h_prev reaches h only through wh
-      }
+}
+
+template <class T>
+void lstm_backward_step(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, Eigen::Index s,
+                        RecurrentCache<T>& c) {
+  const Eigen::Index H = w.hidden(), batch = c.batch;
+  const auto [t, col, prev] = recurrence_step(s, c.steps, batch, c.reverse);
+  auto carry = c.d_carry.leftCols(batch);
+  auto cell_carry = c.d_cell_carry.leftCols(batch);
+  carry += d_out.middleCols(col, batch);  // dh: total gradient of this step's output
+  const auto gates = c.gates.middleCols(col, batch);
+  const auto i = gates.topRows(H).array();
+  const auto f = gates.middleRows(H, H).array();
+  const auto gg = gates.middleRows(2 * H, H).array();
+  const auto o = gates.bottomRows(H).array();
+  const auto cell_tanh = c.cell_tanh.middleCols(col, batch).array();
+  auto d_cell = c.d_cell.leftCols(batch);
+  d_cell = (cell_carry.array() + carry.array() * o * (T(1) - cell_tanh.square())).matrix();
+  // Gradients of the pre-activations.
+  auto dx = c.d_xproj.middleCols(col, batch);
+  dx.topRows(H) = (d_cell.array() * gg * i * (T(1) - i)).matrix();
+  dx.middleRows(H, H) = (d_cell.array() * c.c_prev.middleCols(col, batch).array() * f * (T(1) - f)).matrix();
+  dx.middleRows(2 * H, H) = (d_cell.array() * i * (T(1) - gg.square())).matrix();
+  dx.bottomRows(H) = (carry.array() * cell_tanh * o * (T(1) - o)).matrix();
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    if (mask(t, b) == T(0)) {
+      dx.col(b).setZero();  // padding: h and c pass through untouched
+    } else {
+      cell_carry.col(b) = (d_cell.col(b).array() * f.col(b)).matrix();
+      carry.col(b).setZero();  // h_prev reaches h only through wh
     }
-    c.wh_t.multiply(dx, static_cast<int>(batch), carry, true);
   }
+  c.wh_t.multiply(dx, static_cast<int>(batch), carry, true);
+}
+
+template <class T>
+void lstm_backward_end(RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+  const Eigen::Index batch = c.batch, n = c.steps * batch;
   c.d_h0.leftCols(batch) = c.d_carry.leftCols(batch);
   c.d_c0.leftCols(batch) = c.d_cell_carry.leftCols(batch);
   g.wh.noalias() += c.d_xproj.leftCols(n) * c.h_prev.leftCols(n).transpose();
   g.bh += c.d_xproj.leftCols(n).rowwise().sum();
+}
+
+template <class T>
+void lstm_backward_recur(const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out,
+                         const Mat<T>* d_cell_final, RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+  lstm_backward_begin(w, d_cell_final, c);
+  for (Eigen::Index s = c.steps - 1; s >= 0; --s) lstm_backward_step(w, mask, d_out, s, c);
+  lstm_backward_end(c, g);
 }
 
 // ---------------------------------------------------------------- attention
@@ -403,6 +459,22 @@ struct AttentionCache {
   Mat<T> d_scores;
 };
 
+// Column j of a: scores in, the softmax over batch item b's unmasked source
+// positions out (masked ones get 0).
+template <class T>
+void masked_softmax_column(Mat<T>& a, Eigen::Index j, const Mat<T>& src_mask, Eigen::Index b, Eigen::Index src_steps) {
+  T best = -std::numeric_limits<T>::infinity();
+  for (Eigen::Index i = 0; i < src_steps; ++i)
+    if (src_mask(i, b) != T(0)) best = std::max(best, a(i, j));
+  T sum = 0;
+  for (Eigen::Index i = 0; i < src_steps; ++i) {
+    const T v = src_mask(i, b) != T(0) ? std::exp(a(i, j) - best) : T(0);
+    a(i, j) = v;
+    sum += v;
+  }
+  a.col(j) /= sum;
+}
+
 template <class T>
 void attention_forward(const Mat<T>& enc, const Mat<T>& src_mask, Eigen::Index src_steps, const Mat<T>& dec,
                        Eigen::Index tgt_steps, Eigen::Index batch, AttentionCache<T>& c, Mat<T>& context) {
@@ -415,18 +487,7 @@ void attention_forward(const Mat<T>& enc, const Mat<T>& src_mask, Eigen::Index s
     auto e = batch_item(enc, src_steps, batch, b);
     auto d = batch_item(dec, tgt_steps, batch, b);
     a.noalias() = e.transpose() * d;
-    for (Eigen::Index j = 0; j < tgt_steps; ++j) {
-      T best = -std::numeric_limits<T>::infinity();
-      for (Eigen::Index i = 0; i < src_steps; ++i)
-        if (src_mask(i, b) != T(0)) best = std::max(best, a(i, j));
-      T sum = 0;
-      for (Eigen::Index i = 0; i < src_steps; ++i) {
-        const T v = src_mask(i, b) != T(0) ? std::exp(a(i, j) - best) : T(0);
-        a(i, j) = v;
-        sum += v;
-      }
-      a.col(j) /= sum;
-    }
+    for (Eigen::Index j = 0; j < tgt_steps; ++j) masked_softmax_column(a, j, src_mask, b, src_steps);
     auto ctx = batch_item(context, tgt_steps, batch, b);
     ctx.noalias() = e * a;
   }
@@ -458,32 +519,90 @@ void attention_backward(const Mat<T>& enc, Eigen::Index src_steps, const Mat<T>&
   }
 }
 
+// attention_forward and attention_backward for target step t alone, for a
+// decoder that needs each step's context before it runs the next (input
+// feeding). The forward pass at t == 0 sizes the cache and context for all
+// tgt_steps; the backward pass runs t = tgt_steps - 1, ..., 0.
+template <class T>
+void attention_step_forward(const Mat<T>& enc, const Mat<T>& src_mask, Eigen::Index src_steps, const Mat<T>& dec,
+                            Eigen::Index t, Eigen::Index tgt_steps, Eigen::Index batch, AttentionCache<T>& c,
+                            Mat<T>& context) {
+  if (t == 0) {
+    reserve(context, enc.rows(), tgt_steps * batch);
+    if (static_cast<Eigen::Index>(c.weights.size()) < batch) c.weights.resize(static_cast<std::size_t>(batch));
+    for (Eigen::Index b = 0; b < batch; ++b) c.weights[static_cast<std::size_t>(b)].resize(src_steps, tgt_steps);
+  }
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    Mat<T>& a = c.weights[static_cast<std::size_t>(b)];
+    auto e = batch_item(enc, src_steps, batch, b);
+    a.col(t).noalias() = e.transpose() * dec.col(t * batch + b);
+    masked_softmax_column(a, t, src_mask, b, src_steps);
+    context.col(t * batch + b).noalias() = e * a.col(t);
+  }
+}
+
+template <class T>
+void attention_step_backward(const Mat<T>& enc, Eigen::Index src_steps, const Mat<T>& dec, Eigen::Index t,
+                             Eigen::Index batch, const Mat<T>& d_context, AttentionCache<T>& c, Mat<T>& d_enc,
+                             Mat<T>& d_dec) {
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    const Mat<T>& a = c.weights[static_cast<std::size_t>(b)];
+    const Eigen::Index j = t * batch + b;
+    auto e = batch_item(enc, src_steps, batch, b);
+    auto de = batch_item(d_enc, src_steps, batch, b);
+    c.d_weights.resize(src_steps, 1);
+    c.d_weights.noalias() = e.transpose() * d_context.col(j);
+    de.noalias() += d_context.col(j) * a.col(t).transpose();
+    const T dot = a.col(t).dot(c.d_weights.col(0));  // softmax backward, as attention_backward
+    c.d_scores = (a.col(t).array() * (c.d_weights.col(0).array() - dot)).matrix();
+    de.noalias() += dec.col(j) * c.d_scores.transpose();
+    d_dec.col(j).noalias() += e * c.d_scores;
+  }
+}
+
 // ---------------------------------------------------------------- attentional hidden layer
 
 // h_att = tanh(ws s + wc c + b): combines the decoder state with its context.
+// The _columns forms work on columns [first, first + n) of matrices already
+// large enough (input feeding combines one step at a time).
+template <class T>
+void combine_forward_columns(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const ConstMatMap<T>& bias,
+                             const Mat<T>& s, const Mat<T>& ctx, Eigen::Index first, Eigen::Index n, Mat<T>& out) {
+  auto o = out.middleCols(first, n);
+  o.noalias() = ws * s.middleCols(first, n);
+  o.noalias() += wc * ctx.middleCols(first, n);
+  o.colwise() += bias.col(0);
+  o = o.array().tanh().matrix();
+}
+
 template <class T>
 void combine_forward(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const ConstMatMap<T>& bias,
                      const Mat<T>& s, const Mat<T>& ctx, Eigen::Index n, Mat<T>& out) {
   reserve(out, ws.rows(), n);
-  out.leftCols(n).noalias() = ws * s.leftCols(n);
-  out.leftCols(n).noalias() += wc * ctx.leftCols(n);
-  out.leftCols(n).colwise() += bias.col(0);
-  out.leftCols(n) = out.leftCols(n).array().tanh().matrix();
+  combine_forward_columns(ws, wc, bias, s, ctx, 0, n, out);
 }
 
 // d_out is overwritten with the pre-activation gradient. Writes d_s and d_ctx.
 template <class T>
+void combine_backward_columns(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const Mat<T>& s, const Mat<T>& ctx,
+                              const Mat<T>& out, Eigen::Index first, Eigen::Index n, Mat<T>& d_out, MatMap<T>& g_ws,
+                              MatMap<T>& g_wc, MatMap<T>& g_b, Mat<T>& d_s, Mat<T>& d_ctx) {
+  auto d = d_out.middleCols(first, n);
+  d.array() *= T(1) - out.middleCols(first, n).array().square();
+  g_ws.noalias() += d * s.middleCols(first, n).transpose();
+  g_wc.noalias() += d * ctx.middleCols(first, n).transpose();
+  g_b += d.rowwise().sum();
+  d_s.middleCols(first, n).noalias() = ws.transpose() * d;
+  d_ctx.middleCols(first, n).noalias() = wc.transpose() * d;
+}
+
+template <class T>
 void combine_backward(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const Mat<T>& s, const Mat<T>& ctx,
                       const Mat<T>& out, Eigen::Index n, Mat<T>& d_out, MatMap<T>& g_ws, MatMap<T>& g_wc,
                       MatMap<T>& g_b, Mat<T>& d_s, Mat<T>& d_ctx) {
-  d_out.leftCols(n).array() *= T(1) - out.leftCols(n).array().square();
-  g_ws.noalias() += d_out.leftCols(n) * s.leftCols(n).transpose();
-  g_wc.noalias() += d_out.leftCols(n) * ctx.leftCols(n).transpose();
-  g_b += d_out.leftCols(n).rowwise().sum();
   reserve(d_s, s.rows(), n);
   reserve(d_ctx, ctx.rows(), n);
-  d_s.leftCols(n).noalias() = ws.transpose() * d_out.leftCols(n);
-  d_ctx.leftCols(n).noalias() = wc.transpose() * d_out.leftCols(n);
+  combine_backward_columns(ws, wc, s, ctx, out, 0, n, d_out, g_ws, g_wc, g_b, d_s, d_ctx);
 }
 
 // ---------------------------------------------------------------- output softmax + cross-entropy

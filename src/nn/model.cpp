@@ -101,6 +101,7 @@ void Model::Impl::prepare_inference() {
   combine_ws = detail::PackedMatrix(w.combine_ws);
   combine_wc = detail::PackedMatrix(w.combine_wc);
   out_w = detail::PackedMatrix(w.out_w);
+  dec_feed = s.input_feeding ? detail::PackedMatrix(w.dec_feed) : detail::PackedMatrix();
   enc_fwd_up_wh.clear();
   enc_bwd_up_wh.clear();
   enc_fwd_up_wx.clear();
@@ -158,7 +159,7 @@ Model Model::ensemble(std::vector<Model> members) {
     Impl& m = *members[k].impl_;
     const Hyperparameters &a = first.hyper, &b = m.hyper;
     if (a.embedding != b.embedding || a.hidden != b.hidden || a.bidirectional != b.bidirectional ||
-        a.layers != b.layers || a.cell != b.cell)
+        a.layers != b.layers || a.cell != b.cell || a.input_feeding != b.input_feeding)
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other hyperparameters");
     if (m.source.tokens() != first.source.tokens() || m.target.tokens() != first.target.tokens())
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other vocabularies");
@@ -354,6 +355,12 @@ class MemberDecoder {
     for (Mat<float>* mat : {&state_, &next_, &combined_}) mat->resize(H, K);
     for (Mat<float>* mat : {&cell_, &cell_next_}) mat->resize(lstm_ ? H : 0, K);
     for (Mat<float>* mat : {&xproj_, &hproj_, &hproj_parents_, &upper_xproj_}) mat->resize(G * H, K);
+    // Input feeding: each parent's last attentional vector (zero at the start).
+    if (s_.input_feeding) {
+      fed_.setZero(H, K);
+      fed_projection_.resize(G * H, K);
+      fed_xproj_.resize(G * H, K);
+    }
     scores_.resize(Tx, K);
     logits_.resize(s_.tgt_vocab, K);
     state_.col(0) = layer_h0[0];
@@ -374,7 +381,18 @@ class MemberDecoder {
   void step(const int* last_token, int n, int parents, const int* parent_of) {
     const int L = L_;
     const int Tx = Tx_;
-    decoder_step(detail::recurrent_weights(w_.dec), m_.dec_wh, m_.dec_table, last_token, n, state_, cell_, parents,
+    const Mat<float>* first_table = &m_.dec_table;
+    const int* first_columns = last_token;
+    if (s_.input_feeding) {
+      // The first layer's input projection: the token's plus wf times the
+      // parent's attentional vector, looked up by hypothesis.
+      m_.dec_feed.multiply(fed_, parents, fed_projection_);
+      for (int k = 0; k < n; ++k)
+        fed_xproj_.col(k) = m_.dec_table.col(last_token[k]) + fed_projection_.col(parent_of ? parent_of[k] : k);
+      first_table = &fed_xproj_;
+      first_columns = position_.data();
+    }
+    decoder_step(detail::recurrent_weights(w_.dec), m_.dec_wh, *first_table, first_columns, n, state_, cell_, parents,
                  parent_of, next_, cell_next_);
     for (int l = 1; l < L; ++l) {
       const auto i = static_cast<std::size_t>(l - 1);
@@ -408,6 +426,7 @@ class MemberDecoder {
   void keep(int slot, int from) {
     state_.col(slot) = next_.col(from);
     for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L_); ++i) upper_state_[i].col(slot) = upper_next_[i].col(from);
+    if (s_.input_feeding) fed_.col(slot) = combined_.col(from);
     if (!lstm_) return;
     cell_.col(slot) = cell_next_.col(from);
     for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(L_); ++i) upper_cell_[i].col(slot) = upper_cell_next_[i].col(from);
@@ -435,6 +454,7 @@ class MemberDecoder {
   Mat<float> state_, next_, cell_, cell_next_, xproj_, hproj_, hproj_parents_, scores_, combined_, logits_,
       upper_xproj_;
   std::vector<Mat<float>> upper_state_, upper_next_, upper_cell_, upper_cell_next_;
+  Mat<float> fed_, fed_projection_, fed_xproj_;  // input feeding only
 };
 
 // log sum exp of a column of logits, the same bits on every CPU.

@@ -25,6 +25,7 @@ struct Model::Impl {
   // The matrices applied at every decoding step, packed for few-vector products.
   // (combine_wc multiplies the encoder states once per utterance.)
   detail::PackedMatrix enc_fwd_wh, enc_bwd_wh, dec_wh, combine_ws, combine_wc, out_w;
+  detail::PackedMatrix dec_feed;  // input feeding only
   // Layers 1.. (index l - 1): recurrent and input weights (the encoder's
   // inputs are the layer below once per utterance, the decoder's a few
   // vectors per step).
@@ -38,7 +39,7 @@ struct Model::Impl {
 
   detail::Shapes shapes() const {
     return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
-                          hyper.layers, hyper.cell};
+                          hyper.layers, hyper.cell, hyper.input_feeding};
   }
   detail::WeightViews<float> weights() const {
     return detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes());

@@ -40,6 +40,7 @@ struct Shapes {
   bool bidirectional = false;
   int layers = 1;  // stacked recurrent layers, in the encoder and in the decoder
   Cell cell = Cell::gru;
+  bool input_feeding = false;  // decoder layer 0 also reads the previous attentional vector
   int gates() const { return cell == Cell::lstm ? 4 : 3; }  // gate blocks per recurrent weight matrix
   int encoder_hidden() const { return bidirectional ? hidden / 2 : hidden; }
   int encoder_output() const { return bidirectional ? 2 * encoder_hidden() : encoder_hidden(); }
@@ -79,6 +80,8 @@ inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
     t.insert(t.end(), {{"dec." + n + ".wx", gd, h}, {"dec." + n + ".wh", gd, h}, {"dec." + n + ".bx", gd, 1},
                        {"dec." + n + ".bh", gd, 1}});
   }
+  // Input feeding's weights on the previous attentional vector, after everything else.
+  if (s.input_feeding) t.push_back({"dec.wf", gd, h});
   return t;
 }
 
@@ -101,6 +104,7 @@ struct Views {
   MapType out_w{nullptr, 0, 0}, out_b{nullptr, 0, 0};
   // Layers 1.. (4 tensors each, as enc_fwd): layer l at index 4 * (l - 1).
   std::vector<MapType> enc_fwd_up, enc_bwd_up, dec_up;
+  MapType dec_feed{nullptr, 0, 0};  // with input feeding only
 };
 
 template <class T, class MapType, class Ptr>
@@ -127,6 +131,7 @@ Views<T, MapType> bind_views(Ptr data, const Shapes& s) {
     if (s.bidirectional) next(v.enc_bwd_up);
     next(v.dec_up);
   }
+  if (s.input_feeding) new (&v.dec_feed) MapType(data, shapes[i].rows, shapes[i].cols);
   return v;
 }
 
@@ -209,6 +214,56 @@ void backward_recur(Cell cell, const RecurrentWeights<T>& w, const Mat<T>& mask,
     lstm_backward_recur(w, mask, d_out, d_cell_final, c, g);
   } else {
     gru_backward_recur(w, mask, d_out, c, g);
+  }
+}
+
+// The same in parts (see gru_recur_begin), for the step-by-step decoder of
+// input feeding.
+template <class T>
+void recur_begin(Cell cell, const RecurrentWeights<T>& w, Eigen::Index steps, Eigen::Index batch, bool reverse,
+                 RecurrentCache<T>& c) {
+  if (cell == Cell::lstm) {
+    lstm_recur_begin(w, steps, batch, reverse, c);
+  } else {
+    gru_recur_begin(w, steps, batch, reverse, c);
+  }
+}
+
+template <class T>
+void recur_step(Cell cell, const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& h0, const Mat<T>& c0,
+                Eigen::Index s, RecurrentCache<T>& c) {
+  if (cell == Cell::lstm) {
+    lstm_recur_step(w, mask, h0, c0, s, c);
+  } else {
+    gru_recur_step(w, mask, h0, s, c);
+  }
+}
+
+template <class T>
+void backward_begin(Cell cell, const RecurrentWeights<T>& w, const Mat<T>* d_cell_final, RecurrentCache<T>& c) {
+  if (cell == Cell::lstm) {
+    lstm_backward_begin(w, d_cell_final, c);
+  } else {
+    gru_backward_begin(w, c);
+  }
+}
+
+template <class T>
+void backward_step(Cell cell, const RecurrentWeights<T>& w, const Mat<T>& mask, const Mat<T>& d_out, Eigen::Index s,
+                   RecurrentCache<T>& c) {
+  if (cell == Cell::lstm) {
+    lstm_backward_step(w, mask, d_out, s, c);
+  } else {
+    gru_backward_step(w, mask, d_out, s, c);
+  }
+}
+
+template <class T>
+void backward_end(Cell cell, RecurrentCache<T>& c, RecurrentGrads<T>& g) {
+  if (cell == Cell::lstm) {
+    lstm_backward_end(c, g);
+  } else {
+    gru_backward_end(c, g);
   }
 }
 
@@ -319,45 +374,123 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   }
 
   // Decoder, attention, combination, output.
-  for (int l = 0; l < L; ++l) {
-    const RecurrentWeights<T> dec = dec_w(l);
-    if (l == 0) {
-      project_inputs(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
-    } else {
-      recurrent_project(dec, dec_c(l - 1).out, ny, dec_c(l));
+  const bool dropped = drop.combined.size() > 0;
+  if (!s.input_feeding) {
+    for (int l = 0; l < L; ++l) {
+      const RecurrentWeights<T> dec = dec_w(l);
+      if (l == 0) {
+        project_inputs(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
+      } else {
+        recurrent_project(dec, dec_c(l - 1).out, ny, dec_c(l));
+      }
+      recur(s.cell, dec, batch.tgt_mask, dec_h0(l), dec_c0(l), Ty, B, false, dec_c(l));
     }
-    recur(s.cell, dec, batch.tgt_mask, dec_h0(l), dec_c0(l), Ty, B, false, dec_c(l));
+    const Mat<T>& dec_top = dec_c(L - 1).out;
+    attention_forward(ws.enc_out, batch.src_mask, Tx, dec_top, Ty, B, ws.attention, ws.context);
+    combine_forward(w.combine_ws, w.combine_wc, w.combine_b, dec_top, ws.context, ny, ws.combined);
+    if (dropped) {
+      reserve(ws.combined_dropped, H, ny);
+      ws.combined_dropped.leftCols(ny) = ws.combined.leftCols(ny);
+      dropout_apply(ws.combined_dropped, ny, drop.combined);
+    }
+  } else {
+    // Input feeding (Luong et al. 2015): decoder layer 0 also reads the
+    // previous step's attentional vector (after dropout, as the output layer
+    // sees it; zero before the first step), so the decoder layers, attention
+    // and combination run one step at a time.
+    project_inputs(dec_w(0), w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.dec_table, ws.dec);
+    for (int l = 0; l < L; ++l) {
+      recur_begin(s.cell, dec_w(l), Ty, B, false, dec_c(l));
+      if (l > 0) reserve(dec_c(l).xproj, dec_w(l).wx.rows(), ny);
+    }
+    reserve(ws.combined, H, ny);
+    if (dropped) reserve(ws.combined_dropped, H, ny);
+    const Mat<T>& fed = dropped ? ws.combined_dropped : ws.combined;
+    const Mat<T>& dec_top = dec_c(L - 1).out;
+    for (Eigen::Index t = 0; t < Ty; ++t) {
+      const Eigen::Index col = t * B;
+      if (t > 0) ws.dec.xproj.middleCols(col, B).noalias() += w.dec_feed * fed.middleCols(col - B, B);
+      recur_step(s.cell, dec_w(0), batch.tgt_mask, dec_h0(0), dec_c0(0), t, ws.dec);
+      for (int l = 1; l < L; ++l) {
+        const RecurrentWeights<T> dec = dec_w(l);
+        auto xp = dec_c(l).xproj.middleCols(col, B);
+        xp.noalias() = dec.wx * dec_c(l - 1).out.middleCols(col, B);
+        xp.colwise() += dec.bx.col(0);
+        recur_step(s.cell, dec, batch.tgt_mask, dec_h0(l), dec_c0(l), t, dec_c(l));
+      }
+      attention_step_forward(ws.enc_out, batch.src_mask, Tx, dec_top, t, Ty, B, ws.attention, ws.context);
+      combine_forward_columns(w.combine_ws, w.combine_wc, w.combine_b, dec_top, ws.context, col, B, ws.combined);
+      if (dropped)
+        ws.combined_dropped.middleCols(col, B) =
+            (ws.combined.middleCols(col, B).array() * drop.combined.middleCols(col, B).array()).matrix();
+    }
   }
   const Mat<T>& dec_top = dec_c(L - 1).out;
-  attention_forward(ws.enc_out, batch.src_mask, Tx, dec_top, Ty, B, ws.attention, ws.context);
-  combine_forward(w.combine_ws, w.combine_wc, w.combine_b, dec_top, ws.context, ny, ws.combined);
-  if (drop.combined.size() > 0) {
-    reserve(ws.combined_dropped, H, ny);
-    ws.combined_dropped.leftCols(ny) = ws.combined.leftCols(ny);
-    dropout_apply(ws.combined_dropped, ny, drop.combined);
-  }
-  const Mat<T>& output_input = drop.combined.size() > 0 ? ws.combined_dropped : ws.combined;
+  const Mat<T>& output_input = dropped ? ws.combined_dropped : ws.combined;
   const T loss = softmax_xent_forward_backward(w.out_w, w.out_b, output_input, ny, batch.tgt_out,
                                                batch.tgt_weight, ws.output, g.out_w, g.out_b, ws.d_combined);
 
   // Backward.
-  if (drop.combined.size() > 0) dropout_apply(ws.d_combined, ny, drop.combined);
-  combine_backward(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, ny, ws.d_combined,
-                   g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
   reserve(ws.d_enc_out, H, nx);
   ws.d_enc_out.leftCols(nx).setZero();
-  attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
-  const Mat<T>* d_dec = &ws.d_dec_out;
-  for (int l = L - 1; l >= 0; --l) {
-    const RecurrentWeights<T> dec = dec_w(l);
-    RecurrentGrads<T> g_dec = l == 0 ? recurrent_grads(g.dec) : recurrent_grads(g.dec_up, l);
-    backward_recur<T>(s.cell, dec, batch.tgt_mask, *d_dec, nullptr, dec_c(l), g_dec);
-    if (l == 0) {
-      project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
-                              g_dec, g.tgt_embedding);
-    } else {
-      recurrent_backward_project(dec, dec_c(l - 1).out, dec_c(l), g_dec, ws.d_dec_layer[layer(l - 1)]);
-      d_dec = &ws.d_dec_layer[layer(l - 1)];
+  if (s.input_feeding) {
+    // Step by step, last to first: step t's attentional vector also gets the
+    // gradient of step t + 1's decoder input; each layer's output that of the
+    // layer above at the same step.
+    reserve(ws.d_dec_out, H, ny);
+    reserve(ws.d_context, H, ny);
+    ws.d_dec_out.leftCols(ny).setZero();
+    for (int l = 0; l < L; ++l) {
+      backward_begin<T>(s.cell, dec_w(l), nullptr, dec_c(l));
+      if (l < L - 1) reserve(ws.d_dec_layer[layer(l)], H, ny);
+    }
+    for (Eigen::Index t = Ty - 1; t >= 0; --t) {
+      const Eigen::Index col = t * B;
+      auto d_attentional = ws.d_combined.middleCols(col, B);
+      if (t < Ty - 1) d_attentional.noalias() += w.dec_feed.transpose() * ws.dec.d_xproj.middleCols(col + B, B);
+      if (dropped) d_attentional.array() *= drop.combined.middleCols(col, B).array();
+      combine_backward_columns(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, col, B, ws.d_combined,
+                               g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
+      attention_step_backward(ws.enc_out, Tx, dec_top, t, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
+      for (int l = L - 1; l >= 0; --l) {
+        const RecurrentWeights<T> dec = dec_w(l);
+        backward_step(s.cell, dec, batch.tgt_mask, l == L - 1 ? ws.d_dec_out : ws.d_dec_layer[layer(l)], t, dec_c(l));
+        if (l > 0)
+          ws.d_dec_layer[layer(l - 1)].middleCols(col, B).noalias() =
+              dec.wx.transpose() * dec_c(l).d_xproj.middleCols(col, B);
+      }
+    }
+    const Mat<T>& fed = dropped ? ws.combined_dropped : ws.combined;
+    if (Ty > 1) g.dec_feed.noalias() += ws.dec.d_xproj.middleCols(B, ny - B) * fed.leftCols(ny - B).transpose();
+    for (int l = L - 1; l >= 0; --l) {
+      const RecurrentWeights<T> dec = dec_w(l);
+      RecurrentGrads<T> g_dec = l == 0 ? recurrent_grads(g.dec) : recurrent_grads(g.dec_up, l);
+      backward_end(s.cell, dec_c(l), g_dec);
+      if (l == 0) {
+        project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
+                                g_dec, g.tgt_embedding);
+      } else {
+        g_dec.wx.noalias() += dec_c(l).d_xproj.leftCols(ny) * dec_c(l - 1).out.leftCols(ny).transpose();
+        g_dec.bx += dec_c(l).d_xproj.leftCols(ny).rowwise().sum();
+      }
+    }
+  } else {
+    if (dropped) dropout_apply(ws.d_combined, ny, drop.combined);
+    combine_backward(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, ny, ws.d_combined,
+                     g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
+    attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
+    const Mat<T>* d_dec = &ws.d_dec_out;
+    for (int l = L - 1; l >= 0; --l) {
+      const RecurrentWeights<T> dec = dec_w(l);
+      RecurrentGrads<T> g_dec = l == 0 ? recurrent_grads(g.dec) : recurrent_grads(g.dec_up, l);
+      backward_recur<T>(s.cell, dec, batch.tgt_mask, *d_dec, nullptr, dec_c(l), g_dec);
+      if (l == 0) {
+        project_inputs_backward(dec, w.tgt_embedding, batch.tgt_in, drop.tgt, ws.tgt_x, ws.d_tgt_x, ws.d_table, ws.dec,
+                                g_dec, g.tgt_embedding);
+      } else {
+        recurrent_backward_project(dec, dec_c(l - 1).out, dec_c(l), g_dec, ws.d_dec_layer[layer(l - 1)]);
+        d_dec = &ws.d_dec_layer[layer(l - 1)];
+      }
     }
   }
 

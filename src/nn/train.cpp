@@ -197,7 +197,8 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
-                              options.model.bidirectional, options.model.layers, options.model.cell};
+                              options.model.bidirectional, options.model.layers, options.model.cell,
+                              options.model.input_feeding};
   const std::size_t n_params = detail::parameter_count(shapes);
   std::mt19937_64 rng(options.seed);
   detail::FloatBuffer params(n_params);
@@ -425,6 +426,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   meta += "bidirectional=" + std::to_string(options.model.bidirectional) + "\n";
   meta += "hidden=" + std::to_string(options.model.hidden) + "\n";
   if (options.model.cell == Cell::lstm) meta += "cell=lstm\n";  // a GRU's metadata stays as it was
+  if (options.model.input_feeding) meta += "input_feeding=1\n";
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
   if (members > 1) meta += "ensemble=" + std::to_string(members) + "\n";
   if (held_out > 0) meta += "auto_dev=" + std::to_string(options.auto_dev) + "\n";

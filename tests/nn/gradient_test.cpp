@@ -332,9 +332,10 @@ TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
 }
 
 // The whole model on a tiny padded batch, dropout masks fixed.
-void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1, Cell cell = Cell::gru) {
+void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1, Cell cell = Cell::gru,
+                       bool input_feeding = false) {
   Rng rng;
-  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell};
+  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell, input_feeding};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
   Batch<double> batch;
   batch.size = 2;
@@ -374,7 +375,8 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
     return run(scratch);
   };
   const std::string what = std::string(bidirectional ? "bidirectional" : "unidirectional") + " model, " +
-                           std::to_string(layers) + " layers" + (cell == Cell::lstm ? ", LSTM" : ", GRU");
+                           std::to_string(layers) + " layers" + (cell == Cell::lstm ? ", LSTM" : ", GRU") +
+                           (input_feeding ? ", input feeding" : "");
   expect_gradient(what.c_str(), params.data(), params.size(), grad, loss);
 }
 
@@ -397,6 +399,14 @@ TEST(GradientCheck, WholeModelLstmUnidirectionalThreeLayers) { check_whole_model
 TEST(GradientCheck, WholeModelLstmBidirectionalTwoLayersEmbeddingDropout) {
   check_whole_model(true, true, 2, Cell::lstm);
 }
+// Input feeding: the attentional vector's path into the next decoder step
+// (through dropout, which the whole-model check always applies there).
+TEST(GradientCheck, WholeModelInputFeedingGru) { check_whole_model(true, false, 1, Cell::gru, true); }
+TEST(GradientCheck, WholeModelInputFeedingLstmEmbeddingDropout) { check_whole_model(true, true, 1, Cell::lstm, true); }
+TEST(GradientCheck, WholeModelInputFeedingGruUnidirectionalTwoLayers) {
+  check_whole_model(false, false, 2, Cell::gru, true);
+}
+TEST(GradientCheck, WholeModelInputFeedingLstmThreeLayers) { check_whole_model(true, false, 3, Cell::lstm, true); }
 
 }  // namespace
 }  // namespace nlbtc::nn::detail

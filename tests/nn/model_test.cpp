@@ -441,6 +441,19 @@ void put_u32(std::string& bytes, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
 }
 
+// The header's flags word sits at offset 26.
+std::uint32_t flags_of(const std::string& bytes) {
+  std::uint32_t flags = 0;
+  for (int i = 0; i < 4; ++i) flags |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[26 + i])) << (8 * i);
+  return flags;
+}
+
+// What loading `bytes` says once its flags word is `flags` (checksum fixed).
+std::string message_with_flags(std::string bytes, std::uint32_t flags) {
+  put_u32(bytes, 26, flags);
+  return message_of_loading(with_valid_checksum(bytes));
+}
+
 TEST(ModelFile, NewerFormatVersion) {
   std::string bytes = tiny_model().to_bytes();
   put_u32(bytes, 6, 7);
@@ -470,20 +483,13 @@ TEST(ModelFile, HugeSizesInAValidlyChecksummedHeaderDoNotAllocate) {
 // The layer count sits in bits 8-15 of the header's flags (offset 26), so a
 // one-layer file is exactly the first format's: flags 0 or 1 (bidirectional).
 TEST(ModelFile, LayerCountInTheFlagsWord) {
-  auto flags_of = [](const std::string& bytes) {
-    std::uint32_t flags = 0;
-    for (int i = 0; i < 4; ++i) flags |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[26 + i])) << (8 * i);
-    return flags;
-  };
   EXPECT_EQ(flags_of(tiny_model().to_bytes()), 1u);
   EXPECT_EQ(flags_of(two_layer_model().to_bytes()), 0x101u);
   std::string nine_layers = tiny_model().to_bytes();
   put_u32(nine_layers, 26, 0x801u);
   EXPECT_EQ(message_of_loading(with_valid_checksum(nine_layers)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
-  std::string unknown_flag = tiny_model().to_bytes();
-  put_u32(unknown_flag, 26, 0x5u);
-  EXPECT_EQ(message_of_loading(with_valid_checksum(unknown_flag)),
-            "model/robot.nlbtc: corrupt model: unknown model flags 0x4 (written by a newer nlbtc?) (at byte 30)");
+  EXPECT_EQ(message_with_flags(tiny_model().to_bytes(), 0x9u),
+            "model/robot.nlbtc: corrupt model: unknown model flags 0x8 (written by a newer nlbtc?) (at byte 30)");
 
   TrainOptions o = tiny_options();
   o.model.layers = Hyperparameters::kMaxLayers + 1;
@@ -695,9 +701,7 @@ TEST(Lstm, ForgetGateBiasStartsAtOne) {
 TEST(Lstm, FileRoundTripKeepsTheCellBytesAndPredictions) {
   const Model& model = tiny_lstm();
   const std::string bytes = model.to_bytes();
-  std::uint32_t flags = 0;
-  for (int i = 0; i < 4; ++i) flags |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[26 + i])) << (8 * i);
-  EXPECT_EQ(flags, 0x3u);
+  EXPECT_EQ(flags_of(bytes), 0x3u);
   EXPECT_EQ(version_of(bytes), 1u);
   const std::string path = temp_path("lstm.nlbtc");
   model.save(path);
@@ -708,21 +712,16 @@ TEST(Lstm, FileRoundTripKeepsTheCellBytesAndPredictions) {
   expect_same_decodes(model, loaded, 1);
   expect_same_decodes(model, loaded, 5);
   // The same file read as a GRU would have other tensor shapes: refused, not misread.
-  std::string as_gru = bytes;
-  put_u32(as_gru, 26, 0x1u);
-  EXPECT_EQ(message_of_loading(with_valid_checksum(as_gru)).rfind(
-                "model/robot.nlbtc: corrupt model: tensor enc_fwd.wx is 64x24, expected 48x24", 0),
-            0u)
-      << message_of_loading(with_valid_checksum(as_gru));
+  const std::string as_gru = message_with_flags(bytes, 0x1u);
+  EXPECT_EQ(as_gru.rfind("model/robot.nlbtc: corrupt model: tensor enc_fwd.wx is 64x24, expected 48x24", 0), 0u)
+      << as_gru;
 }
 
 TEST(Lstm, AFileWithFlagsThisReaderDoesNotKnowIsRefused) {
-  std::string bytes = tiny_lstm().to_bytes();
-  put_u32(bytes, 26, 0x3u | (1u << 7));
-  EXPECT_EQ(message_of_loading(with_valid_checksum(bytes)),
+  const std::string bytes = tiny_lstm().to_bytes();
+  EXPECT_EQ(message_with_flags(bytes, 0x3u | (1u << 7)),
             "model/robot.nlbtc: corrupt model: unknown model flags 0x80 (written by a newer nlbtc?) (at byte 30)");
-  put_u32(bytes, 26, 0x3u | (1u << 31) | (1u << 16));
-  EXPECT_EQ(message_of_loading(with_valid_checksum(bytes)),
+  EXPECT_EQ(message_with_flags(bytes, 0x3u | (1u << 31) | (1u << 16)),
             "model/robot.nlbtc: corrupt model: unknown model flags 0x80010000 (written by a newer nlbtc?) (at byte 30)");
 }
 
@@ -759,6 +758,66 @@ TEST(Lstm, ConstrainedDecodingOnlyEmitsAllowedTokens) {
     EXPECT_EQ(std::count(h.tokens.begin(), h.tokens.end(), say), 0);
     EXPECT_GE(h.tokens.size(), 2u);
   }
+}
+
+// ---------------------------------------------------------------- input feeding
+
+const Model& tiny_input_feeding() {
+  static const Model model = [] {
+    TrainOptions o = tiny_options();
+    o.model.input_feeding = true;
+    return train(kTiny, {}, o);
+  }();
+  return model;
+}
+
+TEST(InputFeeding, LearnsTheTinyCorpusGreedyAndBeam) {
+  const Model& model = tiny_input_feeding();
+  EXPECT_TRUE(model.hyperparameters().input_feeding);
+  EXPECT_NE(model.metadata().find("input_feeding=1\n"), std::string::npos) << model.metadata();
+  expect_tiny_corpus_learned_greedy_and_beam(model);
+}
+
+// The decoder feeds each hypothesis its own parent's attentional vector, as
+// the trainer feeds each step the one before: GRU and LSTM, one layer and two.
+TEST(InputFeeding, ForcedDecodingMatchesTrainingLoss) {
+  expect_forced_decoding_matches_training_loss(tiny_input_feeding());
+  TrainOptions o = tiny_options();
+  o.model.input_feeding = true;
+  o.model.cell = Cell::lstm;
+  o.epochs = 5;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+  o.model.layers = 2;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+  o.model.cell = Cell::gru;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+}
+
+// Bit 2 of the flags word; one more tensor (dec.wf) after all the others.
+TEST(InputFeeding, FileRoundTripKeepsTheFlagAndThePredictions) {
+  const Model& model = tiny_input_feeding();
+  const std::string bytes = model.to_bytes();
+  EXPECT_EQ(flags_of(bytes), 0x5u);
+  const Model loaded = Model::from_bytes(bytes, "feeding");
+  EXPECT_TRUE(loaded.hyperparameters().input_feeding);
+  EXPECT_EQ(loaded.to_bytes(), bytes);
+  expect_same_decodes(model, loaded, 1);
+  expect_same_decodes(model, loaded, 5);
+  const std::string without = message_with_flags(bytes, 0x1u);
+  EXPECT_EQ(without.rfind("model/robot.nlbtc: corrupt model: expected 19 tensors, found 20", 0), 0u) << without;
+  std::vector<Model> mixed;
+  mixed.push_back(Model::from_bytes(tiny_model().to_bytes(), "plain"));
+  mixed.push_back(Model::from_bytes(bytes, "feeding"));
+  EXPECT_THROW(Model::ensemble(std::move(mixed)), std::invalid_argument);
+}
+
+TEST(InputFeeding, SameSeedGivesIdenticalBytes) {
+  TrainOptions o = tiny_options();
+  o.model.input_feeding = true;
+  o.epochs = 3;
+  o.dropout = 0.5;
+  const std::string a = train(kTiny, {}, o).to_bytes();
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), a);
 }
 
 }  // namespace
