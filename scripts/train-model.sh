@@ -7,7 +7,7 @@
 # Default settings (Dong & Lapata 2016: hidden 200, dropout 0.5, RMSProp lr
 # 0.01 x0.98/epoch, batch 20, clip 5, 90 epochs; bidirectional encoder, chosen
 # on a 10% dev split of the seed training set), seed 1, 2 threads, one model
-# (`--ensemble 1`: the shipped model predates ensembles, now the default of
+# (`--ensemble 1 --cell gru`: the shipped model predates ensembles and LSTM cells, now the defaults of
 # `nlbtc train`). Training is deterministic for a given seed and thread count.
 #
 #   scripts/train-model.sh [BUILD_DIR] [extra nlbtc train flags]
@@ -23,4 +23,4 @@ exec "$build/nlbtc" train \
   --also data/generated/train.tsv \
   --normalize-text \
   --out model/robot.nlbtc \
-  --seed 1 --threads 2 --ensemble 1 "$@"
+  --seed 1 --threads 2 --ensemble 1 --cell gru "$@"

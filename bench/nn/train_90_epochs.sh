@@ -18,7 +18,7 @@ build=${1:-build}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 /usr/bin/time -f "wall %e s, peak RSS %M KB" -o "$out/time" \
-  "$build/nlbtc" train --train data/seed/train_data.txt --out "$out/model.nlbtc" --ensemble 1 "$@" 2> "$out/log" || {
+  "$build/nlbtc" train --train data/seed/train_data.txt --out "$out/model.nlbtc" --ensemble 1 --cell gru "$@" 2> "$out/log" || {
   cat "$out/log" >&2
   exit 1
 }

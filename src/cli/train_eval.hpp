@@ -24,7 +24,9 @@ struct TrainCommand {
   int layers = 1;
   int embedding = 200;
   bool bidirectional = true;
-  std::string cell = "gru";      // gru or lstm
+  // lstm: ahead of gru on the dev splits of both corpora measured (README, issue 14); the library's
+  // Hyperparameters default stays gru, the cell of the shipped model and of older files.
+  std::string cell = "lstm";     // gru or lstm
   bool input_feeding = false;
   int batch = 20;
   double lr = 0.01;

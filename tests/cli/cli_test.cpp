@@ -437,6 +437,8 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   EXPECT_NE(trained.err.find(train + ":9:1: error: expected \"utterance<TAB>logical form\""), std::string::npos)
       << trained.err;
+  // The default cell (issue 14: ahead on the GeoQuery and robot dev splits) is recorded in the model's metadata.
+  EXPECT_NE(nlbtc::read_file(path("geo.nlbtc")).find("cell=lstm\n"), std::string::npos);
 
   const std::string test = write("test.tsv",
                                  "what is the capital of s0\t( capital:c s0 )\n"
