@@ -801,10 +801,14 @@ std::optional<std::string_view> unit_of(std::string_view word) {
 }
 
 void fix_typos(std::vector<Item>& items, std::vector<TextError>& notes) {
-  bool previous_structural = true;  // the start of the line counts as a clause start
+  // A value (number, quoted text, placeholder) counts as structural context, as
+  // the start of the line does: canonicalize() may insert words such as "in the
+  // x direction" right after a value, and the next word's fix must not depend on
+  // whether that has happened yet, or normalizing twice would differ from once.
+  bool previous_structural = true;
   for (Item& item : items) {
-    if (item.kind != ItemKind::Word) {
-      previous_structural = item.kind != ItemKind::Quoted;
+    if (item.kind != ItemKind::Word || is_placeholder_text(item.text)) {
+      previous_structural = true;
       continue;
     }
     const std::string& word = item.text;

@@ -167,6 +167,18 @@ TEST(Canonical, TyposAreFixedWithANote) {
   EXPECT_EQ(anonymize("fidn the buoy").utterance.joined(), "find the s0");
 }
 
+// Found by fuzz_text_stage: "move s0" gains "in the x direction" on the first
+// normalization, and the typo after it used to be fixed only on the second.
+TEST(Canonical, ATypoAfterAValueIsFixedOnTheFirstNormalization) {
+  const std::string once = normalize_anonymized("move s0 fosward s1 then go rigosward ht s2");
+  EXPECT_EQ(once, "move s0 in the x direction s1 then go rigosward ht s2");
+  EXPECT_EQ(normalize_anonymized(once), once);
+  const AnonymizeResult quoted = anonymize("say \"hi\" mvoe 2 m forward");
+  EXPECT_EQ(quoted.utterance.joined(), "say s0 move s1 in the x direction");
+  ASSERT_EQ(quoted.notes.size(), 1u);
+  EXPECT_EQ(quoted.notes[0].message, "read \"mvoe\" as \"move\"");
+}
+
 std::vector<std::string> groups_of(const Utterance& utterance) {
   std::vector<std::string> out;
   for (const ClauseGroup& group : utterance.groups) {
