@@ -2,7 +2,7 @@
 // word error rate against the reference words, the real-time factor (CPU time
 // of recognition / audio duration, one thread) and peak memory.
 //
-//   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--out HEARD.tsv]
+//   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--noise-floor DB] [--out HEARD.tsv]
 //                [--alternatives N [--alternatives-out ALL.tsv]]
 //   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
 //   speech_bench --spoken-form-with-pauses      the same with "," where a speaker pauses (commas, semicolons)
@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     else if (flag == "--list") list_path = value;
     else if (flag == "--out") out_path = value;
     else if (flag == "--min-confidence") options.min_confidence = std::stod(value);
+    else if (flag == "--noise-floor") options.noise_floor_db = std::stod(value);
     else if (flag == "--alternatives") options.alternatives = std::stoi(value);
     else if (flag == "--alternatives-out") all_path = value;
     else if (flag == "--setting") {

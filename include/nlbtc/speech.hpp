@@ -44,6 +44,17 @@ Audio decode_wav(std::string_view bytes, std::string_view name);
 // 16-bit mono 16 kHz WAV bytes of `audio` (tests, --mic recordings).
 std::string encode_wav(const Audio& audio);
 
+// `audio` with white noise added up to a floor `below_db` decibels under its
+// overall level, unless its quietest frames (the 10th percentile of 20 ms
+// frames) are already that loud. The en-us acoustic model was trained on
+// recorded speech, which always has a noise floor; synthesized voices, and
+// microphones whose noise suppression gates pauses to digital silence, have
+// none, and the model then hears whole phrases wrong (espeak-ng's formant
+// voices: 26-54% word errors, 8-23% with the floor: README "How well it
+// hears"). Deterministic: the noise comes from a fixed seed. below_db <= 0:
+// `audio` unchanged.
+Audio with_noise_floor(const Audio& audio, double below_db);
+
 // Why nothing is compiled from some audio.
 enum class Hearing {
   Command,        // words heard with enough confidence
@@ -88,6 +99,7 @@ struct RecognizerOptions {
   std::string language_model;  // ARPA file (nlbtc speech-model); required
   std::string dictionary;      // its pronunciations; required
   double min_confidence = 0.2; // below it a transcript is Hearing::LowConfidence
+  double noise_floor_db = 28;  // with_noise_floor before decoding; 0: off (chosen on espeak-ng voices: bench/speech)
   int alternatives = 1;        // how many distinct hypotheses (N-best) a Transcript lists, 1..64
   // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "nlbtc/speech.hpp"
 
 namespace CLI {
 class App;
@@ -25,6 +26,7 @@ struct ListenCommand {
   std::string dictionary;      // empty: beside the model (robot.dic)
   std::string acoustic_model;  // empty: PocketSphinx's en-us
   double min_confidence = 0.2;
+  double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   int alternatives = 10;  // N-best hypotheses judged by the compiler
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing

@@ -21,6 +21,9 @@ void add_speech_options(CLI::App& serve, ServeCommand& command) {
   serve.add_option("--min-confidence", command.min_confidence, "below this confidence (0-1) nothing heard is used")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  serve.add_option("--noise-floor", command.noise_floor_db, "white noise up to a floor this many dB under the recording's level, as a real room has (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 60.0));
   serve.add_option("--alternatives", command.alternatives,
                    "hypotheses of the recognizer the compiler chooses among (as nlbtc listen)")
       ->capture_default_str()
@@ -39,6 +42,7 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
   }
   speech::RecognizerOptions options;
   options.min_confidence = command.min_confidence;
+  options.noise_floor_db = command.noise_floor_db;
   options.alternatives = command.alternatives;
   speech::SpeechModelPaths paths{command.speech_lm, command.speech_dict};
   if (!compiler.model_path().empty()) paths = speech::speech_model_paths(paths, compiler.model_path());

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "nlbtc/speech.hpp"
 #include "nlbtc/server.hpp"
 
 namespace nlbtc::cli {
@@ -20,6 +21,7 @@ struct ServeCommand {
   bool speech = true;
   std::string speech_lm, speech_dict;
   double min_confidence = 0.2;
+  double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   int alternatives = 10;  // N-best hypotheses the compiler chooses among (as nlbtc listen)
   std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;
 };

@@ -248,8 +248,9 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   ps_decoder_t* ps = decoder_->ps;
   // A new stream for every recording: the decoder's noise estimate (and its frame count) would otherwise carry
   // over from the previous call, and what a server hears would depend on what it heard before.
-  if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0 || ps_process_raw(ps, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
-      ps_end_utt(ps) < 0)
+  const Audio floored = with_noise_floor(audio, options_.noise_floor_db);
+  if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0 ||
+      ps_process_raw(ps, floored.samples.data(), floored.samples.size(), FALSE, TRUE) < 0 || ps_end_utt(ps) < 0)
     throw SpeechError("PocketSphinx failed while decoding the audio");
   std::int32_t score = 0;
   const char* best_words = ps_get_hyp(ps, &score);

@@ -1,7 +1,9 @@
 // The parts of speech input that do not need PocketSphinx.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include "nlbtc/speech.hpp"
 #include "silence.hpp"
@@ -23,6 +25,45 @@ std::optional<std::string> silence_problem(const Audio& audio) {
   }
   if (loudest < 100) return "no speech heard: the recording is silent";
   return std::nullopt;
+}
+
+Audio with_noise_floor(const Audio& audio, double below_db) {
+  if (below_db <= 0 || audio.samples.empty()) return audio;
+  double total = 0;
+  for (const std::int16_t s : audio.samples) total += static_cast<double>(s) * s;
+  const double level = std::sqrt(total / static_cast<double>(audio.samples.size()));
+  const double wanted = level * std::pow(10.0, -below_db / 20);
+  constexpr std::size_t kFrame = kSampleRate / 50;
+  std::vector<double> frame_levels;
+  for (std::size_t at = 0; at + kFrame <= audio.samples.size(); at += kFrame) {
+    double energy = 0;
+    for (std::size_t i = at; i < at + kFrame; ++i) energy += static_cast<double>(audio.samples[i]) * audio.samples[i];
+    frame_levels.push_back(std::sqrt(energy / kFrame));
+  }
+  double floor = 0;
+  if (!frame_levels.empty()) {
+    const auto tenth = frame_levels.begin() + static_cast<std::ptrdiff_t>(frame_levels.size() / 10);
+    std::nth_element(frame_levels.begin(), tenth, frame_levels.end());
+    floor = *tenth;
+  }
+  const double missing = wanted * wanted - floor * floor;
+  if (missing < 0.25) return audio;  // under half a least significant bit
+  // Uniform noise of that RMS: half-width sqrt(3) times it. splitmix64 from a fixed seed.
+  const double half_width = std::sqrt(3 * missing);
+  std::uint64_t state = 0x6e6c6274636e6f69ULL;
+  const auto next_unit = [&state] {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
+  };
+  Audio out = audio;
+  for (std::int16_t& s : out.samples) {
+    const double noisy = std::round(s + (2 * next_unit() - 1) * half_width);
+    s = static_cast<std::int16_t>(std::clamp(noisy, -32768.0, 32767.0));
+  }
+  return out;
 }
 
 Transcript choose(const Transcript& heard, std::size_t k, double min_confidence) {

@@ -72,6 +72,16 @@ TEST_F(Listen, AClearlyHeardCommandIsSureDespiteHomophones) {
   EXPECT_EQ(r.out, "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");
 }
 
+// espeak-ng's default voice is a formant synthesizer: no noise at all between its harmonics, unlike any
+// recording the acoustic model was trained on. Heard as it is, this command was "go grab three feet" (a tree
+// grabbing an object named "3 feet"); with the noise floor listen adds (with_noise_floor) it is heard right.
+TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
+  const std::string wav = say("go back three feet", "en-us", 155);
+  expect_heard(wav, "go back three feet", "( seq ( move ( back lambda ( $0 ( 3 ft ) ) ) ) )\n");
+  const RunResult without = listen(wav + " --noise-floor 0 --emit lf");
+  EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: go back three feet") << without.err;
+}
+
 TEST_F(Listen, OtherRatesAreResampled) {
   const std::string wav = say("go forward five meters", "en-us+klatt2", 140, 22050);
   const RunResult r = listen(wav + " --emit lf");

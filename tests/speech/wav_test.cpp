@@ -131,6 +131,60 @@ TEST(Wav, OverlongRecordingsAreRefused) {
   EXPECT_EQ(message_of(wav(1, 1, 8000, 16, data)), "in.wav: the recording is 121 s long; at most 120 s is recognized");
 }
 
+double rms(const std::vector<std::int16_t>& samples, std::size_t begin, std::size_t end) {
+  double energy = 0;
+  for (std::size_t i = begin; i < end; ++i) energy += static_cast<double>(samples[i]) * samples[i];
+  return std::sqrt(energy / static_cast<double>(end - begin));
+}
+
+// Half a second of digital silence, then a second of a 440 Hz tone, as a synthesized voice gives.
+Audio tone_after_silence(double amplitude, double noise = 0) {
+  Audio audio;
+  for (int i = 0; i < 24000; ++i) {
+    const double tone = i < 8000 ? 0 : amplitude * std::sin(2 * 3.14159265358979 * 440 * i / 16000.0);
+    const double hiss = noise * ((i * 7919 % 2003) / 1001.0 - 1);  // a fixed pseudo-noise, mean about 0
+    audio.samples.push_back(static_cast<std::int16_t>(std::lround(tone + hiss)));
+  }
+  return audio;
+}
+
+TEST(NoiseFloor, SilenceGetsNoiseTheGivenDecibelsUnderTheLevel) {
+  const Audio clean = tone_after_silence(10000);
+  const Audio floored = with_noise_floor(clean, 22);
+  ASSERT_EQ(floored.samples.size(), clean.samples.size());
+  const double level = rms(clean.samples, 0, clean.samples.size());
+  const double floor_db = 20 * std::log10(rms(floored.samples, 0, 8000) / level);
+  EXPECT_NEAR(floor_db, -22.0, 0.3);
+  // The tone is still there, under the same noise.
+  const double tone_db = 20 * std::log10(rms(floored.samples, 8000, 24000) / rms(clean.samples, 8000, 24000));
+  EXPECT_NEAR(tone_db, 0.0, 0.2);
+  // Deterministic: the same audio gets the same noise.
+  EXPECT_EQ(with_noise_floor(clean, 22).samples, floored.samples);
+}
+
+TEST(NoiseFloor, ARecordingWithARoomsNoiseIsLeftAsItIs) {
+  const Audio roomy = tone_after_silence(10000, 1500);  // quietest frames about -17 dB under the level
+  EXPECT_EQ(with_noise_floor(roomy, 22).samples, roomy.samples);
+  const Audio clean = tone_after_silence(10000);
+  EXPECT_EQ(with_noise_floor(clean, 0).samples, clean.samples);
+  EXPECT_EQ(with_noise_floor(Audio{}, 22).samples, std::vector<std::int16_t>{});
+}
+
+TEST(NoiseFloor, LoudSamplesClipInsteadOfWrappingAround) {
+  Audio loud;
+  for (int i = 0; i < 16000; ++i) loud.samples.push_back(i % 2 ? 32767 : -32768);
+  for (int i = 0; i < 16000; ++i) loud.samples.push_back(0);
+  const Audio floored = with_noise_floor(loud, 6);  // noise of up to about +-20,000 on full-scale samples
+  int clipped_high = 0, clipped_low = 0;
+  for (int i = 0; i < 16000; ++i) {
+    EXPECT_EQ(floored.samples[i] > 0, i % 2 == 1) << "sample " << i << " wrapped around: " << floored.samples[i];
+    clipped_high += floored.samples[i] == 32767;
+    clipped_low += floored.samples[i] == -32768;
+  }
+  EXPECT_GT(clipped_high, 3000);  // about half of the 8,000 got noise pushing them further out
+  EXPECT_GT(clipped_low, 3000);
+}
+
 TEST(Recognizer, AvailableExactlyWhenBuiltWithPocketSphinx) {
   EXPECT_EQ(recognizer_available(), NLBTC_EXPECT_POCKETSPHINX != 0);
   if (!recognizer_available()) {
