@@ -83,6 +83,12 @@ struct TrainOptions {
   bool bucket_by_length = true;       // batches of similar target length (less padding)
   double init_scale = 0.08;           // parameters start uniform in [-s, s]
   int min_frequency = 1;
+  // Unknown-word dropout: each occurrence of a source word seen at most
+  // unk_max_count times in training becomes <unk> with probability unk_rate,
+  // drawn again every epoch, so the <unk> embedding that unseen words map to
+  // at test time is trained. The vocabulary keeps those words. 0: off.
+  double unk_rate = 0.0;
+  int unk_max_count = 1;
   std::uint64_t seed = 1;
   int threads = 2;                    // data-parallel workers per batch
   int eval_every = 1;                 // epochs between dev evaluations (with a dev set)

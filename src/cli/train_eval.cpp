@@ -211,6 +211,14 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
   sub->add_flag("--no-bucketing", c.no_bucketing, "Random batches instead of batches of similar length");
   sub->add_option("--init-scale", c.init_scale, "Parameters start uniform in [-s, s]")->capture_default_str();
   sub->add_option("--min-frequency", c.min_frequency, "Rarer tokens become <unk>")->capture_default_str();
+  sub->add_option("--unk-rate", c.unk_rate,
+                  "During training, each occurrence of a source word seen at most --unk-max-count times becomes "
+                  "<unk> with this probability, drawn every epoch, so unseen words meet a trained <unk> "
+                  "(0: off; recorded in the model)")
+      ->capture_default_str();
+  sub->add_option("--unk-max-count", c.unk_max_count,
+                  "Training count up to which a source word is replaced by --unk-rate (1: words seen once)")
+      ->capture_default_str();
   sub->add_option("--seed", c.seed, "Random seed (initialization, shuffling, dropout)")->capture_default_str();
   sub->add_option("--threads", c.threads, "Worker threads (results depend on seed and thread count)")
       ->capture_default_str();
@@ -325,6 +333,8 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.bucket_by_length = !c.no_bucketing;
   o.init_scale = c.init_scale;
   o.min_frequency = c.min_frequency;
+  o.unk_rate = c.unk_rate;
+  o.unk_max_count = c.unk_max_count;
   o.seed = c.seed;
   o.threads = c.threads;
   o.eval_every = c.eval_every;

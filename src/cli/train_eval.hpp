@@ -38,6 +38,8 @@ struct TrainCommand {
   bool no_bucketing = false;
   double init_scale = 0.08;
   int min_frequency = 1;
+  double unk_rate = 0;      // source-word dropout to <unk> (issue 14)
+  int unk_max_count = 1;
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;

@@ -11,6 +11,7 @@
 
 #include "model_impl.hpp"
 #include "random.hpp"
+#include "unknown_words.hpp"
 
 namespace nlbtc::nn {
 
@@ -35,6 +36,7 @@ struct Worker {
   detail::Batch<float> batch;
   detail::DropoutMasks<float> dropout;
   detail::FloatBuffer grad;
+  std::vector<int> source;  // one example's source after unknown-word dropout
   double loss = 0;
 };
 
@@ -66,7 +68,8 @@ void fill_mask(Mat<float>& mask, Eigen::Index rows, Eigen::Index steps, Eigen::I
 }
 
 void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size_t> items, float token_weight,
-                 double dropout, double embedding_dropout, int embedding, int hidden, std::uint64_t epoch_key, Worker& w) {
+                 double dropout, double embedding_dropout, const detail::UnknownWordDropout& unknown_words,
+                 int embedding, int hidden, std::uint64_t epoch_key, Worker& w) {
   detail::Batch<float>& b = w.batch;
   const Eigen::Index B = static_cast<Eigen::Index>(items.size());
   Eigen::Index tx = 1, ty = 1;
@@ -84,10 +87,17 @@ void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size
   b.src_mask.setZero(tx, B);
   b.tgt_mask.setZero(ty, B);
   for (Eigen::Index k = 0; k < B; ++k) {
-    const EncodedPair& p = data[items[static_cast<std::size_t>(k)]];
+    const std::size_t example = items[static_cast<std::size_t>(k)];
+    const EncodedPair& p = data[example];
     // An empty utterance is encoded as a lone </s> so attention has something to attend to.
     const std::vector<int> empty_src = {Vocabulary::kEnd};
-    const std::vector<int>& src = p.src.empty() ? empty_src : p.src;
+    const std::vector<int>* source = p.src.empty() ? &empty_src : &p.src;
+    if (unknown_words.active() && !p.src.empty()) {
+      w.source.assign(p.src.begin(), p.src.end());
+      unknown_words.apply(w.source, detail::mix_key(detail::mix_key(epoch_key, example), 4));
+      source = &w.source;
+    }
+    const std::vector<int>& src = *source;
     for (std::size_t t = 0; t < src.size(); ++t) {
       b.src[t * B + k] = src[t];
       b.src_mask(static_cast<Eigen::Index>(t), k) = 1;
@@ -176,6 +186,8 @@ void validate(const TrainOptions& o) {
   require(o.init_scale >= 0, "--init-scale must be >= 0");
   require(o.ensemble >= 1 && o.ensemble <= TrainOptions::kMaxEnsemble, "--ensemble must be in 1..16");
   require(o.auto_dev >= 0 && o.auto_dev < 0.5, "--auto-dev must be in [0, 0.5)");
+  require(o.unk_rate >= 0 && o.unk_rate < 1, "--unk-rate must be in [0, 1)");
+  require(o.unk_max_count >= 1, "--unk-max-count must be >= 1");
 }
 
 }  // namespace
@@ -193,7 +205,8 @@ struct TrainedNetwork {
 // vocabularies), keeping the best epoch on `dev_set` when it is not empty.
 TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<const TrainingPair> dev_set,
                              const Vocabulary& source, const Vocabulary& target, const TrainOptions& options,
-                             int member, int members, std::vector<Worker>& workers, const ProgressFn& progress) {
+                             const detail::UnknownWordDropout& unknown_words, int member, int members,
+                             std::vector<Worker>& workers, const ProgressFn& progress) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
@@ -250,7 +263,8 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
         Worker& w = workers[k];
         const std::size_t a = lo + count * k / used, b = lo + count * (k + 1) / used;
         std::span<const std::size_t> items(order.data() + a, b - a);
-        build_batch(data, items, token_weight, options.dropout, options.embedding_dropout, shapes.embedding, shapes.hidden, epoch_key, w);
+        build_batch(data, items, token_weight, options.dropout, options.embedding_dropout, unknown_words,
+                    shapes.embedding, shapes.hidden, epoch_key, w);
         std::fill(w.grad.begin(), w.grad.end(), 0.0f);
         const auto weights = detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes);
         auto grads = detail::bind_views<float, detail::MatMap<float>>(w.grad.data(), shapes);
@@ -368,6 +382,10 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   std::vector<EncodedPair> data;
   for (std::size_t i = 0; i < train_set.size(); ++i)
     data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
+  std::vector<std::vector<int>> encoded_sources;
+  for (const EncodedPair& p : data) encoded_sources.push_back(p.src);
+  const detail::UnknownWordDropout unknown_words(encoded_sources, source.size(), options.unk_max_count,
+                                                 options.unk_rate);
 
   // Without a dev set, an automatic one: member k holds out its own k-th
   // slice of one shuffle, so the ensemble as a whole learns from every pair.
@@ -393,7 +411,8 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     TrainOptions member_options = options;
     member_options.seed = options.seed + static_cast<std::uint64_t>(k);
     if (held_out == 0) {
-      trained.push_back(train_network(data, dev_set, source, target, member_options, k + 1, members, workers, progress));
+      trained.push_back(train_network(data, dev_set, source, target, member_options, unknown_words, k + 1, members,
+                                      workers, progress));
     } else {
       const std::size_t begin = (static_cast<std::size_t>(k) * held_out) % data.size();
       std::vector<bool> is_dev(data.size(), false);
@@ -407,7 +426,8 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
           part.push_back(data[i]);
         }
       }
-      trained.push_back(train_network(part, dev_part, source, target, member_options, k + 1, members, workers, progress));
+      trained.push_back(train_network(part, dev_part, source, target, member_options, unknown_words, k + 1, members,
+                                      workers, progress));
     }
   }
 
@@ -427,6 +447,9 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   meta += "hidden=" + std::to_string(options.model.hidden) + "\n";
   if (options.model.cell == Cell::lstm) meta += "cell=lstm\n";  // a GRU's metadata stays as it was
   if (options.model.input_feeding) meta += "input_feeding=1\n";
+  if (options.unk_rate > 0)  // without unknown-word dropout the metadata stays as it was
+    meta += "unk_rate=" + std::to_string(options.unk_rate) + "\nunk_max_count=" +
+            std::to_string(options.unk_max_count) + "\n";
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
   if (members > 1) meta += "ensemble=" + std::to_string(members) + "\n";
   if (held_out > 0) meta += "auto_dev=" + std::to_string(options.auto_dev) + "\n";

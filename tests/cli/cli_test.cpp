@@ -424,6 +424,29 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   EXPECT_EQ(bad.err, "nlbtc: error: --budget: expected seconds (600, 90s), minutes (10m) or hours (1h), found '10x'\n");
 }
 
+// Source-word dropout to <unk> (issue 14): recorded in the model; bad values are usage errors and write nothing.
+TEST_F(Cli, TrainRecordsTheUnknownWordRateAndRefusesBadValues) {
+  const std::string train = write("geo.tsv",
+                                  "what is the capital of s0\t( capital:c s0 )\n"
+                                  "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
+  const std::string base = "train --train " + train + " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --quiet";
+  const RunResult trained = run(base + " --out " + path("u.nlbtc") + " --unk-rate 0.25 --unk-max-count 2");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  EXPECT_NE(nlbtc::read_file(path("u.nlbtc")).find("\nunk_rate=0.250000\nunk_max_count=2\n"), std::string::npos);
+
+  const std::pair<std::string, std::string> bad[] = {
+      {"--unk-rate 1", "--unk-rate must be in [0, 1)"},
+      {"--unk-rate=-0.5", "--unk-rate must be in [0, 1)"},
+      {"--unk-max-count 0", "--unk-max-count must be >= 1"},
+  };
+  for (const auto& [flags, message] : bad) {
+    const RunResult r = run(base + " --out " + path("bad.nlbtc") + " " + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags;
+    EXPECT_EQ(r.err, "nlbtc: error: " + message + "\n") << flags;
+    EXPECT_FALSE(std::filesystem::exists(path("bad.nlbtc"))) << flags;
+  }
+}
+
 TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   std::string corpus;
   for (int i = 0; i < 10; ++i) {

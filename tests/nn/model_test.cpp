@@ -11,6 +11,7 @@
 
 #include "model_impl.hpp"
 #include "nlbtc/nn.hpp"
+#include "unknown_words.hpp"
 
 namespace nlbtc::nn {
 namespace {
@@ -818,6 +819,133 @@ TEST(InputFeeding, SameSeedGivesIdenticalBytes) {
   o.dropout = 0.5;
   const std::string a = train(kTiny, {}, o).to_bytes();
   EXPECT_EQ(train(kTiny, {}, o).to_bytes(), a);
+}
+
+// Ids 4..7 seen 3, 1, 2 and 1 times; specials appear too and are never replaced.
+const std::vector<std::vector<int>> kCounted = {{4, 5, 6, 3}, {4, 6, 1, 2}, {4, 7, 0}};
+
+// How often each id of `source` became <unk> over `draws` keys.
+std::vector<double> replacement_rates(const detail::UnknownWordDropout& dropout, const std::vector<int>& source,
+                                      int draws) {
+  std::vector<double> rate(source.size(), 0);
+  for (int k = 0; k < draws; ++k) {
+    std::vector<int> s = source;
+    dropout.apply(s, detail::mix_key(99, static_cast<std::uint64_t>(k)));
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s[i] != source[i]) {
+        EXPECT_EQ(s[i], Vocabulary::kUnknown);
+        rate[i] += 1.0 / draws;
+      }
+    }
+  }
+  return rate;
+}
+
+TEST(UnknownWords, OnlyWordsSeenAtMostKTimesAreReplacedAtAboutTheRate) {
+  const std::vector<int> source = {0, 1, 2, 3, 4, 5, 6, 7, 5};
+  const detail::UnknownWordDropout singletons(kCounted, 8, 1, 0.3);
+  const std::vector<double> once = replacement_rates(singletons, source, 20000);
+  for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 6u}) EXPECT_EQ(once[i], 0.0) << "id " << source[i];
+  for (std::size_t i : {5u, 7u, 8u}) EXPECT_NEAR(once[i], 0.3, 0.015) << "position " << i;
+
+  const detail::UnknownWordDropout twice(kCounted, 8, 2, 0.7);
+  const std::vector<double> rates = replacement_rates(twice, source, 20000);
+  for (std::size_t i : {0u, 1u, 2u, 3u, 4u}) EXPECT_EQ(rates[i], 0.0) << "id " << source[i];
+  for (std::size_t i : {5u, 6u, 7u, 8u}) EXPECT_NEAR(rates[i], 0.7, 0.015) << "position " << i;
+}
+
+TEST(UnknownWords, TheDrawsFollowTheKeyAndRateZeroChangesNothing) {
+  const std::vector<int> source(64, 5);  // a singleton, 64 times
+  const detail::UnknownWordDropout dropout(kCounted, 8, 1, 0.5);
+  std::vector<int> a = source, b = source, c = source;
+  dropout.apply(a, 1234);
+  dropout.apply(b, 1234);
+  dropout.apply(c, 1235);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_NE(a, source);
+
+  const detail::UnknownWordDropout off(kCounted, 8, 1, 0.0);
+  EXPECT_FALSE(off.active());
+  std::vector<int> untouched = source;
+  off.apply(untouched, 1234);
+  EXPECT_EQ(untouched, source);
+}
+
+// The <unk> column of the source embedding.
+std::vector<float> unknown_embedding(const Model& model) {
+  const Model::Impl impl = deserialize_model(model.to_bytes(), "copy");
+  const detail::WeightViews<float> weights = impl.weights();
+  const auto column = weights.src_embedding.col(Vocabulary::kUnknown);
+  return {column.data(), column.data() + column.size()};
+}
+
+TEST(UnknownWords, TrainingWithARateTrainsTheUnknownEmbeddingOnlyThen) {
+  TrainOptions o = tiny_options();
+  o.epochs = 3;
+  o.dropout = 0.5;
+  TrainOptions untrained = o;
+  untrained.epochs = 0;
+  const std::vector<float> initial = unknown_embedding(train(kTiny, {}, untrained));
+  const Model off = train(kTiny, {}, o);
+  EXPECT_EQ(unknown_embedding(off), initial);  // nothing ever reaches <unk> without the flag
+  EXPECT_EQ(off.metadata().find("unk_"), std::string::npos) << off.metadata();
+
+  o.unk_rate = 0.5;
+  const Model on = train(kTiny, {}, o);
+  EXPECT_NE(unknown_embedding(on), initial);
+  EXPECT_NE(on.metadata().find("\nunk_rate=0.500000\nunk_max_count=1\n"), std::string::npos) << on.metadata();
+  EXPECT_EQ(on.source_vocabulary().tokens(), off.source_vocabulary().tokens());  // the rare words stay
+
+  // Rate 0 is byte for byte the training without the flag, whatever K.
+  o.unk_rate = 0;
+  o.unk_max_count = 5;
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), off.to_bytes());
+}
+
+TEST(UnknownWords, OnlyWordsWithinTheCountAreReplacedInTraining) {
+  std::vector<TrainingPair> doubled = kTiny;  // every word seen at least twice
+  doubled.insert(doubled.end(), kTiny.begin(), kTiny.end());
+  TrainOptions o = tiny_options();
+  o.epochs = 2;
+  const Model off = train(doubled, {}, o);
+  o.unk_rate = 0.9;
+  const Model singletons = train(doubled, {}, o);  // there are none: nothing changes but the metadata
+  EXPECT_TRUE(std::ranges::equal(singletons.parameters(), off.parameters()));
+  EXPECT_NE(singletons.metadata(), off.metadata());
+  o.unk_max_count = 2;
+  EXPECT_FALSE(std::ranges::equal(train(doubled, {}, o).parameters(), off.parameters()));
+}
+
+TEST(UnknownWords, SameSeedAndThreadsGiveIdenticalBytes) {
+  TrainOptions o = tiny_options();
+  o.epochs = 3;
+  o.unk_rate = 0.5;
+  o.unk_max_count = 2;
+  const std::string a = train(kTiny, {}, o).to_bytes();
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), a);
+  o.seed = 8;
+  EXPECT_NE(train(kTiny, {}, o).to_bytes(), a);
+}
+
+TEST(UnknownWords, BadRatesAndCountsAreRefused) {
+  auto message = [](double rate, int max_count) -> std::string {
+    TrainOptions o = tiny_options();
+    o.epochs = 1;
+    o.unk_rate = rate;
+    o.unk_max_count = max_count;
+    try {
+      train(kTiny, {}, o);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(trained)";
+  };
+  EXPECT_EQ(message(1.0, 1), "--unk-rate must be in [0, 1)");
+  EXPECT_EQ(message(-0.1, 1), "--unk-rate must be in [0, 1)");
+  EXPECT_EQ(message(0.5, 0), "--unk-max-count must be >= 1");
+  EXPECT_EQ(message(0.0, 0), "--unk-max-count must be >= 1");
+  EXPECT_EQ(message(0.99, 1), "(trained)");
 }
 
 }  // namespace
