@@ -290,6 +290,21 @@ class Scanner {
     return false;
   }
 
+  // A verb that takes an object, followed by one ("grab it", "find the red
+  // buoy"), inside an object's name: the speaker (or the recognizer) left out
+  // the "and". "find the marker grab it" is two steps, not an object named
+  // "marker grab it"; a verb not followed by an article or a pronoun stays part
+  // of the name ("find the grab handle").
+  bool verb_and_object_at(std::size_t k) const {
+    if (items_[k].kind != ItemKind::Word || !lexicon::is_command_verb(items_[k].text)) return false;
+    std::size_t length = 0;
+    const auto* trigger = trigger_at(k, length);
+    if (trigger == nullptr || trigger->kind == ValueKind::Words) return false;
+    const std::size_t next = k + length;
+    if (next >= items_.size() || items_[next].kind != ItemKind::Word) return false;
+    return lexicon::is_pronoun(items_[next].text) || lexicon::is_article(items_[next].text);
+  }
+
   // After a weak connector: does a new clause start here ("and say ...",
   // "and if that fails ...")?
   bool clause_follows(std::size_t k) const {
@@ -542,6 +557,7 @@ class Scanner {
       if (std::size_t n = match(k, limit); n > 0 && count_at(k + n)) return true;
     if (std::size_t n = longest_match(k, lexicon::filler_words()); n > 0 && boundary_at(k + n)) return true;
     if (kind == ValueKind::Words) return k > phrase_begin && longest_match(k, lexicon::speech_tails()) > 0;
+    if (k > phrase_begin && verb_and_object_at(k)) return true;
     if (longest_match(k, lexicon::object_tails()) > 0) return true;
     return k > phrase_begin && longest_match(k, lexicon::object_final_words()) > 0 && boundary_at(k + 1);
   }
@@ -577,7 +593,7 @@ class Scanner {
     if (kind != ValueKind::Words && particle_at(j, false) && !boundary_at(j + 1)) ++j;
     if (kind != ValueKind::Words && mode_ == Mode::Anonymize && j < items_.size() &&
         items_[j].kind == ItemKind::Word && lexicon::is_pronoun(items_[j].text) && last_object_ &&
-        (phrase_stop(j + 1, kind, j + 1) || particle_at(j + 1, pick))) {
+        (phrase_stop(j + 1, kind, j + 1) || particle_at(j + 1, pick) || verb_and_object_at(j + 1))) {
       // "find the red buoy then grab it": "it" is a copy of the last object named.
       emit_value(last_object_->value, items_[j].source, nullptr, true);
       return skip_final_particle(j + 1, pick);

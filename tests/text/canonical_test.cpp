@@ -189,6 +189,27 @@ std::vector<std::string> groups_of(const Utterance& utterance) {
   return out;
 }
 
+std::vector<std::string> string_values(const Utterance& utterance) {
+  std::vector<std::string> out;
+  for (const ExtractedValue& v : utterance.values)
+    if (const auto* s = std::get_if<ast::String>(&v.value)) out.push_back(s->text);
+  return out;
+}
+
+// Without "and" (typed that way, or dropped by the recognizer: bench/speech), a verb with an object of its own
+// starts the next step instead of joining the name: not a find of an object named "marker grab it".
+TEST(Canonical, AVerbWithItsObjectEndsTheNameBeforeIt) {
+  using Words = std::vector<std::string>;
+  const AnonymizeResult marker = anonymize("find the marker grab it");
+  EXPECT_EQ(marker.utterance.joined(), "find the s0 grab s1");
+  EXPECT_EQ(string_values(marker.utterance), (Words{"marker", "marker"}));
+  EXPECT_EQ(string_values(anonymize("grab the net find the red buoy").utterance), (Words{"net", "red buoy"}));
+  EXPECT_EQ(string_values(anonymize("find the red buoy grab it bring it back").utterance),
+            (Words{"red buoy", "red buoy", "red buoy"}));
+  // A verb inside a name, with no object after it, stays a word of the name.
+  EXPECT_EQ(string_values(anonymize("find the grab handle").utterance), (Words{"grab handle"}));
+}
+
 TEST(Canonical, ClauseGroups) {
   using Groups = std::vector<std::string>;
   EXPECT_EQ(groups_of(anonymize("say hi then move 2 in the x direction and then roll 30 degrees").utterance),
