@@ -296,7 +296,8 @@ class Scanner {
   // "marker grab it"; a verb not followed by an article or a pronoun stays part
   // of the name ("find the grab handle").
   bool verb_and_object_at(std::size_t k) const {
-    if (items_[k].kind != ItemKind::Word || !lexicon::is_command_verb(items_[k].text)) return false;
+    if (k >= items_.size() || items_[k].kind != ItemKind::Word || !lexicon::is_command_verb(items_[k].text))
+      return false;
     std::size_t length = 0;
     const auto* trigger = trigger_at(k, length);
     if (trigger == nullptr || trigger->kind == ValueKind::Words) return false;
