@@ -382,10 +382,12 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   std::vector<EncodedPair> data;
   for (std::size_t i = 0; i < train_set.size(); ++i)
     data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
-  std::vector<std::vector<int>> encoded_sources;
-  for (const EncodedPair& p : data) encoded_sources.push_back(p.src);
-  const detail::UnknownWordDropout unknown_words(encoded_sources, source.size(), options.unk_max_count,
-                                                 options.unk_rate);
+  detail::UnknownWordDropout unknown_words;  // off unless asked for: no copy of the sources to count them
+  if (options.unk_rate > 0) {
+    std::vector<std::vector<int>> encoded_sources;
+    for (const EncodedPair& p : data) encoded_sources.push_back(p.src);
+    unknown_words = detail::UnknownWordDropout(encoded_sources, source.size(), options.unk_max_count, options.unk_rate);
+  }
 
   // Without a dev set, an automatic one: member k holds out its own k-th
   // slice of one shuffle, so the ensemble as a whole learns from every pair.

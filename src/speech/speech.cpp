@@ -9,6 +9,20 @@
 #include "silence.hpp"
 
 namespace nlbtc::speech {
+namespace {
+
+// The RMS level of each whole frame of `frame` samples.
+std::vector<double> frame_levels(const Audio& audio, std::size_t frame) {
+  std::vector<double> levels;
+  for (std::size_t at = 0; at + frame <= audio.samples.size(); at += frame) {
+    double energy = 0;
+    for (std::size_t i = at; i < at + frame; ++i) energy += static_cast<double>(audio.samples[i]) * audio.samples[i];
+    levels.push_back(std::sqrt(energy / static_cast<double>(frame)));
+  }
+  return levels;
+}
+
+}  // namespace
 
 std::string default_acoustic_model() { return "/usr/share/pocketsphinx/model/en-us/en-us"; }
 
@@ -16,13 +30,8 @@ std::optional<std::string> silence_problem(const Audio& audio) {
   if (audio.seconds() < 0.2) return "the recording is too short to hold a command (" +
                                     std::to_string(static_cast<int>(audio.seconds() * 1000)) + " ms)";
   // The loudest 25 ms frame: below about -50 dBFS nothing was said.
-  constexpr std::size_t kFrame = kSampleRate / 40;
-  double loudest = 0;
-  for (std::size_t at = 0; at + kFrame <= audio.samples.size(); at += kFrame) {
-    double energy = 0;
-    for (std::size_t i = at; i < at + kFrame; ++i) energy += static_cast<double>(audio.samples[i]) * audio.samples[i];
-    loudest = std::max(loudest, std::sqrt(energy / kFrame));
-  }
+  const std::vector<double> levels = frame_levels(audio, kSampleRate / 40);
+  const double loudest = levels.empty() ? 0 : *std::max_element(levels.begin(), levels.end());
   if (loudest < 100) return "no speech heard: the recording is silent";
   return std::nullopt;
 }
@@ -33,17 +42,11 @@ Audio with_noise_floor(const Audio& audio, double below_db) {
   for (const std::int16_t s : audio.samples) total += static_cast<double>(s) * s;
   const double level = std::sqrt(total / static_cast<double>(audio.samples.size()));
   const double wanted = level * std::pow(10.0, -below_db / 20);
-  constexpr std::size_t kFrame = kSampleRate / 50;
-  std::vector<double> frame_levels;
-  for (std::size_t at = 0; at + kFrame <= audio.samples.size(); at += kFrame) {
-    double energy = 0;
-    for (std::size_t i = at; i < at + kFrame; ++i) energy += static_cast<double>(audio.samples[i]) * audio.samples[i];
-    frame_levels.push_back(std::sqrt(energy / kFrame));
-  }
+  std::vector<double> levels = frame_levels(audio, kSampleRate / 50);
   double floor = 0;
-  if (!frame_levels.empty()) {
-    const auto tenth = frame_levels.begin() + static_cast<std::ptrdiff_t>(frame_levels.size() / 10);
-    std::nth_element(frame_levels.begin(), tenth, frame_levels.end());
+  if (!levels.empty()) {
+    const auto tenth = levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 10);
+    std::nth_element(levels.begin(), tenth, levels.end());
     floor = *tenth;
   }
   const double missing = wanted * wanted - floor * floor;
