@@ -163,7 +163,7 @@ TEST(NoiseFloor, SilenceGetsNoiseTheGivenDecibelsUnderTheLevel) {
 }
 
 TEST(NoiseFloor, ARecordingWithARoomsNoiseIsLeftAsItIs) {
-  const Audio roomy = tone_after_silence(10000, 1500);  // quietest frames about -17 dB under the level
+  const Audio roomy = tone_after_silence(10000, 1500);  // a hiss in every frame, louder than the wanted floor
   EXPECT_EQ(with_noise_floor(roomy, 22).samples, roomy.samples);
   const Audio clean = tone_after_silence(10000);
   EXPECT_EQ(with_noise_floor(clean, 0).samples, clean.samples);
