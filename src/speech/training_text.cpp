@@ -106,16 +106,12 @@ class Filler {
   }
 
  private:
-  // Numbers as operators say them: mostly small, some round tens, some larger, some decimals. The teens
-  // have their own share: with only the 13-102 draw, "fifteen" was ten times less likely than "fifty", and
-  // the recognizer heard "nose up fifteen degrees" as fifty (bench/speech).
+  // Numbers as operators say them: mostly small, some round tens, some larger, some decimals.
   std::string random_number() {
     const std::size_t kind = rng_.below(100);
     std::string digits;
-    if (kind < 37) {
+    if (kind < 45) {
       digits = std::to_string(1 + rng_.below(12));
-    } else if (kind < 45) {
-      digits = std::to_string(13 + rng_.below(8));
     } else if (kind < 65) {
       digits = std::to_string(10 * (1 + rng_.below(18)));
     } else if (kind < 75) {
