@@ -652,6 +652,7 @@ class Canonicalizer {
     std::string_view translation = verb->implied;
     std::string_view sense;
     bool said_direction = false;
+    const Direction* taken = nullptr;
     auto take_direction = [&](std::size_t at) -> std::size_t {
       std::size_t n = 0;
       const Direction* d = direction_at(at, n);
@@ -661,6 +662,7 @@ class Canonicalizer {
       translation = d->translation.empty() ? translation : d->translation;
       sense = d->sense;
       said_direction = true;
+      taken = d;
       return n;
     };
     k += take_direction(k);
@@ -683,6 +685,10 @@ class Canonicalizer {
     const bool has_unit_word = items_[number].has_unit && k < items_.size() && items_[k].kind == ItemKind::Word;
     if (has_unit_word) ++k;
     if (!said_direction) k += take_direction(k);
+    // "roll right 20 degrees right right": the same direction again says nothing
+    // more. All of it is read here; leaving one for the next normalization to
+    // take would make normalizing twice differ from once.
+    for (std::size_t n = 0; taken != nullptr && direction_at(k, n) == taken;) k += n;
     if (!axis) {
       axis = axis_at(k, axis_length);
       if (axis) k += axis_length;
