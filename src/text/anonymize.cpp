@@ -371,12 +371,27 @@ class Scanner {
 
   void emit_token(std::string token) {
     auto& tokens = result_.utterance.tokens;
-    if (pending_break_ && !tokens.empty() && !is_connector_token(tokens.back()) &&
-        lexicon::is_command_verb(token))
+    const bool command = lexicon::is_command_verb(token);
+    if (pending_break_ && !tokens.empty() && !is_connector_token(tokens.back()) && command)
       push_token(std::string(next_step_connector()));
+    if (clause_start_ || pending_break_) clause_opened_by_command_ = command;
     pending_break_ = false;
     clause_start_ = false;
     push_token(std::move(token));
+  }
+
+  // A motion or wait that has said all it needs ("move s0 in the x direction",
+  // "yaw s0 degrees", "wait s0 seconds") followed by a command with no connector: the speaker
+  // (or the recognizer, which hears no commas) ran two steps together. Only a
+  // clause a command opened counts, so "within s0 seconds find ..." and
+  // "every s0 seconds say ..." keep their prefix.
+  bool step_complete_before(std::size_t k) const {
+    const auto& tokens = result_.utterance.tokens;
+    if (!clause_opened_by_command_ || tokens.empty() || !starts_command(k)) return false;
+    const std::string& last = tokens.back();
+    for (std::string_view end : {"direction", "axis", "degrees", "degree", "radians", "seconds", "second"})
+      if (last == end) return true;
+    return false;
   }
 
   void emit_value(BoundValue value, ByteRange source, const Item* number = nullptr, bool from_pronoun = false) {
@@ -385,6 +400,7 @@ class Scanner {
     if (pending_break_ && std::holds_alternative<ast::Number>(value) && !utterance.tokens.empty() &&
         !is_connector_token(utterance.tokens.back()))
       push_token("and");
+    if (clause_start_) clause_opened_by_command_ = false;
     pending_break_ = false;
     clause_start_ = false;
     current_source_ = source;
@@ -481,6 +497,7 @@ class Scanner {
       }
     }
     if (std::size_t n = longest_match(i, lexicon::filler_words())) return i + n;
+    if (!clause_start_ && step_complete_before(i)) pending_break_ = true;
     std::size_t length = 0;
     if (const auto* connector = connector_at(i, length)) {
       const bool weak_fallback = connector->strength == ConnectorStrength::Weak && connector->fallback;
@@ -497,6 +514,7 @@ class Scanner {
     if (auto count = count_at(i)) return emit_count(i, *count);
     if (const auto* trigger = trigger_at(i, length)) {
       emit_words(i, length);
+      verb_source_ = ByteRange{items_[i].source.begin, items_[i + length - 1].source.end};
       // "pick the sample up" reads as the seed's "pick up the sample".
       const bool pick = trigger->words == "pick";
       if (pick) emit_token("up");
@@ -607,6 +625,26 @@ class Scanner {
     }
     if (mode_ == Mode::NormalizeOnly) return j;
     while (j < items_.size() && items_[j].kind == ItemKind::Punct && !boundary_at(j + 1)) ++j;  // "say: hi"
+    // "clean, up": a pause the recognizer wrote as a comma keeps "up" the verb's, not an object named "up".
+    if (kind != ValueKind::Words && j > 0 && items_[j - 1].kind == ItemKind::Punct && j < items_.size() &&
+        (word_is(j, "up") || particle_at(j, false))) {
+      if (result_.utterance.tokens.empty() || result_.utterance.tokens.back() != items_[j].text) emit_words(j, 1);
+      if (boundary_at(j + 1)) return j + 1;
+      ++j;
+    }
+    // "seek 0.5 meters", "grab three feet" (a misheard "sink", "go back"): a
+    // measurement is no object; the tree would look for a thing named "0.5 meters".
+    if (kind != ValueKind::Words && j < items_.size() && items_[j].kind == ItemKind::Number && items_[j].has_unit) {
+      const bool unit_word = j + 1 < items_.size() && items_[j + 1].kind == ItemKind::Word &&
+                             detail::unit_of(items_[j + 1].text).has_value();
+      const std::size_t end = unit_word ? items_[j + 1].source.end : items_[j].source.end;
+      result_.errors.push_back(TextError{
+          items_[j].source.begin,
+          "\"" + std::string(text_.substr(items_[j].source.begin, end - items_[j].source.begin)) +
+              "\" is a measurement, not something to " +
+              std::string(text_.substr(verb_source_.begin, verb_source_.end - verb_source_.begin)) +
+              ": name the object, or use a motion verb to move (\"dive 2 meters\")"});
+    }
     if (kind == ValueKind::Words && nothing_to_say_at(j)) {
       // A bare "say" gave the model nothing to place and it guessed another
       // action: a wrong tree that looks right. Ask for the words instead.
@@ -636,6 +674,8 @@ class Scanner {
     if (kind != ValueKind::Words) {
       last_object_ = result_.utterance.values.back();
       k = skip_final_particle(k, pick);
+      // "before you grab the net find the red buoy": the next step starts here, as if after a comma.
+      if (verb_and_object_at(k)) pending_break_ = true;
     }
     return k;
   }
@@ -767,6 +807,8 @@ class Scanner {
   std::optional<ExtractedValue> last_object_;  // what "it" / "them" stands for
   bool pending_break_ = false;
   bool clause_start_ = true;
+  bool clause_opened_by_command_ = false;
+  ByteRange verb_source_;  // the verb whose value is being read, as written
   bool failure_condition_ = false;
 };
 

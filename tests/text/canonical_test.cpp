@@ -179,6 +179,15 @@ TEST(Canonical, ATypoAfterAValueIsFixedOnTheFirstNormalization) {
   EXPECT_EQ(quoted.notes[0].message, "read \"mvoe\" as \"move\"");
 }
 
+// Found by fuzz_text_stage (seed 4): each normalization read one more of a repeated direction after the
+// number ("roll s0 degrees right right" lost one "right" per pass). The whole run is read at once now.
+TEST(Canonical, ARepeatedDirectionAfterTheNumberIsReadAtOnce) {
+  EXPECT_EQ(anonymize("roll right 20 deg right right gees").utterance.joined(), "roll s0 degrees gees");
+  const std::string once = normalize_anonymized("roll s0 degrees right right");
+  EXPECT_EQ(once, "roll s0 degrees");
+  EXPECT_EQ(normalize_anonymized(once), once);
+}
+
 std::vector<std::string> groups_of(const Utterance& utterance) {
   std::vector<std::string> out;
   for (const ClauseGroup& group : utterance.groups) {
@@ -201,13 +210,63 @@ std::vector<std::string> string_values(const Utterance& utterance) {
 TEST(Canonical, AVerbWithItsObjectEndsTheNameBeforeIt) {
   using Words = std::vector<std::string>;
   const AnonymizeResult marker = anonymize("find the marker grab it");
-  EXPECT_EQ(marker.utterance.joined(), "find the s0 grab s1");
+  EXPECT_EQ(marker.utterance.joined(), "find the s0 then grab s1");
   EXPECT_EQ(string_values(marker.utterance), (Words{"marker", "marker"}));
   EXPECT_EQ(string_values(anonymize("grab the net find the red buoy").utterance), (Words{"net", "red buoy"}));
   EXPECT_EQ(string_values(anonymize("find the red buoy grab it bring it back").utterance),
             (Words{"red buoy", "red buoy", "red buoy"}));
   // A verb inside a name, with no object after it, stays a word of the name.
   EXPECT_EQ(string_values(anonymize("find the grab handle").utterance), (Words{"grab handle"}));
+}
+
+// The recognizer hears no commas: "before you grab the net, find the red buoy" arrives without one, and the
+// verb with its object still ends the first step, so the construct runs the buoy first.
+TEST(Canonical, BeforeYouWithoutACommaStillRunsTheSecondStepFirst) {
+  EXPECT_EQ(groups_of(anonymize("before you grab the net find the red buoy").utterance),
+            (std::vector<std::string>{"find the s1", "grab the s0"}));
+}
+
+// A motion, turn or wait with its number and unit is a whole step: a command right after it is the next one
+// ("go forward 5 meters pass through the gate" lost the gate), while a prefix that no command opened keeps its
+// body ("within 30 seconds find the buoy").
+TEST(Canonical, ACommandAfterACompleteMotionStartsTheNextStep) {
+  using Groups = std::vector<std::string>;
+  EXPECT_EQ(groups_of(anonymize("go forward 5 meters pass through the gate").utterance),
+            (Groups{"move s0 in the x direction", "do the gate task"}));
+  EXPECT_EQ(groups_of(anonymize("turn left 90 degrees find the buoy").utterance),
+            (Groups{"yaw s0 degrees", "find the s1"}));
+  EXPECT_EQ(groups_of(anonymize("wait 5 seconds go forward 2 meters").utterance),
+            (Groups{"wait s0 seconds", "move s1 in the x direction"}));
+  EXPECT_EQ(groups_of(anonymize("within 30 seconds find the buoy").utterance), (Groups{"within s0 seconds find the s1"}));
+  EXPECT_EQ(groups_of(anonymize("every 10 seconds say hello").utterance), (Groups{"every s0 seconds say s1"}));
+  // The seed's own run-together speech stays as the seed has it.
+  EXPECT_EQ(anonymize("say hello do the gate task").utterance.joined(), "say s0 do the gate task");
+}
+
+// A pause the recognizer writes as a comma between a verb and its particle: "clean, up" is "clean up", not an
+// object named "up".
+TEST(Canonical, APauseBeforeAParticleKeepsItTheVerbs) {
+  EXPECT_EQ(anonymize("clean , up").utterance.joined(), "clean up");
+  EXPECT_EQ(anonymize("tidy, up").utterance.joined(), anonymize("tidy up").utterance.joined());
+  EXPECT_EQ(string_values(anonymize("clean, up the hull").utterance), (std::vector<std::string>{"hull"}));
+}
+
+// An object verb given a measurement ("seek 0.5 meters": a misheard "sink") would look for a thing named
+// "0.5 meters"; it is an error naming the measurement. A count of things is still a name ("find 2 buoys").
+TEST(Canonical, AMeasurementIsNoObject) {
+  const AnonymizeResult seek = anonymize("seek 0.5 meters");
+  ASSERT_EQ(seek.errors.size(), 1u);
+  EXPECT_EQ(seek.errors[0].offset, 5u);
+  EXPECT_EQ(seek.errors[0].message,
+            "\"0.5 meters\" is a measurement, not something to seek: name the object, or use a motion verb to move "
+            "(\"dive 2 meters\")");
+  const AnonymizeResult grab = anonymize("go grab three feet");
+  ASSERT_EQ(grab.errors.size(), 1u);
+  EXPECT_EQ(grab.errors[0].message,
+            "\"three feet\" is a measurement, not something to grab: name the object, or use a motion verb to move "
+            "(\"dive 2 meters\")");
+  EXPECT_TRUE(anonymize("find 2 buoys").ok());
+  EXPECT_EQ(string_values(anonymize("find 2 buoys").utterance), (std::vector<std::string>{"2 buoys"}));
 }
 
 TEST(Canonical, ClauseGroups) {
