@@ -110,8 +110,13 @@ class Filler {
   std::string random_number() {
     const std::size_t kind = rng_.below(100);
     std::string digits;
-    if (kind < 45) {
+    // The teens get a share of their own, half of each round ten's: with none, "fifteen" was ten times less
+    // likely than "fifty" and "nose up fifteen degrees" was heard as fifty (8 wrong trees on the Klatt bench);
+    // an equal share made "ninety" heard as "nineteen" (bench/speech/README.md).
+    if (kind < 41) {
       digits = std::to_string(1 + rng_.below(12));
+    } else if (kind < 45) {
+      digits = std::to_string(13 + rng_.below(8));
     } else if (kind < 65) {
       digits = std::to_string(10 * (1 + rng_.below(18)));
     } else if (kind < 75) {
