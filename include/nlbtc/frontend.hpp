@@ -25,6 +25,10 @@ struct DecodeContext {
   bool value_types_known = true;      // false for already anonymised text (eval): any port takes any value
   std::vector<long long> counts;
   int routines = 0;
+  // A number said with its unit ("20 degrees", "3 feet"): never a string port's value. The text stage
+  // reads names and speech as strings, so only a misheard or garbled command ("do loop 20 degrees")
+  // puts a measurement where an object belongs (a search for a thing named "20 deg").
+  std::vector<bool> value_is_measurement;  // empty: none is
 };
 
 // Builds the beam-search constraint for one utterance: the next token must keep

@@ -211,8 +211,10 @@ class GrammarConstraint final : public nn::Constraint {
         }
         if (!parent || parent->kind != FrameKind::Param) return false;
         const Frame& param = *parent;
-        return !context_.value_types_known || !param.port || !port_takes_number(*param.port) ||
-               context_.value_is_number[static_cast<std::size_t>(*k)];
+        if (!context_.value_types_known || !param.port) return true;
+        const auto value = static_cast<std::size_t>(*k);
+        if (port_takes_number(*param.port)) return context_.value_is_number[value];
+        return value >= context_.value_is_measurement.size() || !context_.value_is_measurement[value];
       }
       case Terminal::Placeholder: {
         const auto k = lf::parse_placeholder(token);

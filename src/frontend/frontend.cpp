@@ -71,7 +71,10 @@ LocalGroup localize(const text::Utterance& utterance, const text::ClauseGroup& g
       auto found = std::find(local.value_of_local.begin(), local.value_of_local.end(), *value);
       if (found == local.value_of_local.end()) {
         local.value_of_local.push_back(*value);
-        local.context.value_is_number.push_back(std::holds_alternative<ast::Number>(utterance.values[*value].value));
+        const text::ExtractedValue& extracted = utterance.values[*value];
+        local.context.value_is_number.push_back(std::holds_alternative<ast::Number>(extracted.value));
+        local.context.value_is_measurement.push_back(std::holds_alternative<ast::Number>(extracted.value) &&
+                                                     !extracted.unit.empty());
         found = local.value_of_local.end() - 1;
       }
       token = lf::placeholder_token(static_cast<int>(found - local.value_of_local.begin()));

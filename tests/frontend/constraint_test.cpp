@@ -90,6 +90,16 @@ TEST_F(ConstraintTest, LambdaVariableMustNameAnUnusedValueOfThePortsType) {
             Tokens({"$1"}));
 }
 
+// "do loop 20 degrees" (a misheard "turn left 90 degrees") once came out as a search for a thing named
+// "20 deg": a number said with its unit never fills a string port, a bare number still may.
+TEST_F(ConstraintTest, AMeasurementNeverFillsAStringPort) {
+  DecodeContext measured;
+  measured.value_is_number = {true, true};
+  measured.value_is_measurement = {true, false};  // s0 20 degrees, s1 3
+  EXPECT_EQ(allowed_after("( seq ( say ( words lambda (", measured), Tokens({"$1"}));
+  EXPECT_EQ(allowed_after("( seq ( move ( roll lambda (", measured), Tokens({"$0", "$1"}));
+}
+
 TEST_F(ConstraintTest, ActionClosesOnlyWhenComplete) {
   DecodeContext one_number;
   one_number.value_is_number = {true};
@@ -164,7 +174,7 @@ TEST_F(ConstraintTest, ParameterSlotOffersTheDirectionNamesOfTheActionsAxes) {
 // on alone, and answers as a state built from scratch for its own prefix.
 TEST_F(ConstraintTest, ClonedStatesBranchIndependently) {
   const nn::Vocabulary vocab = vocabulary();
-  const DecodeContext context{{true, false}, true, {3}, 0};
+  const DecodeContext context{{true, false}, true, {3}, 0, {}};
   const auto constraint = make_constraint(vocab, schema_, context);
   const auto trunk = constraint->start();
   advance(*constraint, *trunk, vocab, "( seq ( move ( x lambda ( $0 ( s0 ) ) ) )");
