@@ -67,6 +67,11 @@ struct Hyperparameters {
   // Input feeding (Luong et al. 2015): the first decoder layer also reads the
   // previous step's attentional vector, so attention informs what comes next.
   bool input_feeding = false;
+  // A copy mechanism (pointer-generator, See et al. 2017): a gate mixes the
+  // output softmax with the attention weights scattered onto the target
+  // tokens equal to the source words, so a word the output repeats from the
+  // input can be copied rather than generated.
+  bool copy = false;
 };
 
 struct TrainOptions {

@@ -199,6 +199,9 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
       ->check(CLI::IsMember({"gru", "lstm"}));
   sub->add_flag("--input-feeding", c.input_feeding,
                 "Feed the previous attentional vector to the decoder with its input (recorded in the model)");
+  sub->add_flag("--copy,!--no-copy", c.copy,
+                "Copy mechanism: a gate mixes the output softmax with the attention on source words that are "
+                "also output tokens (recorded in the model)");
   sub->add_option("--batch", c.batch, "Batch size")->capture_default_str();
   sub->add_option("--lr", c.lr, "RMSProp learning rate")->capture_default_str();
   sub->add_option("--lr-decay", c.lr_decay, "Learning-rate factor applied after each epoch")->capture_default_str();
@@ -322,6 +325,7 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.model.bidirectional = c.bidirectional;
   o.model.cell = c.cell == "lstm" ? nn::Cell::lstm : nn::Cell::gru;
   o.model.input_feeding = c.input_feeding;
+  o.model.copy = c.copy;
   o.epochs = c.epochs;
   o.batch_size = c.batch;
   o.learning_rate = c.lr;

@@ -493,11 +493,13 @@ void attention_forward(const Mat<T>& enc, const Mat<T>& src_mask, Eigen::Index s
   }
 }
 
-// Accumulates into d_enc (H x TxB) and d_dec (H x TyB).
+// Accumulates into d_enc (H x TxB) and d_dec (H x TyB). d_weights_extra (Tx x
+// TyB, time-major like d_context): a gradient on the attention weights
+// themselves (the copy mechanism's), added before the softmax backward.
 template <class T>
 void attention_backward(const Mat<T>& enc, Eigen::Index src_steps, const Mat<T>& dec, Eigen::Index tgt_steps,
                         Eigen::Index batch, const Mat<T>& d_context, AttentionCache<T>& c, Mat<T>& d_enc,
-                        Mat<T>& d_dec) {
+                        Mat<T>& d_dec, const Mat<T>* d_weights_extra = nullptr) {
   for (Eigen::Index b = 0; b < batch; ++b) {
     const Mat<T>& a = c.weights[static_cast<std::size_t>(b)];
     auto e = batch_item(enc, src_steps, batch, b);
@@ -507,6 +509,7 @@ void attention_backward(const Mat<T>& enc, Eigen::Index src_steps, const Mat<T>&
     auto dd = batch_item(d_dec, tgt_steps, batch, b);
     c.d_weights.resize(src_steps, tgt_steps);
     c.d_weights.noalias() = e.transpose() * dc;
+    if (d_weights_extra) c.d_weights += batch_item(*d_weights_extra, tgt_steps, batch, b);
     de.noalias() += dc * a.transpose();
     // Softmax backward: ds = a * (da - sum(a * da)); masked entries have a = 0.
     c.d_scores.resize(src_steps, tgt_steps);
@@ -544,7 +547,7 @@ void attention_step_forward(const Mat<T>& enc, const Mat<T>& src_mask, Eigen::In
 template <class T>
 void attention_step_backward(const Mat<T>& enc, Eigen::Index src_steps, const Mat<T>& dec, Eigen::Index t,
                              Eigen::Index batch, const Mat<T>& d_context, AttentionCache<T>& c, Mat<T>& d_enc,
-                             Mat<T>& d_dec) {
+                             Mat<T>& d_dec, const Mat<T>* d_weights_extra = nullptr) {
   for (Eigen::Index b = 0; b < batch; ++b) {
     const Mat<T>& a = c.weights[static_cast<std::size_t>(b)];
     const Eigen::Index j = t * batch + b;
@@ -552,6 +555,7 @@ void attention_step_backward(const Mat<T>& enc, Eigen::Index src_steps, const Ma
     auto de = batch_item(d_enc, src_steps, batch, b);
     c.d_weights.resize(src_steps, 1);
     c.d_weights.noalias() = e.transpose() * d_context.col(j);
+    if (d_weights_extra) c.d_weights.col(0) += d_weights_extra->col(j);
     de.noalias() += d_context.col(j) * a.col(t).transpose();
     const T dot = a.col(t).dot(c.d_weights.col(0));  // softmax backward, as attention_backward
     c.d_scores = (a.col(t).array() * (c.d_weights.col(0).array() - dot)).matrix();
@@ -615,11 +619,58 @@ struct OutputCache {
   Mat<T> probs;  // V x n
 };
 
+// With the copy mechanism (see copy_gate_forward below) the loss is that of
+// the mixture g * softmax + (1 - g) * copied attention instead: `copy` holds
+// the gate logits (1 x n), batch item b's attention weights attention[b]
+// (src_steps x tgt_steps) and the copy targets src_copy (src_steps * batch,
+// time-major); column j = t * batch + b. It also gets the gradients of the
+// gate logits (1 x n) and of the attention weights (src_steps x n).
+template <class T>
+struct CopyLoss {
+  const Mat<T>& gate_logit;
+  const std::vector<Mat<T>>& attention;
+  const std::vector<int>& src_copy;
+  Eigen::Index src_steps, batch;
+  Mat<T>& d_gate_logit;
+  Mat<T>& d_attention;
+};
+
+// One column of the copy mixture's loss: p.col(j) arrives as the softmax and
+// leaves as the logit gradient.
+template <class T, class Probs>
+void copy_mixture_column(CopyLoss<T>& copy, Eigen::Index j, int y, T wj, Probs& p, T& loss) {
+  const Eigen::Index t = j / copy.batch, b = j % copy.batch;
+  const Mat<T>& a = copy.attention[static_cast<std::size_t>(b)];
+  auto copies_y = [&](Eigen::Index i) { return copy.src_copy[static_cast<std::size_t>(i * copy.batch + b)] == y; };
+  T copied = 0;
+  for (Eigen::Index i = 0; i < copy.src_steps; ++i)
+    if (copies_y(i)) copied += a(i, t);
+  const T g = T(1) / (T(1) + std::exp(-copy.gate_logit(0, j)));
+  const T generated = p(y, j);
+  const T mixed = std::max(g * generated + (T(1) - g) * copied, std::numeric_limits<T>::min());
+  loss -= wj * std::log(mixed);
+  // d loss / d logits = w * r * (p - onehot), r = g p(y) / mixed: the share of y's mass that was generated.
+  const T r = g * generated / mixed;
+  p.col(j) *= wj * r;
+  p(y, j) -= wj * r;
+  copy.d_gate_logit(0, j) = -wj * (generated - copied) / mixed * g * (T(1) - g);
+  const T d_copied = -wj * (T(1) - g) / mixed;
+  for (Eigen::Index i = 0; i < copy.src_steps; ++i)
+    if (copies_y(i)) copy.d_attention(i, j) = d_copied;
+}
+
 template <class T>
 T softmax_xent_forward_backward(const ConstMatMap<T>& w, const ConstMatMap<T>& bias, const Mat<T>& h,
                                 Eigen::Index n, const std::vector<int>& targets, const std::vector<T>& weight,
-                                OutputCache<T>& c, MatMap<T>& g_w, MatMap<T>& g_b, Mat<T>& d_h) {
+                                OutputCache<T>& c, MatMap<T>& g_w, MatMap<T>& g_b, Mat<T>& d_h,
+                                CopyLoss<T>* copy = nullptr) {
   reserve(c.probs, w.rows(), n);
+  if (copy) {
+    reserve(copy->d_gate_logit, 1, n);
+    reserve(copy->d_attention, copy->src_steps, n);
+    copy->d_gate_logit.leftCols(n).setZero();
+    copy->d_attention.leftCols(n).setZero();
+  }
   auto p = c.probs.leftCols(n);
   p.noalias() = w * h.leftCols(n);
   p.colwise() += bias.col(0);
@@ -635,6 +686,10 @@ T softmax_xent_forward_backward(const ConstMatMap<T>& w, const ConstMatMap<T>& b
     const T sum = p.col(j).sum();
     p.col(j) /= sum;
     const int y = targets[static_cast<std::size_t>(j)];
+    if (copy) {
+      copy_mixture_column(*copy, j, y, wj, p, loss);
+      continue;
+    }
     loss -= wj * std::log(std::max(p(y, j), std::numeric_limits<T>::min()));
     p.col(j) *= wj;  // becomes the logit gradient: w * (p - onehot)
     p(y, j) -= wj;
@@ -645,5 +700,51 @@ T softmax_xent_forward_backward(const ConstMatMap<T>& w, const ConstMatMap<T>& b
   d_h.leftCols(n).noalias() = w.transpose() * p;
   return loss;
 }
+
+// ---------------------------------------------------------------- copy mechanism (pointer-generator)
+
+// See et al. 2017: the output distribution mixes generation and copying,
+//   p(y) = g * softmax(w h + b)[y] + (1 - g) * sum of a_i over source positions i with copy(i) = y,
+// g = sigmoid(z) a gate per target step, a the step's attention weights and
+// copy(i) the target id that source token i copies to (-1: none). The gate's
+// logit z = ws s + wc ctx + we emb(y_prev) + b reads the decoder's top state,
+// its context and its input token's embedding (copy_gate_forward).
+template <class T>
+void copy_gate_forward(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const ConstMatMap<T>& we,
+                       const ConstMatMap<T>& bias, const Mat<T>& s, const Mat<T>& ctx, const ConstMatMap<T>& embedding,
+                       const std::vector<int>& ids, Eigen::Index n, Mat<T>& z) {
+  reserve(z, 1, n);
+  z.leftCols(n).noalias() = ws * s.leftCols(n);
+  z.leftCols(n).noalias() += wc * ctx.leftCols(n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    z(0, j) += we.row(0).dot(embedding.col(ids[static_cast<std::size_t>(j)])) + bias(0, 0);
+}
+
+// Accumulates the gate's parameter and embedding gradients from dz (1 x n).
+template <class T>
+void copy_gate_backward_parameters(const ConstMatMap<T>& we, const Mat<T>& s, const Mat<T>& ctx,
+                                   const ConstMatMap<T>& embedding, const std::vector<int>& ids, Eigen::Index n,
+                                   const Mat<T>& dz, MatMap<T>& g_ws, MatMap<T>& g_wc, MatMap<T>& g_we, MatMap<T>& g_b,
+                                   MatMap<T>& g_embedding) {
+  g_ws.noalias() += dz.leftCols(n) * s.leftCols(n).transpose();
+  g_wc.noalias() += dz.leftCols(n) * ctx.leftCols(n).transpose();
+  g_b(0, 0) += dz.leftCols(n).sum();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const T d = dz(0, j);
+    if (d == T(0)) continue;
+    const int id = ids[static_cast<std::size_t>(j)];
+    g_we.row(0) += d * embedding.col(id).transpose();
+    g_embedding.col(id) += d * we.row(0).transpose();
+  }
+}
+
+// Adds the gate's gradient to its state and context inputs, columns [first, first + n).
+template <class T>
+void copy_gate_backward_inputs(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const Mat<T>& dz,
+                               Eigen::Index first, Eigen::Index n, Mat<T>& d_s, Mat<T>& d_ctx) {
+  d_s.middleCols(first, n).noalias() += ws.transpose() * dz.middleCols(first, n);
+  d_ctx.middleCols(first, n).noalias() += wc.transpose() * dz.middleCols(first, n);
+}
+
 
 }  // namespace nlbtc::nn::detail

@@ -102,6 +102,15 @@ void Model::Impl::prepare_inference() {
   combine_wc = detail::PackedMatrix(w.combine_wc);
   out_w = detail::PackedMatrix(w.out_w);
   dec_feed = s.input_feeding ? detail::PackedMatrix(w.dec_feed) : detail::PackedMatrix();
+  if (s.copy) {
+    copy_ws = detail::PackedMatrix(w.copy_ws);
+    copy_wc = detail::PackedMatrix(w.copy_wc);
+    copy_embedding_gate.resize(1, s.tgt_vocab);
+    detail::PackedMatrix(w.copy_we).multiply(w.tgt_embedding, s.tgt_vocab, copy_embedding_gate);
+  } else {
+    copy_ws = copy_wc = detail::PackedMatrix();
+    copy_embedding_gate.resize(0, 0);
+  }
   enc_fwd_up_wh.clear();
   enc_bwd_up_wh.clear();
   enc_fwd_up_wx.clear();
@@ -159,7 +168,7 @@ Model Model::ensemble(std::vector<Model> members) {
     Impl& m = *members[k].impl_;
     const Hyperparameters &a = first.hyper, &b = m.hyper;
     if (a.embedding != b.embedding || a.hidden != b.hidden || a.bidirectional != b.bidirectional ||
-        a.layers != b.layers || a.cell != b.cell || a.input_feeding != b.input_feeding)
+        a.layers != b.layers || a.cell != b.cell || a.input_feeding != b.input_feeding || a.copy != b.copy)
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other hyperparameters");
     if (m.source.tokens() != first.source.tokens() || m.target.tokens() != first.target.tokens())
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other vocabularies");
@@ -279,6 +288,19 @@ void lstm_step(const detail::RecurrentWeights<float>& w, const detail::PackedMat
   h_next.leftCols(cols).array() *= g.bottomRows(H).array();
 }
 
+// log sum exp of a column of logits, the same bits on every CPU. Leaves
+// e^(logit - max) in exp_logits and, when asked, their sum in *sum_out.
+double log_sum_exp(const Eigen::Ref<const Eigen::VectorXf>& col, std::vector<float>& exp_logits,
+                   double* sum_out = nullptr) {
+  const float best = col.maxCoeff();
+  const auto V = static_cast<int>(col.size());
+  detail::exact::exp_n(col.data(), best, exp_logits.data(), V);
+  double sum = 0.0;
+  for (int v = 0; v < V; ++v) sum += exp_logits[static_cast<std::size_t>(v)];  // in order, as above
+  if (sum_out) *sum_out = sum;
+  return best + detail::exact::log(sum);
+}
+
 struct Candidate {
   double log_prob;
   int parent;
@@ -290,9 +312,10 @@ struct Candidate {
 // lockstep, on the same hypotheses.
 class MemberDecoder {
  public:
-  MemberDecoder(const Model::Impl& m, const std::vector<int>& src, int K)
+  // copy_ids: the target id each source token copies to (-1: none), with copy.
+  MemberDecoder(const Model::Impl& m, const std::vector<int>& src, const std::vector<int>& copy_ids, int K)
       : m_(m), s_(m.shapes()), w_(m.weights()), K_(K), Tx_(static_cast<int>(src.size())), L_(s_.layers),
-        lstm_(s_.cell == Cell::lstm) {
+        lstm_(s_.cell == Cell::lstm), copy_ids_(copy_ids) {
     const Eigen::Index H = s_.hidden, he = s_.encoder_hidden(), G = s_.gates();
     const int Tx = Tx_, L = L_;
     // One encoder direction of one layer: step k reads column ids[k] of its
@@ -349,6 +372,13 @@ class MemberDecoder {
     m.combine_wc.multiply(enc, Tx, wc_enc_product);
     wc_enc_ = detail::PackedMatrix(wc_enc_product);
     enc_t_ = detail::PackedMatrix(enc.transpose());
+    if (s_.copy) {
+      // The gate's context term wc * (enc a) = (wc * enc) a, as for the combination.
+      copy_context_gate_.resize(1, Tx);
+      m.copy_wc.multiply(enc, Tx, copy_context_gate_);
+      gate_.resize(1, K);
+      copy_mass_.assign(static_cast<std::size_t>(s_.tgt_vocab), 0.0);
+    }
 
     // state_ holds the distinct parent states of the live hypotheses.
     // cell_ the same for an LSTM's memory cells (empty for a GRU).
@@ -376,7 +406,7 @@ class MemberDecoder {
     }
   }
 
-  // Output logits (columns 0..n-1 of logits()) for n hypotheses whose last
+  // Output logits (columns 0..n-1, read by log_probs) for n hypotheses whose last
   // tokens are last_token[k] and whose states are state column parent_of[k].
   void step(const int* last_token, int n, int parents, const int* parent_of) {
     const int L = L_;
@@ -418,9 +448,51 @@ class MemberDecoder {
     apply_tanh(combined_.leftCols(n));
     m_.out_w.multiply(combined_, n, logits_);
     logits_.leftCols(n).colwise() += w_.out_b.col(0);
+    if (s_.copy) {
+      // The copy gate of each hypothesis: state, context (through the
+      // attention weights) and input-token terms, summed in a fixed order.
+      m_.copy_ws.multiply(top, n, gate_);
+      for (int k = 0; k < n; ++k) {
+        float context_term = 0.0f;
+        for (Eigen::Index i = 0; i < Tx; ++i) context_term += copy_context_gate_(0, i) * scores_(i, k);
+        gate_(0, k) += context_term;
+        gate_(0, k) += m_.copy_embedding_gate(0, last_token[k]);
+        gate_(0, k) += w_.copy_b(0, 0);
+      }
+      apply_logistic(gate_.leftCols(n));
+    }
   }
 
-  Mat<float>& logits() { return logits_; }
+  // Hypothesis k's log-probabilities of every next token (after step()):
+  // the softmax's, or with copy the mixture g * softmax + (1 - g) * the
+  // attention on the source positions that copy to each token.
+  void log_probs(int k, std::vector<float>& exp_logits, std::vector<double>& out) {
+    auto col = logits_.col(k);
+    const auto V = static_cast<int>(col.size());
+    if (!s_.copy) {
+      const double log_sum = log_sum_exp(col, exp_logits);
+      for (int v = 0; v < V; ++v) out[static_cast<std::size_t>(v)] = col(v) - log_sum;
+      return;
+    }
+    double sum = 0.0;
+    const double log_sum = log_sum_exp(col, exp_logits, &sum);
+    const double g = gate_(0, k);
+    const double log_g = detail::exact::log(g);
+    for (int v = 0; v < V; ++v) out[static_cast<std::size_t>(v)] = log_g + (col(v) - log_sum);
+    for (int i = 0; i < Tx_; ++i) {
+      const int id = copy_ids_[static_cast<std::size_t>(i)];
+      if (id >= 0) copy_mass_[static_cast<std::size_t>(id)] += scores_(i, k);
+    }
+    for (int i = 0; i < Tx_; ++i) {
+      const int id = copy_ids_[static_cast<std::size_t>(i)];
+      if (id < 0) continue;
+      double& mass = copy_mass_[static_cast<std::size_t>(id)];
+      if (mass == 0.0) continue;  // this token's mixture is already written (or it has no mass)
+      const double generated = static_cast<double>(exp_logits[static_cast<std::size_t>(id)]) / sum;
+      out[static_cast<std::size_t>(id)] = detail::exact::log(g * generated + (1.0 - g) * mass);
+      mass = 0.0;
+    }
+  }
 
   // The state after step() of hypothesis `from` becomes parent state `slot`.
   void keep(int slot, int from) {
@@ -455,17 +527,11 @@ class MemberDecoder {
       upper_xproj_;
   std::vector<Mat<float>> upper_state_, upper_next_, upper_cell_, upper_cell_next_;
   Mat<float> fed_, fed_projection_, fed_xproj_;  // input feeding only
+  // Copy only.
+  const std::vector<int>& copy_ids_;
+  Mat<float> copy_context_gate_, gate_;
+  std::vector<double> copy_mass_;  // by target id; all zero between calls
 };
-
-// log sum exp of a column of logits, the same bits on every CPU.
-double log_sum_exp(const Eigen::Ref<const Eigen::VectorXf>& col, std::vector<float>& exp_logits) {
-  const float best = col.maxCoeff();
-  const auto V = static_cast<int>(col.size());
-  detail::exact::exp_n(col.data(), best, exp_logits.data(), V);
-  double sum = 0.0;
-  for (int v = 0; v < V; ++v) sum += exp_logits[static_cast<std::size_t>(v)];  // in order, as above
-  return best + detail::exact::log(sum);
-}
 
 }  // namespace
 
@@ -479,11 +545,18 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   std::vector<int> src;
   for (const std::string& t : source_tokens) src.push_back(m.source.id(t));
   if (src.empty()) src.push_back(Vocabulary::kEnd);
+  // The copy mechanism copies a word as written onto the target token spelled
+  // the same, whether or not the source vocabulary knows it.
+  std::vector<int> copy_ids(src.size(), -1);
+  if (s.copy) {
+    for (std::size_t i = 0; i < source_tokens.size(); ++i)
+      copy_ids[i] = detail::copy_target(m.target, source_tokens[i]);
+  }
   const int max_length = options.length_limit(source_tokens.size());
   std::vector<MemberDecoder> members;
   members.reserve(static_cast<std::size_t>(m.member_count()));
-  members.emplace_back(m, src, K);
-  for (const Impl& other : m.more_members) members.emplace_back(other, src, K);
+  members.emplace_back(m, src, copy_ids, K);
+  for (const Impl& other : m.more_members) members.emplace_back(other, src, copy_ids, K);
   const double member_weight = 1.0 / static_cast<double>(members.size());
 
   int parents = 1;
@@ -503,7 +576,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
   std::vector<Hypothesis> finished;
   std::vector<std::uint8_t> allowed(static_cast<std::size_t>(V));
   std::vector<float> exp_logits(static_cast<std::size_t>(V));
-  std::vector<double> averaged(static_cast<std::size_t>(V));
+  std::vector<double> averaged(static_cast<std::size_t>(V)), member_log_probs(static_cast<std::size_t>(V));
   std::vector<Candidate> candidates;
   candidates.reserve(static_cast<std::size_t>(K) * V);
 
@@ -517,16 +590,16 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       // One member: its log-probabilities as they are. Several: their mean
       // (a product of the members' distributions, renormalised by search).
       auto log_prob_of = [&](int v) { return averaged[static_cast<std::size_t>(v)]; };
+      // With copy these are each member's mixed distribution: the constraint
+      // below masks, and search scores, the mixture.
       if (members.size() == 1) {
-        auto col = members[0].logits().col(k);
-        const double log_sum = log_sum_exp(col, exp_logits);
-        for (int v = 0; v < V; ++v) averaged[static_cast<std::size_t>(v)] = col(v) - log_sum;
+        members[0].log_probs(k, exp_logits, averaged);
       } else {
         std::fill(averaged.begin(), averaged.end(), 0.0);
         for (MemberDecoder& member : members) {
-          auto col = member.logits().col(k);
-          const double log_sum = log_sum_exp(col, exp_logits);
-          for (int v = 0; v < V; ++v) averaged[static_cast<std::size_t>(v)] += (col(v) - log_sum) * member_weight;
+          member.log_probs(k, exp_logits, member_log_probs);
+          for (int v = 0; v < V; ++v)
+            averaged[static_cast<std::size_t>(v)] += member_log_probs[static_cast<std::size_t>(v)] * member_weight;
         }
       }
       if (options.constraint) {

@@ -4,7 +4,7 @@
 //   u32 format version        kFormatVersion
 //   u64 file size             total bytes, checksum included (tells truncation from damage)
 //   u32 embedding, u32 hidden, u32 flags (bit 0: bidirectional; bit 1: LSTM
-//   cells, GRU without; bit 2: input feeding; bits 8-15: layers - 1; so
+//   cells, GRU without; bit 2: input feeding; bit 3: copy mechanism; bits 8-15: layers - 1; so
 //   one-layer GRU files are those of the first format version; any other bit
 //   is refused)
 //   u32 metadata length, bytes
@@ -39,9 +39,9 @@ constexpr std::uint32_t kSingleModelVersion = 1;
 constexpr std::uint32_t kMaxMembers = 64;
 constexpr std::size_t kPreambleSize = 6 + 4 + 8;
 constexpr std::uint32_t kMaxDimension = 1u << 20;
-constexpr std::uint32_t kBidirectionalFlag = 1u, kLstmFlag = 1u << 1, kInputFeedingFlag = 1u << 2;
+constexpr std::uint32_t kBidirectionalFlag = 1u, kLstmFlag = 1u << 1, kInputFeedingFlag = 1u << 2, kCopyFlag = 1u << 3;
 constexpr std::uint32_t kLayerShift = 8, kLayerMask = 0xFFu << kLayerShift;
-constexpr std::uint32_t kKnownFlags = kBidirectionalFlag | kLstmFlag | kInputFeedingFlag | kLayerMask;
+constexpr std::uint32_t kKnownFlags = kBidirectionalFlag | kLstmFlag | kInputFeedingFlag | kCopyFlag | kLayerMask;
 
 class Writer {
  public:
@@ -191,7 +191,7 @@ std::string serialize_model(const Model::Impl& impl) {
   w.u32(static_cast<std::uint32_t>(impl.hyper.embedding));
   w.u32(static_cast<std::uint32_t>(impl.hyper.hidden));
   w.u32((impl.hyper.bidirectional ? kBidirectionalFlag : 0u) | (impl.hyper.cell == Cell::lstm ? kLstmFlag : 0u) |
-        (impl.hyper.input_feeding ? kInputFeedingFlag : 0u) |
+        (impl.hyper.input_feeding ? kInputFeedingFlag : 0u) | (impl.hyper.copy ? kCopyFlag : 0u) |
         (static_cast<std::uint32_t>(impl.hyper.layers - 1) << kLayerShift));
   w.text(impl.metadata);
   write_vocabulary(w, impl.source);
@@ -254,13 +254,14 @@ Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   hyper.bidirectional = (flags & kBidirectionalFlag) != 0;
   hyper.cell = (flags & kLstmFlag) != 0 ? Cell::lstm : Cell::gru;
   hyper.input_feeding = (flags & kInputFeedingFlag) != 0;
+  hyper.copy = (flags & kCopyFlag) != 0;
   hyper.layers = static_cast<int>(layers);
   if (hyper.bidirectional && hidden % 2 != 0) r.fail("bidirectional model with odd hidden size");
   std::string metadata = r.text("metadata");
   Vocabulary source = read_vocabulary(r, "source");
   Vocabulary target = read_vocabulary(r, "target");
   const detail::Shapes shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
-                              hyper.layers, hyper.cell, hyper.input_feeding};
+                              hyper.layers, hyper.cell, hyper.input_feeding, hyper.copy};
   const std::vector<detail::TensorShape> expected = detail::parameter_shapes(shapes);
   detail::FloatBuffer params = read_tensors(r, expected);
   std::vector<detail::FloatBuffer> more;

@@ -26,6 +26,10 @@ struct Model::Impl {
   // (combine_wc multiplies the encoder states once per utterance.)
   detail::PackedMatrix enc_fwd_wh, enc_bwd_wh, dec_wh, combine_ws, combine_wc, out_w;
   detail::PackedMatrix dec_feed;  // input feeding only
+  // Copy only: the gate's weights on the decoder state and context, packed,
+  // and its input-embedding term for every target token (1 x target vocabulary).
+  detail::PackedMatrix copy_ws, copy_wc;
+  detail::Mat<float> copy_embedding_gate;
   // Layers 1.. (index l - 1): recurrent and input weights (the encoder's
   // inputs are the layer below once per utterance, the decoder's a few
   // vectors per step).
@@ -39,7 +43,7 @@ struct Model::Impl {
 
   detail::Shapes shapes() const {
     return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
-                          hyper.layers, hyper.cell, hyper.input_feeding};
+                          hyper.layers, hyper.cell, hyper.input_feeding, hyper.copy};
   }
   detail::WeightViews<float> weights() const {
     return detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes());

@@ -41,6 +41,7 @@ struct Shapes {
   int layers = 1;  // stacked recurrent layers, in the encoder and in the decoder
   Cell cell = Cell::gru;
   bool input_feeding = false;  // decoder layer 0 also reads the previous attentional vector
+  bool copy = false;           // the output mixes the softmax with copying through attention
   int gates() const { return cell == Cell::lstm ? 4 : 3; }  // gate blocks per recurrent weight matrix
   int encoder_hidden() const { return bidirectional ? hidden / 2 : hidden; }
   int encoder_output() const { return bidirectional ? 2 * encoder_hidden() : encoder_hidden(); }
@@ -51,6 +52,13 @@ struct TensorShape {
   int rows = 0;
   int cols = 0;
 };
+
+// The target id a source word copies to (the copy mechanism): the target
+// token spelled the same, -1 when there is none or it is a special token.
+inline int copy_target(const Vocabulary& target, std::string_view word) {
+  const int id = target.id(word);
+  return id > Vocabulary::kEnd ? id : -1;
+}
 
 // Every parameter tensor, in storage order. The file format stores the same list.
 inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
@@ -82,6 +90,8 @@ inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
   }
   // Input feeding's weights on the previous attentional vector, after everything else.
   if (s.input_feeding) t.push_back({"dec.wf", gd, h});
+  // The copy gate's weights on the decoder state, context and input embedding, and its bias: last.
+  if (s.copy) t.insert(t.end(), {{"copy.ws", 1, h}, {"copy.wc", 1, h}, {"copy.we", 1, e}, {"copy.b", 1, 1}});
   return t;
 }
 
@@ -105,6 +115,8 @@ struct Views {
   // Layers 1.. (4 tensors each, as enc_fwd): layer l at index 4 * (l - 1).
   std::vector<MapType> enc_fwd_up, enc_bwd_up, dec_up;
   MapType dec_feed{nullptr, 0, 0};  // with input feeding only
+  // The copy gate (with copy only): weights on the state, context and input embedding; bias.
+  MapType copy_ws{nullptr, 0, 0}, copy_wc{nullptr, 0, 0}, copy_we{nullptr, 0, 0}, copy_b{nullptr, 0, 0};
 };
 
 template <class T, class MapType, class Ptr>
@@ -131,7 +143,15 @@ Views<T, MapType> bind_views(Ptr data, const Shapes& s) {
     if (s.bidirectional) next(v.enc_bwd_up);
     next(v.dec_up);
   }
-  if (s.input_feeding) new (&v.dec_feed) MapType(data, shapes[i].rows, shapes[i].cols);
+  auto single = [&](MapType& into) {
+    new (&into) MapType(data, shapes[i].rows, shapes[i].cols);
+    data += static_cast<std::size_t>(shapes[i].rows) * shapes[i].cols;
+    ++i;
+  };
+  if (s.input_feeding) single(v.dec_feed);
+  if (s.copy) {
+    for (MapType* m : {&v.copy_ws, &v.copy_wc, &v.copy_we, &v.copy_b}) single(*m);
+  }
   return v;
 }
 
@@ -171,6 +191,8 @@ struct Batch {
   std::vector<int> tgt_out;  // tgt_steps * size
   Mat<T> tgt_mask;           // tgt_steps x size
   std::vector<T> tgt_weight; // per column: mask * loss scale
+  // With copy: src_steps * size, the target id each source token copies to (-1: none).
+  std::vector<int> src_copy;
 };
 
 template <class T>
@@ -193,6 +215,7 @@ struct Workspace {
   std::vector<RecurrentCache<T>> enc_fwd_up, enc_bwd_up, dec_up;
   std::vector<Mat<T>> enc_layer_out, dec_layer_h0, dec_layer_c0, d_enc_layer, d_dec_layer;
   Mat<T> d_x_fwd, d_x_bwd;
+  Mat<T> copy_gate, d_copy_gate, d_copy_attention;  // copy only
 };
 
 // One recurrent layer's recurrence and its backward pass, for either cell.
@@ -427,8 +450,21 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
   }
   const Mat<T>& dec_top = dec_c(L - 1).out;
   const Mat<T>& output_input = dropped ? ws.combined_dropped : ws.combined;
-  const T loss = softmax_xent_forward_backward(w.out_w, w.out_b, output_input, ny, batch.tgt_out,
-                                               batch.tgt_weight, ws.output, g.out_w, g.out_b, ws.d_combined);
+  T loss = 0;
+  const Mat<T>* d_copy_attention = nullptr;
+  if (s.copy) {
+    copy_gate_forward(w.copy_ws, w.copy_wc, w.copy_we, w.copy_b, dec_top, ws.context, w.tgt_embedding, batch.tgt_in, ny,
+                      ws.copy_gate);
+    CopyLoss<T> copy{ws.copy_gate, ws.attention.weights, batch.src_copy, Tx, B, ws.d_copy_gate, ws.d_copy_attention};
+    loss = softmax_xent_forward_backward(w.out_w, w.out_b, output_input, ny, batch.tgt_out, batch.tgt_weight,
+                                         ws.output, g.out_w, g.out_b, ws.d_combined, &copy);
+    copy_gate_backward_parameters(w.copy_we, dec_top, ws.context, w.tgt_embedding, batch.tgt_in, ny, ws.d_copy_gate,
+                                  g.copy_ws, g.copy_wc, g.copy_we, g.copy_b, g.tgt_embedding);
+    d_copy_attention = &ws.d_copy_attention;
+  } else {
+    loss = softmax_xent_forward_backward(w.out_w, w.out_b, output_input, ny, batch.tgt_out, batch.tgt_weight,
+                                         ws.output, g.out_w, g.out_b, ws.d_combined);
+  }
 
   // Backward.
   reserve(ws.d_enc_out, H, nx);
@@ -451,7 +487,9 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
       if (dropped) d_attentional.array() *= drop.combined.middleCols(col, B).array();
       combine_backward_columns(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, col, B, ws.d_combined,
                                g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
-      attention_step_backward(ws.enc_out, Tx, dec_top, t, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
+      if (s.copy) copy_gate_backward_inputs(w.copy_ws, w.copy_wc, ws.d_copy_gate, col, B, ws.d_dec_out, ws.d_context);
+      attention_step_backward(ws.enc_out, Tx, dec_top, t, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out,
+                              d_copy_attention);
       for (int l = L - 1; l >= 0; --l) {
         const RecurrentWeights<T> dec = dec_w(l);
         backward_step(s.cell, dec, batch.tgt_mask, l == L - 1 ? ws.d_dec_out : ws.d_dec_layer[layer(l)], t, dec_c(l));
@@ -478,7 +516,9 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
     if (dropped) dropout_apply(ws.d_combined, ny, drop.combined);
     combine_backward(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, ny, ws.d_combined,
                      g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
-    attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out);
+    if (s.copy) copy_gate_backward_inputs(w.copy_ws, w.copy_wc, ws.d_copy_gate, 0, ny, ws.d_dec_out, ws.d_context);
+    attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out,
+                       d_copy_attention);
     const Mat<T>* d_dec = &ws.d_dec_out;
     for (int l = L - 1; l >= 0; --l) {
       const RecurrentWeights<T> dec = dec_w(l);

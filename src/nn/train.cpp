@@ -69,7 +69,8 @@ void fill_mask(Mat<float>& mask, Eigen::Index rows, Eigen::Index steps, Eigen::I
 
 void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size_t> items, float token_weight,
                  double dropout, double embedding_dropout, const detail::UnknownWordDropout& unknown_words,
-                 int embedding, int hidden, std::uint64_t epoch_key, Worker& w) {
+                 const std::vector<int>& copy_of_source, int embedding, int hidden, std::uint64_t epoch_key,
+                 Worker& w) {
   detail::Batch<float>& b = w.batch;
   const Eigen::Index B = static_cast<Eigen::Index>(items.size());
   Eigen::Index tx = 1, ty = 1;
@@ -85,6 +86,9 @@ void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size
   b.tgt_out.assign(static_cast<std::size_t>(ty * B), Vocabulary::kPad);
   b.tgt_weight.assign(static_cast<std::size_t>(ty * B), 0.0f);
   b.src_mask.setZero(tx, B);
+  // The copy mechanism's targets come from the words as written, so a word
+  // dropped to <unk> can still be copied.
+  if (!copy_of_source.empty()) b.src_copy.assign(static_cast<std::size_t>(tx * B), -1);
   b.tgt_mask.setZero(ty, B);
   for (Eigen::Index k = 0; k < B; ++k) {
     const std::size_t example = items[static_cast<std::size_t>(k)];
@@ -101,6 +105,10 @@ void build_batch(const std::vector<EncodedPair>& data, std::span<const std::size
     for (std::size_t t = 0; t < src.size(); ++t) {
       b.src[t * B + k] = src[t];
       b.src_mask(static_cast<Eigen::Index>(t), k) = 1;
+    }
+    if (!copy_of_source.empty()) {
+      for (std::size_t t = 0; t < p.src.size(); ++t)
+        b.src_copy[t * B + k] = copy_of_source[static_cast<std::size_t>(p.src[t])];
     }
     const std::size_t n = p.tgt.size() + 1;
     for (std::size_t t = 0; t < n; ++t) {
@@ -211,7 +219,7 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   const auto start = clock::now();
   const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
                               options.model.bidirectional, options.model.layers, options.model.cell,
-                              options.model.input_feeding};
+                              options.model.input_feeding, options.model.copy};
   const std::size_t n_params = detail::parameter_count(shapes);
   std::mt19937_64 rng(options.seed);
   detail::FloatBuffer params(n_params);
@@ -221,6 +229,10 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
 
   const int threads = options.threads;
   for (Worker& w : workers) w.grad.assign(n_params, 0.0f);
+  // Copy only: the target id of every source word (-1: none).
+  std::vector<int> copy_of_source;
+  if (shapes.copy)
+    for (int id = 0; id < source.size(); ++id) copy_of_source.push_back(detail::copy_target(target, source.token(id)));
 
   std::vector<std::size_t> order(data.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -264,7 +276,7 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
         const std::size_t a = lo + count * k / used, b = lo + count * (k + 1) / used;
         std::span<const std::size_t> items(order.data() + a, b - a);
         build_batch(data, items, token_weight, options.dropout, options.embedding_dropout, unknown_words,
-                    shapes.embedding, shapes.hidden, epoch_key, w);
+                    copy_of_source, shapes.embedding, shapes.hidden, epoch_key, w);
         std::fill(w.grad.begin(), w.grad.end(), 0.0f);
         const auto weights = detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes);
         auto grads = detail::bind_views<float, detail::MatMap<float>>(w.grad.data(), shapes);
@@ -449,6 +461,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   meta += "hidden=" + std::to_string(options.model.hidden) + "\n";
   if (options.model.cell == Cell::lstm) meta += "cell=lstm\n";  // a GRU's metadata stays as it was
   if (options.model.input_feeding) meta += "input_feeding=1\n";
+  if (options.model.copy) meta += "copy=1\n";
   if (options.unk_rate > 0)  // without unknown-word dropout the metadata stays as it was
     meta += "unk_rate=" + std::to_string(options.unk_rate) + "\nunk_max_count=" +
             std::to_string(options.unk_max_count) + "\n";

@@ -331,11 +331,86 @@ TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
   EXPECT_EQ(dh.col(2).norm(), 0.0);
 }
 
+// The copy mechanism's gate: its logit is linear in the decoder state, the
+// context and the input token's embedding.
+TEST(GradientCheck, CopyGate) {
+  Rng rng;
+  const Eigen::Index H = 4, E = 3, V = 5, n = 4;
+  M ws = rng.matrix(1, H), wc = rng.matrix(1, H), we = rng.matrix(1, E), b = rng.matrix(1, 1);
+  M s = rng.matrix(H, n, 1.0), c = rng.matrix(H, n, 1.0), embedding = rng.matrix(E, V);
+  const std::vector<int> ids = {2, 4, 4, 1};  // a repeated token sums its columns' gradients
+  const M upstream = rng.matrix(1, n, 1.0);
+  auto cmap = [](const M& m) { return ConstMatMap<double>(m.data(), m.rows(), m.cols()); };
+  auto loss = [&] {
+    M z;
+    copy_gate_forward(cmap(ws), cmap(wc), cmap(we), cmap(b), s, c, cmap(embedding), ids, n, z);
+    return weighted_sum(z, n, upstream);
+  };
+  M gws = M::Zero(1, H), gwc = M::Zero(1, H), gwe = M::Zero(1, E), gb = M::Zero(1, 1), gemb = M::Zero(E, V);
+  MatMap<double> mws(gws.data(), 1, H), mwc(gwc.data(), 1, H), mwe(gwe.data(), 1, E), mb(gb.data(), 1, 1),
+      memb(gemb.data(), E, V);
+  copy_gate_backward_parameters(cmap(we), s, c, cmap(embedding), ids, n, upstream, mws, mwc, mwe, mb, memb);
+  M ds = M::Zero(H, n), dc = M::Zero(H, n);
+  copy_gate_backward_inputs(cmap(ws), cmap(wc), upstream, 0, n, ds, dc);
+  expect_gradient("copy gate ws", ws.data(), ws.size(), as_vector(gws, H), loss);
+  expect_gradient("copy gate wc", wc.data(), wc.size(), as_vector(gwc, H), loss);
+  expect_gradient("copy gate we", we.data(), we.size(), as_vector(gwe, E), loss);
+  expect_gradient("copy gate b", b.data(), b.size(), as_vector(gb, 1), loss);
+  expect_gradient("copy gate state", s.data(), s.size(), as_vector(ds, n), loss);
+  expect_gradient("copy gate context", c.data(), c.size(), as_vector(dc, n), loss);
+  expect_gradient("copy gate embedding", embedding.data(), embedding.size(), as_vector(gemb, V), loss);
+  EXPECT_EQ(gemb.col(0).norm(), 0.0);  // a token no step reads gets nothing
+}
+
+// The mixed distribution g * softmax + (1 - g) * copied attention: targets
+// copied from one position, from two, not at all, and a padding column.
+TEST(GradientCheck, CopyMixedDistribution) {
+  Rng rng;
+  const Eigen::Index V = 6, H = 4, Tx = 3, Ty = 3, B = 2, n = Ty * B;
+  M w = rng.matrix(V, H), b = rng.matrix(V, 1), h = rng.matrix(H, n, 1.0), z = rng.matrix(1, n, 2.0);
+  // Attention weights as the loss sees them: any positive numbers will do.
+  std::vector<M> attention = {M(Tx, Ty), M(Tx, Ty)};
+  for (M& a : attention)
+    for (Eigen::Index j = 0; j < Ty; ++j)
+      for (Eigen::Index i = 0; i < Tx; ++i) a(i, j) = rng.uniform(0.05, 1.0);
+  // Column t * B + b. Item 0's source copies to 4, 5, 4; item 1's to 5 and nothing (its third step is padding).
+  const std::vector<int> src_copy = {4, 5, 5, -1, 4, -1};
+  const std::vector<int> targets = {4, 5, 2, 5, 4, 3};
+  const std::vector<double> weight = {0.5, 0.5, 0.5, 0.5, 0.5, 0.0};
+  auto cmap = [](const M& m) { return ConstMatMap<double>(m.data(), m.rows(), m.cols()); };
+  auto run = [&](M& gw, M& gb, M& dh, M& dz, M& da) {
+    OutputCache<double> cache;
+    MatMap<double> mw(gw.data(), V, H), mb(gb.data(), V, 1);
+    CopyLoss<double> copy{z, attention, src_copy, Tx, B, dz, da};
+    return softmax_xent_forward_backward(cmap(w), cmap(b), h, n, targets, weight, cache, mw, mb, dh, &copy);
+  };
+  auto loss = [&] {
+    M gw = M::Zero(V, H), gb = M::Zero(V, 1), dh, dz, da;
+    return run(gw, gb, dh, dz, da);
+  };
+  M gw = M::Zero(V, H), gb = M::Zero(V, 1), dh, dz, da;
+  run(gw, gb, dh, dz, da);
+  expect_gradient("copy output w", w.data(), w.size(), as_vector(gw, H), loss);
+  expect_gradient("copy output b", b.data(), b.size(), as_vector(gb, 1), loss);
+  expect_gradient("copy output input", h.data(), h.size(), as_vector(dh, n), loss);
+  expect_gradient("copy gate logit", z.data(), z.size(), as_vector(dz, n), loss);
+  for (Eigen::Index item = 0; item < B; ++item) {
+    M per_item(Tx, Ty);  // d_attention is time-major like the loss's columns
+    for (Eigen::Index t = 0; t < Ty; ++t) per_item.col(t) = da.col(t * B + item);
+    M& a = attention[static_cast<std::size_t>(item)];
+    expect_gradient(item == 0 ? "copy attention, item 0" : "copy attention, item 1", a.data(), a.size(),
+                    as_vector(per_item, Ty), loss);
+  }
+  EXPECT_EQ(dh.col(5).norm(), 0.0);
+  EXPECT_EQ(dz(0, 5), 0.0);
+  EXPECT_EQ(da.col(2).norm(), 0.0);  // target 2 is no source token's copy
+}
+
 // The whole model on a tiny padded batch, dropout masks fixed.
 void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1, Cell cell = Cell::gru,
-                       bool input_feeding = false) {
+                       bool input_feeding = false, bool copy = false) {
   Rng rng;
-  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell, input_feeding};
+  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell, input_feeding, copy};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
   Batch<double> batch;
   batch.size = 2;
@@ -349,6 +424,9 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
   batch.tgt_mask = M::Ones(4, 2);
   batch.tgt_mask(3, 1) = 0;
   batch.tgt_weight = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.0};
+  // Source 4 copies to target 5, source 5 to target 7: item 1's first target
+  // (7) and item 0's second (5) can be copied, the others only generated.
+  if (copy) batch.src_copy = {5, -1, 7, 7, -1, -1};
   DropoutMasks<double> drop;
   auto fixed_mask = [&](Eigen::Index rows, Eigen::Index cols) {
     M m(rows, cols);
@@ -376,7 +454,7 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
   };
   const std::string what = std::string(bidirectional ? "bidirectional" : "unidirectional") + " model, " +
                            std::to_string(layers) + " layers" + (cell == Cell::lstm ? ", LSTM" : ", GRU") +
-                           (input_feeding ? ", input feeding" : "");
+                           (input_feeding ? ", input feeding" : "") + (copy ? ", copy" : "");
   expect_gradient(what.c_str(), params.data(), params.size(), grad, loss);
 }
 
@@ -407,6 +485,19 @@ TEST(GradientCheck, WholeModelInputFeedingGruUnidirectionalTwoLayers) {
   check_whole_model(false, false, 2, Cell::gru, true);
 }
 TEST(GradientCheck, WholeModelInputFeedingLstmThreeLayers) { check_whole_model(true, false, 3, Cell::lstm, true); }
+
+// The copy mechanism: the gate's and the mixture's paths through the whole
+// model (attention, decoder state, context, target embeddings), with every
+// decoder variant.
+TEST(GradientCheck, WholeModelCopyGru) { check_whole_model(true, false, 1, Cell::gru, false, true); }
+TEST(GradientCheck, WholeModelCopyLstmEmbeddingDropout) { check_whole_model(true, true, 1, Cell::lstm, false, true); }
+TEST(GradientCheck, WholeModelCopyGruUnidirectionalTwoLayers) {
+  check_whole_model(false, false, 2, Cell::gru, false, true);
+}
+TEST(GradientCheck, WholeModelCopyInputFeedingLstm) { check_whole_model(true, false, 1, Cell::lstm, true, true); }
+TEST(GradientCheck, WholeModelCopyInputFeedingGruTwoLayersEmbeddingDropout) {
+  check_whole_model(true, true, 2, Cell::gru, true, true);
+}
 
 }  // namespace
 }  // namespace nlbtc::nn::detail

@@ -200,6 +200,8 @@ void expect_forced_decoding_matches_training_loss(const Model& model) {
   b.tgt_out = gold;
   b.tgt_out.push_back(Vocabulary::kEnd);
   b.tgt_weight.assign(gold.size() + 1, 1.0f);
+  if (impl.hyper.copy)
+    for (const std::string& t : tokenize(pair.source)) b.src_copy.push_back(detail::copy_target(impl.target, t));
   std::vector<float> grad(impl.params.size());
   auto g = detail::bind_views<float, detail::MatMap<float>>(grad.data(), impl.shapes());
   detail::Workspace<float> ws;
@@ -489,8 +491,8 @@ TEST(ModelFile, LayerCountInTheFlagsWord) {
   std::string nine_layers = tiny_model().to_bytes();
   put_u32(nine_layers, 26, 0x801u);
   EXPECT_EQ(message_of_loading(with_valid_checksum(nine_layers)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
-  EXPECT_EQ(message_with_flags(tiny_model().to_bytes(), 0x9u),
-            "model/robot.nlbtc: corrupt model: unknown model flags 0x8 (written by a newer nlbtc?) (at byte 30)");
+  EXPECT_EQ(message_with_flags(tiny_model().to_bytes(), 0x11u),
+            "model/robot.nlbtc: corrupt model: unknown model flags 0x10 (written by a newer nlbtc?) (at byte 30)");
 
   TrainOptions o = tiny_options();
   o.model.layers = Hyperparameters::kMaxLayers + 1;
@@ -946,6 +948,155 @@ TEST(UnknownWords, BadRatesAndCountsAreRefused) {
   EXPECT_EQ(message(0.5, 0), "--unk-max-count must be >= 1");
   EXPECT_EQ(message(0.0, 0), "--unk-max-count must be >= 1");
   EXPECT_EQ(message(0.99, 1), "(trained)");
+}
+
+// ---------------------------------------------------------------- copy mechanism
+
+const Model& tiny_copy() {
+  static const Model model = [] {
+    TrainOptions o = tiny_options();
+    o.model.copy = true;
+    return train(kTiny, {}, o);
+  }();
+  return model;
+}
+
+TEST(Copy, LearnsTheTinyCorpusGreedyAndBeam) {
+  const Model& model = tiny_copy();
+  EXPECT_TRUE(model.hyperparameters().copy);
+  EXPECT_NE(model.metadata().find("\ncopy=1\n"), std::string::npos) << model.metadata();
+  EXPECT_EQ(tiny_model().metadata().find("copy="), std::string::npos) << tiny_model().metadata();
+  expect_tiny_corpus_learned_greedy_and_beam(model);
+}
+
+// Decoding scores (and the forcing constraint masks) the same mixed
+// distribution as the trainer's loss: GRU and LSTM, input feeding, two layers.
+TEST(Copy, ForcedDecodingMatchesTrainingLoss) {
+  expect_forced_decoding_matches_training_loss(tiny_copy());
+  TrainOptions o = tiny_options();
+  o.model.copy = true;
+  o.model.cell = Cell::lstm;
+  o.epochs = 5;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+  o.model.input_feeding = true;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+  o.model.cell = Cell::gru;
+  o.model.input_feeding = false;
+  o.model.layers = 2;
+  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
+}
+
+// Bit 3 of the flags word; four more tensors (copy.ws, copy.wc, copy.we,
+// copy.b) after all the others, so files without copy are unchanged.
+TEST(Copy, FileRoundTripKeepsTheFlagAndThePredictions) {
+  const Model& model = tiny_copy();
+  const std::string bytes = model.to_bytes();
+  EXPECT_EQ(flags_of(bytes), 0x9u);
+  EXPECT_EQ(version_of(bytes), 1u);
+  const Model loaded = Model::from_bytes(bytes, "copy");
+  EXPECT_TRUE(loaded.hyperparameters().copy);
+  EXPECT_EQ(loaded.to_bytes(), bytes);
+  expect_same_decodes(model, loaded, 1);
+  expect_same_decodes(model, loaded, 5);
+  // Read without the flag, or a file without copy read with it: refused, never misread.
+  const std::string without = message_with_flags(bytes, 0x1u);
+  EXPECT_EQ(without.rfind("model/robot.nlbtc: corrupt model: expected 19 tensors, found 23", 0), 0u) << without;
+  const std::string with = message_with_flags(tiny_model().to_bytes(), 0x9u);
+  EXPECT_EQ(with.rfind("model/robot.nlbtc: corrupt model: expected 23 tensors, found 19", 0), 0u) << with;
+  std::vector<Model> mixed;
+  mixed.push_back(Model::from_bytes(tiny_model().to_bytes(), "plain"));
+  mixed.push_back(Model::from_bytes(bytes, "copy"));
+  EXPECT_THROW(Model::ensemble(std::move(mixed)), std::invalid_argument);
+}
+
+TEST(Copy, EnsemblesAverageTheMixedDistributions) {
+  std::vector<Model> twice;
+  twice.push_back(Model::from_bytes(tiny_copy().to_bytes(), "a"));
+  twice.push_back(Model::from_bytes(tiny_copy().to_bytes(), "b"));
+  const Model doubled = Model::ensemble(std::move(twice));
+  // The mean of two equal log-distributions is that distribution: the same search.
+  DecodeOptions d;
+  d.beam_size = 3;
+  d.n_best = 3;
+  for (const TrainingPair& p : kTiny) {
+    const auto a = tiny_copy().decode(tokenize(p.source), d);
+    const auto b = doubled.decode(tokenize(p.source), d);
+    ASSERT_EQ(a.size(), b.size()) << p.source;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].tokens, b[i].tokens) << p.source;
+      EXPECT_NEAR(a[i].log_prob, b[i].log_prob, 1e-12) << p.source;
+    }
+  }
+  const Model loaded = Model::from_bytes(doubled.to_bytes(), "ensemble");
+  EXPECT_TRUE(loaded.hyperparameters().copy);
+  expect_same_decodes(doubled, loaded, 3);
+}
+
+TEST(Copy, SameSeedAndThreadsGiveIdenticalBytes) {
+  TrainOptions o = tiny_options();
+  o.model.copy = true;
+  o.epochs = 3;
+  o.dropout = 0.5;
+  o.embedding_dropout = 0.2;
+  o.unk_rate = 0.5;
+  const std::string a = train(kTiny, {}, o).to_bytes();
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), a);
+  o.threads = 1;
+  const std::string one_thread = train(kTiny, {}, o).to_bytes();
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), one_thread);
+}
+
+TEST(Copy, ACopiedWordIsTheTargetTokenSpelledTheSame) {
+  const Vocabulary target = Vocabulary::from_tokens({"<pad>", "<unk>", "<s>", "</s>", "(", "s0", "box"});
+  EXPECT_EQ(detail::copy_target(target, "box"), 6);
+  EXPECT_EQ(detail::copy_target(target, "s0"), 5);
+  EXPECT_EQ(detail::copy_target(target, "crate"), -1);  // not an output token: nothing to copy onto
+  EXPECT_EQ(detail::copy_target(target, "</s>"), -1);   // nor a special one
+  EXPECT_EQ(detail::copy_target(target, "<unk>"), -1);
+}
+
+// The output must repeat a word in a position where training never had it:
+// "halt" and "pause" are output tokens only as whole commands, never as what
+// is said or found. With copy the gate learns to take the argument from the
+// source; without, the model has no way to produce the word there. Both when
+// the word is unknown to the source vocabulary (copied as written) and when
+// it is known from another command. Seeds 1-3, 60 epochs of a 16-unit model:
+// 0.02 s each.
+TEST(Copy, RepeatsAnInputWordInAPositionTrainingNeverHadItIn) {
+  const std::vector<TrainingPair> arguments = {
+      {"say apple", "( say apple )"},   {"say box", "( say box )"},   {"say cup", "( say cup )"},
+      {"say door", "( say door )"},     {"find apple", "( find apple )"}, {"find box", "( find box )"},
+      {"find cup", "( find cup )"},     {"find door", "( find door )"}};
+  const std::vector<TrainingPair> unseen = {{"say halt", "( say halt )"}, {"find pause", "( find pause )"},
+                                            {"say pause", "( say pause )"}, {"find halt", "( find halt )"}};
+  std::vector<TrainingPair> unknown_words = arguments, known_words = arguments;
+  unknown_words.insert(unknown_words.end(), {{"stop now", "( halt )"}, {"wait here", "( pause )"}});
+  known_words.insert(known_words.end(), {{"halt now", "( halt )"}, {"pause here", "( pause )"}});
+  ASSERT_EQ(tokenize("say halt")[1], "halt");
+  DecodeOptions beam;
+  beam.beam_size = 5;
+  for (const std::vector<TrainingPair>* corpus : {&unknown_words, &known_words}) {
+    for (bool copy : {false, true}) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        TrainOptions o;
+        o.model.embedding = 16;
+        o.model.hidden = 16;
+        o.model.copy = copy;
+        o.epochs = 60;
+        o.batch_size = 2;
+        o.dropout = 0;
+        o.seed = seed;
+        o.threads = 1;
+        const Model model = train(*corpus, {}, o);
+        const std::string what = std::string(copy ? "copy" : "no copy") + ", seed " + std::to_string(seed) +
+                                 (corpus == &known_words ? ", known words" : ", unknown words");
+        EXPECT_EQ(exact_match(model, unseen), copy ? 1.0 : 0.0) << what;
+        if (copy) {
+          for (const TrainingPair& p : unseen) EXPECT_EQ(model.translate(p.source, beam), p.target) << what;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
