@@ -26,20 +26,25 @@ std::vector<nn::TrainingPair> load_pairs(const std::string& relative) {
 
 const std::string kShippedModel = std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc";
 
-void train_epoch_benchmark(benchmark::State& state, nn::Cell cell) {
+void train_epoch_benchmark(benchmark::State& state, nn::Cell cell, bool copy = false) {
   const std::vector<nn::TrainingPair> train = load_pairs("data/seed/train_data.txt");
   nn::TrainOptions options;
   options.epochs = 1;
   options.threads = static_cast<int>(state.range(0));
   options.model.cell = cell;
+  options.model.copy = copy;
   for (auto _ : state) benchmark::DoNotOptimize(nn::train(train, {}, options));
   state.SetLabel(std::to_string(train.size()) + " examples, paper settings" +
-                 (cell == nn::Cell::lstm ? ", --cell lstm" : ""));
+                 (cell == nn::Cell::lstm ? ", --cell lstm" : "") + (copy ? ", --copy" : ""));
 }
 void BM_TrainEpoch(benchmark::State& state) { train_epoch_benchmark(state, nn::Cell::gru); }
 void BM_TrainEpochLstm(benchmark::State& state) { train_epoch_benchmark(state, nn::Cell::lstm); }
+void BM_TrainEpochCopy(benchmark::State& state) { train_epoch_benchmark(state, nn::Cell::gru, true); }
+void BM_TrainEpochLstmCopy(benchmark::State& state) { train_epoch_benchmark(state, nn::Cell::lstm, true); }
 BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_TrainEpochLstm)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_TrainEpochCopy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_TrainEpochLstmCopy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 void decode_benchmark(benchmark::State& state, int beam) {
   if (!std::filesystem::exists(kShippedModel)) {

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""The robot seed pairs with their placeholders replaced by values, for measuring the copy mechanism.
+
+The seed corpus is anonymized (s0, s1, ... in both the utterance and the LF), so the model never
+has to repeat a word it reads. Here every placeholder of a pair becomes one value in both sides:
+a number (1-500) for numeric slots, a made-up word (two or three consonant-vowel syllables, so it
+never collides with the corpus's own words) for `words`, `val` and `obj` slots, drawn from a
+fixed pool with a seeded generator, so the output is the same on every run. The corrections of
+data/corrections/train.tsv are applied first (as `nlbtc train --corrections` does), so
+`--dev-split 0.1 --split-seed 1` picks the same pairs as on the robot corpus.
+
+  bench/nn/valued_corpus.py [--seed N] SEED_TRAIN CORRECTIONS_TSV > OUT.txt
+"""
+import argparse
+import random
+import re
+import sys
+
+NUMERIC = {"x", "y", "z", "roll", "pitch", "yaw", "num"}
+SLOT = re.compile(r"\( (\w+) lambda \( \$\d+ \( (s\d+) \) \) \)")
+
+
+def collapse(text):
+    return " ".join(text.split())
+
+
+def made_up_words(rng, count, taken):
+    consonants, vowels = "bdfgklmnprstvz", "aeiou"
+    words = []
+    while len(words) < count:
+        word = "".join(rng.choice(consonants) + rng.choice(vowels) for _ in range(rng.choice((2, 3))))
+        if word not in taken:
+            taken.add(word)
+            words.append(word)
+    return words
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("train")
+    parser.add_argument("corrections")
+    args = parser.parse_args()
+
+    corrections = {}
+    with open(args.corrections, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            number, published, corrected = line.rstrip("\n").split("\t")[:3]
+            corrections[int(number)] = (collapse(published), corrected)
+
+    pairs = []
+    with open(args.train, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            line = line.rstrip("\n")
+            if "\t" in line:
+                utterance, lf = line.split("\t", 1)
+            else:  # as the loader reads it: the LF starts at the first " ("
+                cut = line.index(" (")
+                utterance, lf = line[:cut], line[cut + 1:]
+            lf = collapse(lf)
+            if number in corrections:
+                published, corrected = corrections[number]
+                if published != lf:
+                    sys.exit(f"{args.train}:{number}: the correction's published LF is not this line's")
+                if corrected == "DROP":
+                    continue
+                lf = corrected
+            pairs.append((utterance.split(), lf.split()))
+
+    rng = random.Random(args.seed)
+    taken = {t for u, l in pairs for t in u + l}
+    words = made_up_words(rng, 150, taken)   # for `words` (what to say)
+    objects = made_up_words(rng, 100, taken)  # for `val` and `obj`
+    for utterance, lf in pairs:
+        kinds = {name: kind for kind, name in SLOT.findall(" ".join(lf))}
+        values = {}
+        for token in utterance + lf:
+            if re.fullmatch(r"s\d+", token) and token not in values:
+                kind = kinds.get(token, "num")
+                if kind in NUMERIC:
+                    values[token] = str(rng.randint(1, 500))
+                else:
+                    values[token] = rng.choice(words if kind == "words" else objects)
+        print(" ".join(values.get(t, t) for t in utterance) + "\t" + " ".join(values.get(t, t) for t in lf))
+
+
+if __name__ == "__main__":
+    main()
