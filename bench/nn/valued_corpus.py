@@ -54,6 +54,10 @@ def main():
     with open(args.train, encoding="utf-8") as f:
         for number, line in enumerate(f, 1):
             line = line.rstrip("\n")
+            # Split at the TAB even where it stands inside the LF (4 lines; the
+            # loader starts those LFs at the first " (" instead): every placeholder
+            # still gets one value on both sides, only its slot kind may be
+            # missed (then it is a number). Kept so, as the measured corpus was made.
             if "\t" in line:
                 utterance, lf = line.split("\t", 1)
             else:  # as the loader reads it: the LF starts at the first " ("
