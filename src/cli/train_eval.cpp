@@ -506,6 +506,10 @@ std::vector<Trial> tune_trials() {
       {"--hidden 128 --embedding 128", [](nn::TrainOptions& o) { o.model.hidden = o.model.embedding = 128; }},
       {"--layers 2", [](nn::TrainOptions& o) { o.model.layers = 2; }},
       {"--unidirectional", [](nn::TrainOptions& o) { o.model.bidirectional = false; }},
+      // Measured level or behind on average (README), but ahead where they apply: copying on a corpus whose
+      // outputs repeat its input's values, unknown-word dropout for single models. A corpus decides.
+      {"--copy", [](nn::TrainOptions& o) { o.model.copy = true; }},
+      {"--unk-rate 0.5", [](nn::TrainOptions& o) { o.unk_rate = 0.5; }},
   };
 }
 

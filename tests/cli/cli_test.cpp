@@ -384,10 +384,10 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   const RunResult tuned = run("tune --train " + train + " --out " + path("t.nlbtc") +
                               " --budget 1h --max-ensemble 2 --epochs 4 --hidden 16 --embedding 16 --threads 1");
   ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
-  EXPECT_NE(tuned.err.find("nlbtc tune: 22 training and 2 dev examples, 9 settings to try, budget 1h00m\n"),
+  EXPECT_NE(tuned.err.find("nlbtc tune: 22 training and 2 dev examples, 11 settings to try, budget 1h00m\n"),
             std::string::npos)
       << tuned.err;
-  EXPECT_NE(tuned.err.find("nlbtc tune: trial 9/9  --unidirectional"), std::string::npos) << tuned.err;
+  EXPECT_NE(tuned.err.find("nlbtc tune: trial 11/11  --unk-rate 0.5"), std::string::npos) << tuned.err;
   const std::string table = nlbtc::read_file(path("t.nlbtc.tune.tsv"));
   EXPECT_EQ(table, tuned.out);
   std::vector<std::string> lines;
@@ -396,7 +396,7 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
     lines.push_back(table.substr(at, end - at));
     at = end + 1;
   }
-  ASSERT_EQ(lines.size(), 10u) << table;
+  ASSERT_EQ(lines.size(), 12u) << table;
   EXPECT_EQ(lines[0], "trial\tsettings\tdev_exact_match\tseconds\tnote");
   EXPECT_TRUE(lines[1].starts_with("1\t(base settings)\t")) << lines[1];
   int best = 0;
@@ -417,7 +417,7 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   for (std::size_t at = short_table.find("not tried: over budget"); at != std::string::npos;
        at = short_table.find("not tried: over budget", at + 1))
     ++skipped;
-  EXPECT_EQ(skipped, 8u) << short_table;
+  EXPECT_EQ(skipped, 10u) << short_table;
 
   const RunResult bad = run("tune --train " + train + " --out " + path("x.nlbtc") + " --budget 10x");
   EXPECT_EQ(bad.exit_code, 2);
