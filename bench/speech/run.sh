@@ -6,18 +6,26 @@
 # None of these sentences is in the speech LM's training text (data/speech/, the corpora).
 #
 #   bench/speech/run.sh [BUILD_DIR] [OUT_DIR]     (default build, /tmp/nlbtc-speech-bench)
+#
+# Environment: NLBTC_BENCH_VOICES (espeak-ng voices; "flite:NAME" for a flite voice, e.g. flite:slt),
+# NLBTC_BENCH_SPEEDS (words per minute; for flite, 155 is its own pace), NLBTC_BENCH_COMMANDS (another set in
+# the same format, e.g. data/eval/operator_commands_2.tsv for tuning), NLBTC_BENCH_EVERY=N (every Nth command
+# only), NLBTC_BENCH_ARGS (more speech_bench flags: --setting -lw=8, --noise-floor 25, --warps ...),
+# NLBTC_BENCH_SYNTHESIZE_ONLY=1 (make the WAVs and list.tsv, recognize nothing).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
 out=${2:-/tmp/nlbtc-speech-bench}
 voices=${NLBTC_BENCH_VOICES:-"en-us en-us+f2"}
 speeds=${NLBTC_BENCH_SPEEDS:-"140 175"}
+commands=${NLBTC_BENCH_COMMANDS:-data/eval/operator_commands.tsv}
+every=${NLBTC_BENCH_EVERY:-1}
 mkdir -p "$out/wav"
 nlbtc="$build/nlbtc"
 bench="$build/bench/speech/speech_bench"
 
 # category<TAB>typed<TAB>FLU<TAB>FRD of the test set.
-grep -v -P '^(#|casual\t|refuse\t)' data/eval/operator_commands.tsv > "$out/typed.tsv"
+grep -v -P '^(#|casual\t|refuse\t)' "$commands" | awk -v every="$every" '(NR - 1) % every == 0' > "$out/typed.tsv"
 cut -f2 "$out/typed.tsv" | "$bench" --spoken-form > "$out/spoken.txt"
 # espeak-ng is given the commas (it pauses there, as a person does); the reference words have none.
 cut -f2 "$out/typed.tsv" | "$bench" --spoken-form-with-pauses > "$out/said.txt"
@@ -33,9 +41,14 @@ while IFS=$'\t' read -r said category spoken flu frd; do
   n=$((n + 1))
   for voice in $voices; do
     for speed in $speeds; do
-      wav="$out/wav/$n-${voice//+/_}-$speed.wav"
+      name=${voice//+/_}
+      wav="$out/wav/$n-${name//:/_}-$speed.wav"
       if [ ! -s "$wav" ]; then
-        espeak-ng -v "$voice" -s "$speed" -w "$out/raw.wav" "$said"
+        case $voice in
+          flite:*) flite -voice "${voice#flite:}" --setf duration_stretch="$(echo "155 / $speed" | bc -l)" \
+                     -t "$said" -o "$out/raw.wav" ;;
+          *) espeak-ng -v "$voice" -s "$speed" -w "$out/raw.wav" "$said" ;;
+        esac
         sox -R -q -V1 "$out/raw.wav" -r 16000 -c 1 -b 16 "$wav" pad 0.3 0.3
       fi
       printf '%s\t%s\t%s\t%s\t%s\n' "$wav" "$spoken" "$category" "$flu" "$frd" >> "$out/list.tsv"
@@ -43,9 +56,12 @@ while IFS=$'\t' read -r said category spoken flu frd; do
   done
 done < <(paste "$out/said.txt" "$out/spoken.tsv")
 
+[ -n "${NLBTC_BENCH_SYNTHESIZE_ONLY:-}" ] && exit 0
+
 echo "== recognition (speech_bench)"
 # As `nlbtc listen` does: the N best hypotheses judged by the compiler (nlbtc::speech::choose_command).
-"$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" \
+# shellcheck disable=SC2086  # NLBTC_BENCH_ARGS is a list of flags
+"$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" ${NLBTC_BENCH_ARGS:-} \
   --min-confidence "${NLBTC_BENCH_MIN_CONFIDENCE:-0.2}" --alternatives "${NLBTC_BENCH_ALTERNATIVES:-10}" --alternatives-out "$out/alternatives.tsv" \
   2> "$out/misheard.txt" | tee "$out/recognition.txt"
 
@@ -54,12 +70,14 @@ echo "== recognition (speech_bench)"
 awk -F'\t' -v OFS='\t' '{ u = ($3 == "command") ? $2 : "nothing heard"; print $6, u, $7, $8 }' \
   "$out/heard.tsv" > "$out/heard_score.tsv"
 for voice in $voices; do
-  grep -F -- "-${voice//+/_}-" "$out/heard.tsv" | awk -F'\t' -v OFS='\t' \
-    '{ u = ($3 == "command") ? $2 : "nothing heard"; print $6, u, $7, $8 }' > "$out/heard_${voice//+/_}.tsv"
+  name=${voice//+/_}; name=${name//:/_}
+  grep -E -- "/[0-9]+-$name-[0-9]+\.wav	" "$out/heard.tsv" | awk -F'\t' -v OFS='\t' \
+    '{ u = ($3 == "command") ? $2 : "nothing heard"; print $6, u, $7, $8 }' > "$out/heard_$name.tsv"
 done
 echo "== trees, typed (the commands as written)";           "$nlbtc" score "$out/typed.tsv"  > "$out/score_typed.txt" || true;  head -1 "$out/score_typed.txt"
 echo "== trees, perfect recognition (the spoken words, digits)"; "$nlbtc" score "$out/perfect.tsv" > "$out/score_perfect.txt" || true; head -1 "$out/score_perfect.txt"
 echo "== trees, heard (all voices and speeds)";              "$nlbtc" score "$out/heard_score.tsv" > "$out/score_heard.txt" || true; head -1 "$out/score_heard.txt"
 for voice in $voices; do
-  echo "== trees, heard ($voice)"; "$nlbtc" score "$out/heard_${voice//+/_}.tsv" > "$out/score_${voice//+/_}.txt" || true; head -1 "$out/score_${voice//+/_}.txt"
+  name=${voice//+/_}; name=${name//:/_}
+  echo "== trees, heard ($voice)"; "$nlbtc" score "$out/heard_$name.tsv" > "$out/score_$name.txt" || true; head -1 "$out/score_$name.txt"
 done

@@ -3,7 +3,7 @@
 // of recognition / audio duration, one thread) and peak memory.
 //
 //   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--noise-floor DB] [--out HEARD.tsv]
-//                [--alternatives N [--alternatives-out ALL.tsv]]
+//                [--alternatives N [--alternatives-out ALL.tsv]] [--warps 1.1,1.2|none] [--rewarp-below 0.5]
 //   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
 //   speech_bench --spoken-form-with-pauses      the same with "," where a speaker pauses (commas, semicolons)
 //   speech_bench --command-form < spoken.txt    what listen compiles for it, numbers as digits
@@ -93,6 +93,11 @@ int main(int argc, char** argv) {
     else if (flag == "--noise-floor") options.noise_floor_db = std::stod(value);
     else if (flag == "--alternatives") options.alternatives = std::stoi(value);
     else if (flag == "--alternatives-out") all_path = value;
+    else if (flag == "--warps") {  // 1.1,1.2 or none: the warped passes tried when unsure (RecognizerOptions::warps)
+      options.warps.clear();
+      std::istringstream list_of(value);
+      for (std::string w; value != "none" && std::getline(list_of, w, ',');) options.warps.push_back(std::stod(w));
+    } else if (flag == "--rewarp-below") options.rewarp_below = std::stod(value);
     else if (flag == "--setting") {
       const std::size_t eq = value.find('=');
       options.decoder_settings.emplace_back(value.substr(0, eq), value.substr(eq + 1));
@@ -117,6 +122,7 @@ int main(int argc, char** argv) {
   // Per voice and speed: the file name without its leading "N-" and extension (run.sh names them so).
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_group;  // group -> (errors, reference words)
   double audio = 0, cpu = 0;
+  std::map<double, std::size_t> by_warp;  // the warp of the pass heard -> recordings
   for (std::string line; std::getline(list, line);) {
     if (line.empty()) continue;
     const std::size_t tab = line.find('\t');
@@ -154,6 +160,7 @@ int main(int argc, char** argv) {
     exact += e == 0;
     usable += heard.usable();
     ++utterances;
+    ++by_warp[heard.warp];
     audio += heard.audio_seconds;
     cpu += heard.decode_seconds;
     if (out) out << wav << '\t' << heard.command << '\t' << hearing_name(heard.hearing) << '\t' << heard.confidence << '\t' << heard.words << '\t' << rest << '\n';
@@ -170,6 +177,8 @@ int main(int argc, char** argv) {
     for (const auto& [group, counts] : by_group)
       std::printf("  WER %-22s %.2f%% (%zu / %zu words)\n", group.c_str(),
                   counts.second ? 100.0 * counts.first / counts.second : 0.0, counts.first, counts.second);
+  if (by_warp.size() > 1 || !options.warps.empty())
+    for (const auto& [warp, count] : by_warp) std::printf("  heard with warp %.2f: %zu recordings\n", warp, count);
   if (compiler)
     std::printf("hypotheses judged by the compiler: up to %d per recording, choosing took %.1f s (wall)\n",
                 options.alternatives, choose_seconds);

@@ -78,6 +78,7 @@ struct Transcript {
   std::string problem;    // why it is not usable (empty for Hearing::Command)
   double audio_seconds = 0;
   double decode_seconds = 0;  // CPU time spent recognizing
+  double warp = 1;            // the vocal-tract-length warp of the pass heard (RecognizerOptions::warps)
   // The distinct hypotheses (RecognizerOptions::alternatives at most), best first: alternatives[0] is
   // words/command/confidence. Empty when nothing was heard. A caller that can tell a command from a
   // misrecognition (the compiler, include/nlbtc/speech_command.hpp) chooses among them with choose().
@@ -101,6 +102,12 @@ struct RecognizerOptions {
   double min_confidence = 0.2; // below it a transcript is Hearing::LowConfidence
   double noise_floor_db = 28;  // with_noise_floor before decoding; 0: off (chosen on espeak-ng voices: bench/speech)
   int alternatives = 1;        // how many distinct hypotheses (N-best) a Transcript lists, 1..64
+  // Vocal-tract-length warps (frequencies divided by the factor before the mel filters; 0.5..2), each a pass of
+  // its own, tried in order while the surest pass so far has a best hypothesis less than `rewarp_below` sure;
+  // the surest pass is kept. For voices whose formants sit higher than the acoustic model's speakers' (women's,
+  // synthesizers'): chosen on espeak-ng and flite voices, bench/speech/README.md. rewarp_below 0: never.
+  std::vector<double> warps = {1.2, 1.3};
+  double rewarp_below = 0.5;
   // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;
 };

@@ -37,6 +37,10 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
   listen->add_option("--noise-floor", l.noise_floor_db, "white noise up to a floor this many dB under the recording's level, as a real room has (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 60.0));
+  listen->add_option("--rewarp-below", l.rewarp_below,
+                     "decode again with a vocal-tract-length warp when the first pass is less sure than this (0: never)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   listen->add_option("--decoder-setting", l.decoder_settings,
                      "a PocketSphinx setting NAME=VALUE, for tuning (--decoder-setting -lw=8); repeatable");
   listen->add_option("--alternatives", l.alternatives,
@@ -113,6 +117,7 @@ int run_listen(const ListenCommand& command) {
   options.acoustic_model = command.acoustic_model;
   options.min_confidence = command.min_confidence;
   options.noise_floor_db = command.noise_floor_db;
+  options.rewarp_below = command.rewarp_below;
   options.language_model = command.language_model;
   options.dictionary = command.dictionary;
   for (const std::string& setting : command.decoder_settings) {

@@ -27,6 +27,7 @@ struct ListenCommand {
   std::string acoustic_model;  // empty: PocketSphinx's en-us
   double min_confidence = 0.2;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
+  double rewarp_below = speech::RecognizerOptions{}.rewarp_below;
   int alternatives = 10;  // N-best hypotheses judged by the compiler
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing

@@ -1,6 +1,8 @@
 // The PocketSphinx decoder behind Recognizer (built only when PocketSphinx is found).
 #include <pocketsphinx.h>
+#include <sphinxbase/cmd_ln.h>
 #include <sphinxbase/err.h>
+#include <sphinxbase/fe.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -22,7 +24,10 @@ bool recognizer_available() { return true; }
 struct Recognizer::Decoder {
   std::mutex mutex;  // a ps_decoder_t is not reentrant
   ps_decoder_t* ps = nullptr;
+  // Front ends like the decoder's own but with a vocal-tract-length warp (RecognizerOptions::warps), in order.
+  std::vector<fe_t*> warped;
   ~Decoder() {
+    for (fe_t* fe : warped) fe_free(fe);
     if (ps) ps_free(ps);
   }
 };
@@ -201,6 +206,101 @@ std::vector<Hypothesis> distinct_hypotheses(ps_decoder_t* ps, SoundMass& mass, c
   return out;
 }
 
+// A front end (the MFCC computation) with every setting of the decoder's own, the model's feat.params
+// included, but a vocal-tract-length warp: frequencies are divided by `warp` before the mel filters, so a
+// voice whose formants sit `warp` times higher than the acoustic model's speakers' (a woman's, a child's, a
+// synthesizer's) looks like theirs. The warp only shapes the filters, which are built here.
+fe_t* warped_front_end(ps_decoder_t* ps, double warp) {
+  cmd_ln_t* decoder_config = ps_get_config(ps);
+  std::vector<std::string> args = {"nlbtc"};
+  for (const arg_t* a = fe_get_args(); a->name; ++a) {
+    const std::string name = a->name;
+    if (name == "-warp_type" || name == "-warp_params" || !cmd_ln_exists_r(decoder_config, a->name)) continue;
+    char value[64] = "";
+    switch (a->type & ~ARG_REQUIRED) {
+      case ARG_INTEGER: std::snprintf(value, sizeof value, "%ld", cmd_ln_int_r(decoder_config, a->name)); break;
+      case ARG_FLOATING: std::snprintf(value, sizeof value, "%.17g", cmd_ln_float_r(decoder_config, a->name)); break;
+      case ARG_BOOLEAN: std::snprintf(value, sizeof value, "%s", cmd_ln_boolean_r(decoder_config, a->name) ? "yes" : "no"); break;
+      case ARG_STRING: {
+        const char* text = cmd_ln_str_r(decoder_config, a->name);
+        if (!text) continue;
+        args.push_back(name);
+        args.push_back(text);
+        continue;
+      }
+      default: continue;
+    }
+    args.push_back(name);
+    args.push_back(value);
+  }
+  char factor[32];
+  std::snprintf(factor, sizeof factor, "%.6g", warp);
+  for (const char* extra : {"-warp_type", "inverse_linear", "-warp_params", static_cast<const char*>(factor)})
+    args.push_back(extra);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  cmd_ln_t* config = cmd_ln_parse_r(nullptr, fe_get_args(), static_cast<int>(argv.size()), argv.data(), FALSE);
+  if (!config) throw SpeechError("PocketSphinx rejected the front end settings for warp " + std::string(factor));
+  fe_t* fe = fe_init_auto_r(config);
+  cmd_ln_free_r(config);  // the front end holds its own reference
+  if (!fe) throw SpeechError("PocketSphinx could not build a front end with warp " + std::string(factor));
+  return fe;
+}
+
+// The cepstra of a whole recording through `fe`, exactly as the decoder's own front end makes them for
+// ps_process_raw(..., full_utt) (pocketsphinx acmod_process_full_raw).
+struct Cepstra {
+  std::vector<mfcc_t> values;
+  std::vector<mfcc_t*> frames;
+};
+
+Cepstra cepstra(fe_t* fe, const Audio& audio) {
+  Cepstra out;
+  size_t samples = audio.samples.size();
+  int32 count = 0;
+  fe_process_frames(fe, nullptr, &samples, nullptr, &count, nullptr);
+  const auto width = static_cast<std::size_t>(fe_get_output_size(fe));
+  out.values.assign((static_cast<std::size_t>(count) + 1) * width, 0);
+  for (std::size_t f = 0; f <= static_cast<std::size_t>(count); ++f) out.frames.push_back(out.values.data() + f * width);
+  fe_start_stream(fe);
+  fe_start_utt(fe);
+  const int16* next = audio.samples.data();
+  samples = audio.samples.size();
+  int32 made = count;
+  if (fe_process_frames(fe, &next, &samples, out.frames.data(), &made, nullptr) < 0)
+    throw SpeechError("PocketSphinx's front end failed on the audio");
+  int32 tail = 0;
+  fe_end_utt(fe, out.frames[static_cast<std::size_t>(made)], &tail);
+  out.frames.resize(static_cast<std::size_t>(made + tail));
+  return out;
+}
+
+// One decoding pass over a whole recording, its cepstra made by `fe` (null: the decoder's own front end):
+// the distinct hypotheses, best first, with their confidences.
+std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const Audio& audio, int alternatives) {
+  // A new stream for every recording: the decoder's noise estimate (and its frame count) would otherwise carry
+  // over from the previous call, and what a server hears would depend on what it heard before.
+  if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0) throw SpeechError("PocketSphinx failed to start decoding");
+  int searched = 0;
+  if (fe) {
+    Cepstra features = cepstra(fe, audio);
+    searched = ps_process_cep(ps, features.frames.data(), static_cast<int>(features.frames.size()), FALSE, TRUE);
+  } else {
+    searched = ps_process_raw(ps, audio.samples.data(), audio.samples.size(), FALSE, TRUE);
+  }
+  if (searched < 0 || ps_end_utt(ps) < 0) throw SpeechError("PocketSphinx failed while decoding the audio");
+  std::int32_t score = 0;
+  const char* best_words = ps_get_hyp(ps, &score);
+  if (!best_words || !*best_words) return {};
+  SoundMass mass(ps);
+  std::vector<Segment> segments = best_segments(ps);
+  for (Segment& s : segments)
+    if (!is_filler(s.word)) s.posterior = mass.confidence(s);
+  Hypothesis best = hypothesis(segments);
+  best.words = best_words;
+  return distinct_hypotheses(ps, mass, best, alternatives);
+}
+
 }  // namespace
 
 Recognizer Recognizer::load(const RecognizerOptions& given) {
@@ -232,6 +332,10 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
   if (!decoder->ps)
     throw SpeechError("PocketSphinx could not load " + options.language_model + " with " + options.dictionary +
                       " and the acoustic model " + options.acoustic_model);
+  for (const double warp : options.warps) {
+    if (!(warp >= 0.5 && warp <= 2.0)) throw SpeechError("a warp must be 0.5 to 2, not " + std::to_string(warp));
+    decoder->warped.push_back(warped_front_end(decoder->ps, warp));
+  }
   return Recognizer(std::move(decoder), std::move(options));
 }
 
@@ -245,23 +349,20 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   }
   const std::lock_guard lock(decoder_->mutex);
   const double started = thread_cpu_seconds();
-  ps_decoder_t* ps = decoder_->ps;
-  // A new stream for every recording: the decoder's noise estimate (and its frame count) would otherwise carry
-  // over from the previous call, and what a server hears would depend on what it heard before.
   const Audio floored = with_noise_floor(audio, options_.noise_floor_db);
-  if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0 ||
-      ps_process_raw(ps, floored.samples.data(), floored.samples.size(), FALSE, TRUE) < 0 || ps_end_utt(ps) < 0)
-    throw SpeechError("PocketSphinx failed while decoding the audio");
-  std::int32_t score = 0;
-  const char* best_words = ps_get_hyp(ps, &score);
-  if (best_words && *best_words) {
-    SoundMass mass(ps);
-    std::vector<Segment> segments = best_segments(ps);
-    for (Segment& s : segments)
-      if (!is_filler(s.word)) s.posterior = mass.confidence(s);
-    Hypothesis best = hypothesis(segments);
-    best.words = best_words;
-    out.alternatives = distinct_hypotheses(ps, mass, best, options_.alternatives);
+  out.alternatives = decode(decoder_->ps, nullptr, floored, options_.alternatives);
+  // A voice far from the acoustic model's speakers leaves the plain pass unsure; then the warped front ends
+  // get their turn, in order, until one pass is sure enough, and the pass whose best hypothesis is surest is
+  // kept (the earlier one on a tie). Audio in which the plain pass heard no word (noise, music) is not given a
+  // second chance to hear some.
+  const auto sureness = [](const std::vector<Hypothesis>& h) { return h.empty() ? -1.0 : h.front().confidence; };
+  for (std::size_t i = 0; i < decoder_->warped.size(); ++i) {
+    if (out.alternatives.empty() || sureness(out.alternatives) >= options_.rewarp_below) break;
+    std::vector<Hypothesis> warped = decode(decoder_->ps, decoder_->warped[i], floored, options_.alternatives);
+    if (sureness(warped) > sureness(out.alternatives)) {
+      out.alternatives = std::move(warped);
+      out.warp = options_.warps[i];
+    }
   }
   out.decode_seconds = thread_cpu_seconds() - started;
   if (out.alternatives.empty()) {

@@ -82,6 +82,16 @@ TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
   EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: go back three feet") << without.err;
 }
 
+// A female formant voice: its formants sit higher than those of the acoustic model's speakers, and the plain
+// pass heard "guide three meters". Unsure of it (under RecognizerOptions::rewarp_below), listen decodes again
+// with the frequencies divided by 1.2 (a vocal-tract-length warp) and keeps that surer pass.
+TEST_F(Listen, AFemaleVoiceIsHeardRightThroughAWarpedPass) {
+  const std::string wav = say("dive three meters", "en-us+f3", 160);
+  expect_heard(wav, "dive three meters", "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n");
+  const RunResult plain = listen(wav + " --rewarp-below 0 --emit lf");
+  EXPECT_NE(plain.err.substr(0, plain.err.find("  (")), "heard: dive three meters") << plain.err;
+}
+
 TEST_F(Listen, OtherRatesAreResampled) {
   const std::string wav = say("go forward five meters", "en-us+klatt2", 140, 22050);
   const RunResult r = listen(wav + " --emit lf");
