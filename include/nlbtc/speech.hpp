@@ -106,7 +106,7 @@ struct RecognizerOptions {
   // its own, tried in order while the surest pass so far has a best hypothesis less than `rewarp_below` sure;
   // the surest pass is kept. For voices whose formants sit higher than the acoustic model's speakers' (women's,
   // synthesizers'): chosen on espeak-ng and flite voices, bench/speech/README.md. rewarp_below 0: never.
-  std::vector<double> warps = {1.2, 1.3};
+  std::vector<double> warps = {1.2};
   double rewarp_below = 0.5;
   // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;
