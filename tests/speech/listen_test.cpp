@@ -82,6 +82,19 @@ TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
   EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: go back three feet") << without.err;
 }
 
+// A female formant voice (en-us+f2): its formants sit higher than those of the acoustic model's speakers, and
+// the plain pass (the default) heard "guide three meters", unsure. With --rewarp-below, listen decodes a recording it is unsure
+// of again with the frequencies divided by 1.2 (a vocal-tract-length warp) and keeps the surer pass.
+TEST_F(Listen, AFemaleVoiceIsHeardRightThroughAWarpedPass) {
+  const std::string wav = say("dive three meters", "en-us+f2", 160);
+  const RunResult warped = listen(wav + " --rewarp-below 0.5 --emit lf");
+  EXPECT_EQ(warped.exit_code, 0) << warped.err;
+  EXPECT_EQ(warped.err.substr(0, warped.err.find("  (")), "heard: dive three meters") << warped.err;
+  EXPECT_EQ(warped.out, "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n");
+  const RunResult plain = listen(wav + " --emit lf");
+  EXPECT_NE(plain.err.substr(0, plain.err.find("  (")), "heard: dive three meters") << plain.err;
+}
+
 TEST_F(Listen, OtherRatesAreResampled) {
   const std::string wav = say("go forward five meters", "en-us+klatt2", 140, 22050);
   const RunResult r = listen(wav + " --emit lf");
