@@ -334,7 +334,8 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
                       " and the acoustic model " + options.acoustic_model);
   for (const double warp : options.warps) {
     if (!(warp >= 0.5 && warp <= 2.0)) throw SpeechError("a warp must be 0.5 to 2, not " + std::to_string(warp));
-    decoder->warped.push_back(warped_front_end(decoder->ps, warp));
+    // Off (rewarp_below 0, the default): no front end is built that no pass would use.
+    if (options.rewarp_below > 0) decoder->warped.push_back(warped_front_end(decoder->ps, warp));
   }
   return Recognizer(std::move(decoder), std::move(options));
 }
