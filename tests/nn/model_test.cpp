@@ -49,6 +49,14 @@ TrainOptions tiny_options() {
   return o;
 }
 
+// The tiny corpus trained with the tiny options changed by `change` (one variant's model, made once per test
+// program by the caller's static).
+Model train_tiny(void (*change)(TrainOptions&)) {
+  TrainOptions o = tiny_options();
+  change(o);
+  return train(kTiny, {}, o);
+}
+
 // One model shared by the tests that only need "some trained model".
 const Model& tiny_model() {
   static const Model model = train(kTiny, {}, tiny_options());
@@ -213,11 +221,7 @@ void expect_forced_decoding_matches_training_loss(const Model& model) {
 TEST(Decoding, ForcedDecodingMatchesTrainingLoss) { expect_forced_decoding_matches_training_loss(tiny_model()); }
 
 const Model& two_layer_model() {
-  static const Model model = [] {
-    TrainOptions o = tiny_options();
-    o.model.layers = 2;
-    return train(kTiny, {}, o);
-  }();
+  static const Model model = train_tiny([](TrainOptions& o) { o.model.layers = 2; });
   return model;
 }
 
@@ -513,11 +517,7 @@ std::uint32_t version_of(const std::string& bytes) {
 }
 
 const Model& tiny_ensemble() {
-  static const Model model = [] {
-    TrainOptions o = tiny_options();
-    o.ensemble = 2;
-    return train(kTiny, {}, o);
-  }();
+  static const Model model = train_tiny([](TrainOptions& o) { o.ensemble = 2; });
   return model;
 }
 
@@ -639,11 +639,7 @@ TEST(AutoDev, EachMemberKeepsItsBestEpochOnItsOwnSlice) {
 // ---------------------------------------------------------------- LSTM cells
 
 const Model& tiny_lstm() {
-  static const Model model = [] {
-    TrainOptions o = tiny_options();
-    o.model.cell = Cell::lstm;
-    return train(kTiny, {}, o);
-  }();
+  static const Model model = train_tiny([](TrainOptions& o) { o.model.cell = Cell::lstm; });
   return model;
 }
 
@@ -766,11 +762,7 @@ TEST(Lstm, ConstrainedDecodingOnlyEmitsAllowedTokens) {
 // ---------------------------------------------------------------- input feeding
 
 const Model& tiny_input_feeding() {
-  static const Model model = [] {
-    TrainOptions o = tiny_options();
-    o.model.input_feeding = true;
-    return train(kTiny, {}, o);
-  }();
+  static const Model model = train_tiny([](TrainOptions& o) { o.model.input_feeding = true; });
   return model;
 }
 
@@ -953,11 +945,7 @@ TEST(UnknownWords, BadRatesAndCountsAreRefused) {
 // ---------------------------------------------------------------- copy mechanism
 
 const Model& tiny_copy() {
-  static const Model model = [] {
-    TrainOptions o = tiny_options();
-    o.model.copy = true;
-    return train(kTiny, {}, o);
-  }();
+  static const Model model = train_tiny([](TrainOptions& o) { o.model.copy = true; });
   return model;
 }
 
