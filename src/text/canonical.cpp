@@ -66,6 +66,7 @@ constexpr std::array directions = {
     Direction{"to the left", "left", "left"},       Direction{"to the right", "right", "right"},
     Direction{"to your left", "left", "left"},      Direction{"to your right", "right", "right"},
     Direction{"to port", "left", "left"},           Direction{"to starboard", "right", "right"},
+    Direction{"to left", "left", "left"},           Direction{"to right", "right", "right"},
     Direction{"straight ahead", "forward", ""},     Direction{"counter clockwise", "", "left"},
     Direction{"anti clockwise", "", "left"},        Direction{"counterclockwise", "", "left"},
     Direction{"anticlockwise", "", "left"},         Direction{"ccw", "", "left"},

@@ -35,6 +35,9 @@ TEST(Canonical, MotionWordsGiveAxisUnitAndDirection) {
       {"turn left 90 degrees", "yaw s0 degrees", 90, "deg", "turn_left"},
       {"rotate 45° clockwise", "yaw s0 degrees", 45, "deg", "turn_right"},
       {"turn to the right by 1 radian", "yaw s0 degrees", 1, "rad", "turn_right"},
+      // without the article, as people for whom English is a second language say it
+      {"move 1 meter to right", "move s0 in the y direction", 1, "m", "right"},
+      {"turn to left 90 degrees", "yaw s0 degrees", 90, "deg", "turn_left"},
       {"pitch up 10 degrees", "pitch s0 degrees", 10, "deg", "pitch_up"},
       {"nose down 5 deg", "pitch s0 degrees", 5, "deg", "pitch_down"},
       {"roll left 20 degrees", "roll s0 degrees", 20, "deg", "roll_left"},
