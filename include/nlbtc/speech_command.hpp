@@ -18,17 +18,22 @@
 namespace nlbtc::speech {
 
 struct HeardCommand {
-  Transcript heard;                     // the chosen hypothesis (heard.alternatives lists them all)
+  // The chosen hypothesis. When a tree was chosen, heard.confidence is how sure that tree is: the summed
+  // confidence of every hypothesis that compiles to it (the chosen words' own confidence is
+  // heard.alternatives[chosen].confidence; heard.alternatives lists them all).
+  Transcript heard;
   std::size_t chosen = 0;               // its index in heard.alternatives
   std::optional<CompileResult> result;  // the chosen hypothesis compiled; nullopt unless heard.usable()
 };
 
 // Chooses what was said among the hypotheses of `heard`: the best one the
-// compiler compiles without an error, when there is one (a hypothesis the text
-// stage refuses, or with a unit that does not fit, is far more often a
-// misrecognition than what the operator meant), else the best hypothesis, whose
-// errors then say what is wrong (or Hearing::LowConfidence when the best is less
-// than `min_confidence` sure). Only hypotheses at least that sure are candidates.
+// compiler compiles without an error (a hypothesis the text stage refuses, or
+// with a unit that does not fit, is far more often a misrecognition than what
+// the operator meant), when its tree is at least `min_confidence` sure counting
+// every hypothesis that compiles to the same tree. Else nothing is compiled: the
+// best hypothesis is Hearing::LowConfidence when it (or, if it compiles, its
+// tree) is less than `min_confidence` sure, and otherwise compiled to show its
+// errors; a later hypothesis whose tree is unsure is never taken in its place.
 // A transcript that is not a command (silence, nothing heard) is returned as it is.
 HeardCommand choose_command(const Compiler& compiler, const Transcript& heard, double min_confidence,
                             std::string_view source_name);

@@ -164,9 +164,8 @@ int run_listen(const ListenCommand& command) {
               << percent(heard.confidence) << " confident";
     if (chosen.chosen > 0) {
       const speech::Hypothesis& best = heard.alternatives[0];
-      std::cerr << "; hypothesis " << chosen.chosen + 1 << ": the best, '" << printable(best.words) << "', "
-                << (best.confidence < command.min_confidence ? "is only " + percent(best.confidence) + " sure"
-                                                             : std::string("does not compile"));
+      std::cerr << "; hypothesis " << chosen.chosen + 1 << ": the best, '" << printable(best.words)
+                << "', does not compile";
     }
     std::cerr << ")\n";
   }

@@ -85,6 +85,41 @@ TEST(ChooseCommand, NoSureHypothesisIsLowConfidenceAndNothingIsCompiled) {
   EXPECT_FALSE(h.result.has_value());
 }
 
+TEST(ChooseCommand, HypothesesThatGiveTheSameTreeAddTheirConfidence) {
+  // Each reading alone is too unsure; the words they differ in do not change the tree, so the tree is
+  // 0.12 + 0.1 sure and is compiled from the best of them.
+  const HeardCommand h = judged({"move one meter to the right", "move 1 meter to the right", 0.12},
+                                 {"move one meters to the right", "move 1 meters to the right", 0.1});
+  EXPECT_EQ(h.chosen, 0u);
+  EXPECT_EQ(h.heard.hearing, Hearing::Command);
+  EXPECT_EQ(h.heard.words, "move one meter to the right");
+  EXPECT_DOUBLE_EQ(h.heard.confidence, 0.22);
+  EXPECT_DOUBLE_EQ(h.heard.alternatives[0].confidence, 0.12);
+  ASSERT_TRUE(h.result.has_value());
+  EXPECT_EQ(h.result->lf, "( seq ( move ( right lambda ( $0 ( 1 m ) ) ) ) )\n");
+}
+
+TEST(ChooseCommand, DifferentTreesDoNotAddUp) {
+  // 0.12 + 0.1 again, but "left" and "right" are two trees: neither is sure, and nothing is compiled.
+  const HeardCommand h = judged({"move one meter to the right", "move 1 meter to the right", 0.12},
+                                 {"move one meter to the left", "move 1 meter to the left", 0.1});
+  EXPECT_EQ(h.chosen, 0u);
+  EXPECT_EQ(h.heard.hearing, Hearing::LowConfidence);
+  EXPECT_EQ(h.heard.words, "move one meter to the right");
+  EXPECT_EQ(h.heard.problem, "not sure what was said (confidence 12%, below 20%); say it again");
+  EXPECT_EQ(h.heard.alternatives.size(), 2u);
+  EXPECT_FALSE(h.result.has_value());
+}
+
+TEST(ChooseCommand, AnUnsureTreeIsNotPassedOverForALaterSureOne) {
+  // The best compiles to a tree 10% sure; a different tree further down the list is not taken instead:
+  // the recording is heard two ways, and the surer words are the less likely sentence.
+  const HeardCommand h = judged({"dive two meters", "dive 2 meters", 0.1}, {"drive two meters", "drive 2 meters", 0.5});
+  EXPECT_EQ(h.heard.hearing, Hearing::LowConfidence);
+  EXPECT_EQ(h.heard.words, "dive two meters");
+  EXPECT_FALSE(h.result.has_value());
+}
+
 TEST(ChooseCommand, SilenceAndNothingHeardAreReturnedAsTheyAre) {
   Transcript silence;
   silence.hearing = Hearing::Silence;
