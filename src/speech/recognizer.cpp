@@ -79,24 +79,34 @@ std::vector<Segment> best_segments(ps_decoder_t* ps) {
   return out;
 }
 
-// How sure the lattice is that a sound was said at each frame: for every pronunciation, the summed posterior
-// of the lattice's links of words with that pronunciation that span the frame. A word's confidence is the
-// largest such sum over its frames (Wessel et al. 2001, "C_max"). Summing matters: the lattice often holds the
-// same word several times with slightly different boundaries, and homophones ("two", "to", "too") share the
-// sound; the posterior of one link alone (what PocketSphinx gives a segment) splits that mass and once made a
-// clearly heard "dive two meters" 18% sure. Which of the homophones was meant is the language model's choice,
-// and the compiler judges the sentence.
+// The word a dictionary entry spells ("to(3)", a third pronunciation of "to", is "to").
+std::string base_word(const std::string& word) { return word.substr(0, word.find('(')); }
+
+// How sure the lattice is that a word was said at each frame: for every word, the summed posterior of the
+// lattice's links of that word that span the frame. A word's confidence is the largest such sum over its
+// frames (Wessel et al. 2001, "C_max"). Summing matters: the lattice often holds the same word several times
+// with slightly different boundaries and in its several pronunciations ("to", "to(2)", "to(3)": T UW, T AH,
+// T IH), and homophones ("two", "to", "too") share a sound; the posterior of one link alone (what PocketSphinx
+// gives a segment) splits that mass, and once made a clearly heard "dive two meters" 18% sure. So words
+// count together when they share a pronunciation, and every pronunciation of a word counts for the word:
+// which spelling was meant is the language model's choice, and the compiler judges the sentence.
 class SoundMass {
  public:
   explicit SoundMass(ps_decoder_t* ps) : ps_(ps) {
     ps_lattice_t* dag = ps_get_lattice(ps);
     if (!dag) return;
     logmath_t* logmath = ps_lattice_get_logmath(dag);
+    struct Link {
+      std::string word;
+      int start, end;
+      double p;
+    };
+    std::vector<Link> links;
     for (ps_latnode_iter_t* it = ps_latnode_iter(dag); it; it = ps_latnode_iter_next(it)) {
       ps_latnode_t* node = ps_latnode_iter_node(it);
       const std::string word = ps_latnode_word(dag, node);
       if (is_filler(word)) continue;
-      std::vector<double>& mass = frames_[sound_of(word)];
+      join(base_word(word), phones_of(word));
       for (ps_latlink_iter_t* l = ps_latnode_exits(node); l; l = ps_latlink_iter_next(l)) {
         ps_latlink_t* link = ps_latlink_iter_link(l);
         std::int16_t start = 0;
@@ -104,9 +114,13 @@ class SoundMass {
         std::int32_t acoustic = 0;
         const double p = logmath_exp(logmath, ps_latlink_prob(dag, link, &acoustic));
         if (start < 0 || end < start) continue;
-        if (mass.size() <= static_cast<std::size_t>(end)) mass.resize(static_cast<std::size_t>(end) + 1, 0.0);
-        for (int t = start; t <= end; ++t) mass[static_cast<std::size_t>(t)] += p;
+        links.push_back({word, start, end, p});
       }
+    }
+    for (const Link& link : links) {
+      std::vector<double>& mass = frames_[sound_of(link.word)];
+      if (mass.size() <= static_cast<std::size_t>(link.end)) mass.resize(static_cast<std::size_t>(link.end) + 1, 0.0);
+      for (int t = link.start; t <= link.end; ++t) mass[static_cast<std::size_t>(t)] += link.p;
     }
   }
 
@@ -120,19 +134,35 @@ class SoundMass {
   }
 
  private:
-  const std::string& sound_of(const std::string& word) {
-    auto [it, inserted] = sounds_.try_emplace(word);
+  const std::string& phones_of(const std::string& word) {
+    auto [it, inserted] = phones_.try_emplace(word);
     if (inserted) {
       char* phones = ps_lookup_word(ps_, word.c_str());
-      it->second = phones ? phones : word;
+      it->second = std::string("/") + (phones ? phones : word);  // "/": a sound is never spelled like a word
       std::free(phones);
     }
     return it->second;
   }
+  // Words and sounds joined into classes (union-find): a word with each of its sounds.
+  const std::string& find(const std::string& key) {
+    auto [it, inserted] = parent_.try_emplace(key, key);
+    if (it->second == key) return it->second;
+    const std::string root = find(it->second);
+    it = parent_.find(key);
+    it->second = root;
+    return it->second;
+  }
+  void join(const std::string& a, const std::string& b) {
+    const std::string ra = find(a), rb = find(b);
+    if (ra != rb) parent_[std::max(ra, rb)] = std::min(ra, rb);  // the smaller key leads: deterministic
+  }
+  // The class of a word of a hypothesis (a word the lattice lacks is a class of its own).
+  std::string sound_of(const std::string& word) { return find(base_word(word)); }
 
   ps_decoder_t* ps_;
-  std::map<std::string, std::string> sounds_;              // word -> its phones
-  std::map<std::string, std::vector<double>> frames_;      // phones -> posterior mass per frame
+  std::map<std::string, std::string> phones_;             // word -> "/" + its phones
+  std::map<std::string, std::string> parent_;             // union-find over words and sounds
+  std::map<std::string, std::vector<double>> frames_;     // class -> posterior mass per frame
 };
 
 // The lowest confidence of a word (fillers such as <sil> and [NOISE] left out). The sentence posterior
@@ -153,7 +183,7 @@ double word_confidence(const std::vector<Segment>& segments) {
 std::string plain_words(const std::vector<Segment>& segments) {
   std::string text;
   for (const Segment& s : segments)
-    if (!is_filler(s.word)) text += (text.empty() ? "" : " ") + s.word.substr(0, s.word.find('('));
+    if (!is_filler(s.word)) text += (text.empty() ? "" : " ") + base_word(s.word);
   return text;
 }
 
@@ -169,7 +199,7 @@ std::string with_pauses(const std::vector<Segment>& segments) {
       continue;
     }
     if (!text.empty() && pause_frames >= kPauseFrames) text += " ,";
-    text += (text.empty() ? "" : " ") + s.word.substr(0, s.word.find('('));
+    text += (text.empty() ? "" : " ") + base_word(s.word);
     pause_frames = 0;
   }
   return text;

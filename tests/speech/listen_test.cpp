@@ -72,6 +72,15 @@ TEST_F(Listen, AClearlyHeardCommandIsSureDespiteHomophones) {
   EXPECT_EQ(r.out, "( seq ( move ( down lambda ( $0 ( 2 m ) ) ) ) ( move ( turn_left lambda ( $1 ( 90 deg ) ) ) ) )\n");
 }
 
+// Every pronunciation of a word counts for the word: the lattice held "to" as T UW, T AH and T IH, and "one"
+// twice; counted apart, this recording, heard word for word, was 16% sure and refused at the default 20%.
+TEST_F(Listen, EveryPronunciationOfAWordCountsForIt) {
+  const RunResult r = listen(say("move one meter to the right", "en-us+klatt2", 175) + " --emit lf");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard: move one meter to the right") << r.err;
+  EXPECT_EQ(r.out, "( seq ( move ( right lambda ( $0 ( 1 m ) ) ) ) )\n");
+}
+
 // espeak-ng's default voice is a formant synthesizer: no noise at all between its harmonics, unlike any
 // recording the acoustic model was trained on. Heard as it is, this command was "go grab three feet" (a tree
 // grabbing an object named "3 feet"); with the noise floor listen adds (with_noise_floor) it is heard right.
