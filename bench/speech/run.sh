@@ -62,7 +62,7 @@ echo "== recognition (speech_bench)"
 # As `nlbtc listen` does: the N best hypotheses judged by the compiler (nlbtc::speech::choose_command).
 # shellcheck disable=SC2086  # NLBTC_BENCH_ARGS is a list of flags
 "$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" ${NLBTC_BENCH_ARGS:-} \
-  --min-confidence "${NLBTC_BENCH_MIN_CONFIDENCE:-0.2}" --alternatives "${NLBTC_BENCH_ALTERNATIVES:-10}" --alternatives-out "$out/alternatives.tsv" \
+  ${NLBTC_BENCH_MIN_CONFIDENCE:+--min-confidence "$NLBTC_BENCH_MIN_CONFIDENCE"} --alternatives "${NLBTC_BENCH_ALTERNATIVES:-10}" --alternatives-out "$out/alternatives.tsv" \
   2> "$out/misheard.txt" | tee "$out/recognition.txt"
 
 # Heard rows as a score set: an unusable transcript (low confidence, nothing heard) compiles nothing,

@@ -81,7 +81,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   nlbtc::speech::RecognizerOptions options;
-  options.min_confidence = 0;
   std::string list_path, out_path, all_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];

@@ -99,7 +99,7 @@ struct RecognizerOptions {
   std::string acoustic_model;  // empty: PocketSphinx's en-us model (Debian: pocketsphinx-en-us)
   std::string language_model;  // ARPA file (nlbtc speech-model); required
   std::string dictionary;      // its pronunciations; required
-  double min_confidence = 0.2; // below it a transcript is Hearing::LowConfidence
+  double min_confidence = 0.3; // below it a transcript is Hearing::LowConfidence (chosen with -ascale 14: recognizer.cpp)
   double noise_floor_db = 28;  // with_noise_floor before decoding; 0: off (chosen on espeak-ng voices: bench/speech)
   int alternatives = 1;        // how many distinct hypotheses (N-best) a Transcript lists, 1..64
   // Vocal-tract-length warps (frequencies divided by the factor before the mel filters; 0.5..2), each a pass of

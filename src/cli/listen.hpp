@@ -25,7 +25,7 @@ struct ListenCommand {
   std::string language_model;  // empty: beside the model (robot.lm)
   std::string dictionary;      // empty: beside the model (robot.dic)
   std::string acoustic_model;  // empty: PocketSphinx's en-us
-  double min_confidence = 0.2;
+  double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   double rewarp_below = speech::RecognizerOptions{}.rewarp_below;
   int alternatives = 10;  // N-best hypotheses judged by the compiler

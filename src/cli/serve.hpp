@@ -20,7 +20,7 @@ struct ServeCommand {
   // POST /api/transcribe (src/server/transcribe.cpp): the recognizer's files beside the model unless named.
   bool speech = true;
   std::string speech_lm, speech_dict;
-  double min_confidence = 0.2;
+  double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   int alternatives = 10;  // N-best hypotheses the compiler chooses among (as nlbtc listen)
   std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;

@@ -55,8 +55,11 @@ constexpr int kPauseFrames = 18;
 // chosen): beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48) keep the right word alive when the
 // voice is far from the acoustic model's speakers, and a language weight of 9 (default 6.5) leans on the
 // domain LM, which knows what the robot can be told. Costs about 30% more CPU (real-time factor ~0.1).
+// The acoustic scale of the lattice posteriors (-ascale, default 20) shapes the confidences alone: at 14, with
+// min_confidence 0.3, a tuning set of 560 recordings in eight voices gave 16 more right trees for as many
+// wrong ones as 20 with 0.2 (bench/speech/README.md).
 const std::vector<std::pair<std::string, std::string>> kDecoderSettings = {
-    {"-beam", "1e-70"}, {"-wbeam", "1e-50"}, {"-pbeam", "1e-70"}, {"-lw", "9"}};
+    {"-beam", "1e-70"}, {"-wbeam", "1e-50"}, {"-pbeam", "1e-70"}, {"-lw", "9"}, {"-ascale", "14"}};
 
 // A word of a hypothesis with its frames and posterior probability.
 struct Segment {
