@@ -94,6 +94,11 @@ struct TrainOptions {
   // at test time is trained. The vocabulary keeps those words. 0: off.
   double unk_rate = 0.0;
   int unk_max_count = 1;
+  // Polyak averaging: an exponential moving average of the weights with this
+  // decay, updated after every batch (debiased, so the random start weighs
+  // nothing); the average, not the last weights, is what a dev set scores and
+  // what is kept. Its span is about 1 / (1 - decay) batches. 0: off.
+  double average_decay = 0.0;
   std::uint64_t seed = 1;
   int threads = 2;                    // data-parallel workers per batch
   int eval_every = 1;                 // epochs between dev evaluations (with a dev set)
@@ -224,7 +229,8 @@ class Model {
 };
 
 // Trains from scratch; with a non-empty dev set keeps the parameters of the
-// epoch with the best dev exact match (greedy), otherwise the last epoch's.
+// epoch with the best dev exact match (greedy), otherwise the last epoch's
+// (with average_decay > 0: the moving average's at that epoch).
 // Deterministic for given data, options (seed) and thread count.
 Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
             const TrainOptions& options, const ProgressFn& progress = {});

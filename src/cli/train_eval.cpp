@@ -222,6 +222,10 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
   sub->add_option("--unk-max-count", c.unk_max_count,
                   "Training count up to which a source word is replaced by --unk-rate (1: words seen once)")
       ->capture_default_str();
+  sub->add_option("--average-decay", c.average_decay,
+                  "Keep an exponential moving average of the weights with this decay, updated after every batch; "
+                  "the average is what a dev set scores and what is saved (0: off; recorded in the model)")
+      ->capture_default_str();
   sub->add_option("--seed", c.seed, "Random seed (initialization, shuffling, dropout)")->capture_default_str();
   sub->add_option("--threads", c.threads, "Worker threads (results depend on seed and thread count)")
       ->capture_default_str();
@@ -339,6 +343,7 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.min_frequency = c.min_frequency;
   o.unk_rate = c.unk_rate;
   o.unk_max_count = c.unk_max_count;
+  o.average_decay = c.average_decay;
   o.seed = c.seed;
   o.threads = c.threads;
   o.eval_every = c.eval_every;
@@ -384,6 +389,7 @@ int run_train(const TrainCommand& c) {
               << o.threads << " threads";
     if (o.ensemble > 1) std::cerr << ", an ensemble of " << o.ensemble;
     if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
+    if (o.average_decay > 0) std::cerr << ", weights averaged (decay " << o.average_decay << ")";
     std::cerr << "\n";
   }
   const auto start = std::chrono::steady_clock::now();

@@ -41,6 +41,7 @@ struct TrainCommand {
   int min_frequency = 1;
   double unk_rate = 0;      // source-word dropout to <unk> (issue 14)
   int unk_max_count = 1;
+  double average_decay = 0;  // Polyak averaging of the weights (issue 14); 0: off
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;

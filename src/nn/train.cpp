@@ -196,6 +196,7 @@ void validate(const TrainOptions& o) {
   require(o.auto_dev >= 0 && o.auto_dev < 0.5, "--auto-dev must be in [0, 0.5)");
   require(o.unk_rate >= 0 && o.unk_rate < 1, "--unk-rate must be in [0, 1)");
   require(o.unk_max_count >= 1, "--unk-max-count must be >= 1");
+  require(o.average_decay >= 0 && o.average_decay < 1, "--average-decay must be in [0, 1)");
 }
 
 }  // namespace
@@ -241,6 +242,14 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   detail::FloatBuffer best_params;
   double best_dev = -1;
   int best_epoch = 0;
+  // Polyak averaging: `average` follows the weights after every batch. Debiased
+  // as Adam's moments are (a zero start divided by 1 - decay^steps, folded into
+  // the step's weight), so the first step overwrites it with the weights and
+  // the random initialization never counts (it stands only for no steps at
+  // all). Off, training runs exactly as without it.
+  const bool averaging = options.average_decay > 0;
+  detail::FloatBuffer average = averaging ? params : detail::FloatBuffer{};
+  double decay_power = 1;  // decay^steps
 
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto epoch_start = clock::now();
@@ -316,12 +325,16 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
       const float alpha = static_cast<float>(options.rmsprop_alpha);
       const float eps = static_cast<float>(options.rmsprop_epsilon);
       const float lr = static_cast<float>(learning_rate);
+      decay_power *= options.average_decay;
+      const float average_weight = static_cast<float>((1.0 - options.average_decay) / (1.0 - decay_power));
       parallel_ranges(threads, n_params, [&](std::size_t, std::size_t a, std::size_t b) {
         for (std::size_t i = a; i < b; ++i) {
           const float g = grad[i] * clip;
           mean_square[i] = alpha * mean_square[i] + (1.0f - alpha) * g * g;
           params[i] -= lr * g / (std::sqrt(mean_square[i]) + eps);
         }
+        if (averaging)
+          for (std::size_t i = a; i < b; ++i) average[i] += average_weight * (params[i] - average[i]);
       });
       if (progress) {
         TrainingProgress p;
@@ -353,13 +366,15 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
     p.member = member;
     p.members = members;
     const bool evaluate = !dev_set.empty() && (epoch % std::max(1, options.eval_every) == 0 || epoch == options.epochs);
+    // The weights that would be kept: the average when averaging.
+    const detail::FloatBuffer& kept = averaging ? average : params;
     if (evaluate) {
-      const Model snapshot = ModelAccess::make(make_model_impl(options.model, source, target, params));
+      const Model snapshot = ModelAccess::make(make_model_impl(options.model, source, target, kept));
       const double score = exact_match(snapshot, dev_set, options.max_output_length);
       p.dev_exact_match = score;
       if (score > best_dev) {
         best_dev = score;
-        best_params = params;
+        best_params = kept;
         best_epoch = epoch;
         p.new_best = true;
       }
@@ -371,7 +386,11 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   TrainedNetwork result;
   result.best_dev = best_dev;
   result.best_epoch = best_epoch;
-  result.params = best_params.empty() ? std::move(params) : std::move(best_params);
+  if (!best_params.empty()) {
+    result.params = std::move(best_params);
+  } else {
+    result.params = averaging ? std::move(average) : std::move(params);
+  }
   return result;
 }
 
@@ -465,6 +484,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   if (options.unk_rate > 0)  // without unknown-word dropout the metadata stays as it was
     meta += "unk_rate=" + std::to_string(options.unk_rate) + "\nunk_max_count=" +
             std::to_string(options.unk_max_count) + "\n";
+  if (options.average_decay > 0) meta += "average_decay=" + std::to_string(options.average_decay) + "\n";
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
   if (members > 1) meta += "ensemble=" + std::to_string(members) + "\n";
   if (held_out > 0) meta += "auto_dev=" + std::to_string(options.auto_dev) + "\n";

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -1084,6 +1085,110 @@ TEST(Copy, RepeatsAnInputWordInAPositionTrainingNeverHadItIn) {
         }
       }
     }
+  }
+}
+
+// ------------------------------------------------- averaging of the weights
+
+TEST(Averaging, OffTrainsTheSameBitsAsBefore) {
+  TrainOptions o = tiny_options();
+  ASSERT_EQ(o.average_decay, 0.0);  // off by default
+  o.average_decay = 0;
+  const Model off = train(kTiny, {}, o);
+  EXPECT_EQ(off.to_bytes(), tiny_model().to_bytes());
+  EXPECT_EQ(off.metadata().find("average"), std::string::npos) << off.metadata();
+  EXPECT_EQ(train_tiny([](TrainOptions& x) { x.ensemble = 2; x.average_decay = 0; }).to_bytes(),
+            tiny_ensemble().to_bytes());
+}
+
+// The tiny corpus has 5 batches an epoch: a decay of 0.95 averages over about 4 epochs.
+const Model& tiny_averaged() {
+  static const Model model = train_tiny([](TrainOptions& o) { o.average_decay = 0.95; });
+  return model;
+}
+
+TEST(Averaging, TheAverageDiffersFromTheLastWeightsAndLearnsTheTinyCorpus) {
+  const Model& averaged = tiny_averaged();
+  ASSERT_EQ(averaged.parameters().size(), tiny_model().parameters().size());
+  // The same training (the average does not feed back): only what is kept differs.
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < averaged.parameters().size(); ++i)
+    differing += averaged.parameters()[i] != tiny_model().parameters()[i];
+  EXPECT_GT(differing, averaged.parameters().size() / 2);
+  expect_tiny_corpus_learned_greedy_and_beam(averaged);
+  EXPECT_NE(averaged.metadata().find("\naverage_decay=0.950000\n"), std::string::npos) << averaged.metadata();
+  TrainOptions o = tiny_options();
+  o.average_decay = 0.95;
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), averaged.to_bytes());  // deterministic
+}
+
+// With one batch an epoch, the weights after epoch k of a longer training are
+// those of a k-epoch training (the same draws and learning rates), so the
+// average can be checked against its definition: m1 = x1, then
+// m_t = m_(t-1) + (1 - d) / (1 - d^t) * (x_t - m_(t-1)).
+TEST(Averaging, IsTheDebiasedMovingAverageOfTheWeightsAfterEachBatch) {
+  TrainOptions o = tiny_options();
+  o.batch_size = static_cast<int>(kTiny.size());
+  auto weights_after = [&](int epochs, double decay) {
+    TrainOptions x = o;
+    x.epochs = epochs;
+    x.average_decay = decay;
+    const Model m = train(kTiny, {}, x);
+    return std::vector<float>(m.parameters().begin(), m.parameters().end());
+  };
+  const double d = 0.5;
+  // No step at all: the initial weights, not zeros.
+  EXPECT_EQ(weights_after(0, d), weights_after(0, 0));
+  const std::vector<float> first = weights_after(1, 0);
+  std::vector<double> expected(first.begin(), first.end());
+  for (int t = 2; t <= 3; ++t) {
+    const std::vector<float> x = weights_after(t, 0);
+    const double w = (1 - d) / (1 - std::pow(d, t));
+    for (std::size_t i = 0; i < x.size(); ++i) expected[i] += w * (x[i] - expected[i]);
+  }
+  const std::vector<float> averaged = weights_after(3, d);
+  const std::vector<float> last = weights_after(3, 0);
+  ASSERT_EQ(averaged.size(), expected.size());
+  double largest_error = 0;
+  std::size_t apart_from_last = 0;
+  for (std::size_t i = 0; i < averaged.size(); ++i) {
+    largest_error = std::max(largest_error, std::abs(averaged[i] - expected[i]));
+    apart_from_last += std::abs(averaged[i] - last[i]) > 1e-5f;
+  }
+  EXPECT_LT(largest_error, 1e-6);
+  EXPECT_GT(apart_from_last, averaged.size() / 2);
+}
+
+// A dev set scores the average, and the best epoch keeps the average of that
+// epoch: the same weights as a training without dev that stops there.
+TEST(Averaging, TheDevSetScoresAndKeepsTheAverage) {
+  TrainOptions o = tiny_options();
+  o.epochs = 12;
+  o.average_decay = 0.9;
+  std::vector<double> scores;
+  const Model with_dev = train(kTiny, kTiny, o, [&](const TrainingProgress& p) {
+    if (p.epoch_done && p.dev_exact_match) scores.push_back(*p.dev_exact_match);
+  });
+  ASSERT_EQ(scores.size(), 12u);
+  const std::string& meta = with_dev.metadata();
+  const std::size_t at = meta.find("\nbest_epoch=");
+  ASSERT_NE(at, std::string::npos) << meta;
+  const int best_epoch = std::stoi(meta.substr(at + 12));
+  ASSERT_GE(best_epoch, 1);
+  ASSERT_LE(best_epoch, 12);
+  EXPECT_EQ(scores[static_cast<std::size_t>(best_epoch - 1)], *std::ranges::max_element(scores));
+  o.epochs = best_epoch;
+  const Model stopped = train(kTiny, {}, o);
+  EXPECT_TRUE(std::ranges::equal(with_dev.parameters(), stopped.parameters())) << "best epoch " << best_epoch;
+  EXPECT_DOUBLE_EQ(exact_match(stopped, kTiny), scores[static_cast<std::size_t>(best_epoch - 1)]);
+}
+
+TEST(Averaging, DecaysOutsideZeroToOneAreRefused) {
+  TrainOptions o = tiny_options();
+  o.epochs = 1;
+  for (double bad : {-0.1, 1.0, 1.5}) {
+    o.average_decay = bad;
+    EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument) << bad;
   }
 }
 
