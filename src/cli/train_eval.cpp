@@ -516,6 +516,8 @@ std::vector<Trial> tune_trials() {
       // outputs repeat its input's values, unknown-word dropout for single models. A corpus decides.
       {"--copy", [](nn::TrainOptions& o) { o.model.copy = true; }},
       {"--unk-rate 0.5", [](nn::TrainOptions& o) { o.unk_rate = 0.5; }},
+      // Polyak averaging of the weights (an average, not the last weights, is kept); a corpus decides.
+      {"--average-decay 0.998", [](nn::TrainOptions& o) { o.average_decay = 0.998; }},
   };
 }
 

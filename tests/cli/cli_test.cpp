@@ -384,10 +384,10 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   const RunResult tuned = run("tune --train " + train + " --out " + path("t.nlbtc") +
                               " --budget 1h --max-ensemble 2 --epochs 4 --hidden 16 --embedding 16 --threads 1");
   ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
-  EXPECT_NE(tuned.err.find("nlbtc tune: 22 training and 2 dev examples, 11 settings to try, budget 1h00m\n"),
+  EXPECT_NE(tuned.err.find("nlbtc tune: 22 training and 2 dev examples, 12 settings to try, budget 1h00m\n"),
             std::string::npos)
       << tuned.err;
-  EXPECT_NE(tuned.err.find("nlbtc tune: trial 11/11  --unk-rate 0.5"), std::string::npos) << tuned.err;
+  EXPECT_NE(tuned.err.find("nlbtc tune: trial 12/12  --average-decay 0.998"), std::string::npos) << tuned.err;
   const std::string table = nlbtc::read_file(path("t.nlbtc.tune.tsv"));
   EXPECT_EQ(table, tuned.out);
   std::vector<std::string> lines;
@@ -396,7 +396,7 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
     lines.push_back(table.substr(at, end - at));
     at = end + 1;
   }
-  ASSERT_EQ(lines.size(), 12u) << table;
+  ASSERT_EQ(lines.size(), 13u) << table;
   EXPECT_EQ(lines[0], "trial\tsettings\tdev_exact_match\tseconds\tnote");
   EXPECT_TRUE(lines[1].starts_with("1\t(base settings)\t")) << lines[1];
   int best = 0;
@@ -417,15 +417,16 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   for (std::size_t at = short_table.find("not tried: over budget"); at != std::string::npos;
        at = short_table.find("not tried: over budget", at + 1))
     ++skipped;
-  EXPECT_EQ(skipped, 10u) << short_table;
+  EXPECT_EQ(skipped, 11u) << short_table;
 
   const RunResult bad = run("tune --train " + train + " --out " + path("x.nlbtc") + " --budget 10x");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err, "nlbtc: error: --budget: expected seconds (600, 90s), minutes (10m) or hours (1h), found '10x'\n");
 }
 
-// Source-word dropout to <unk> (issue 14): recorded in the model; bad values are usage errors and write nothing.
-TEST_F(Cli, TrainRecordsTheUnknownWordRateAndRefusesBadValues) {
+// Source-word dropout to <unk> and averaging of the weights (issue 14): recorded in the model only when on; bad
+// values are usage errors and write nothing.
+TEST_F(Cli, TrainRecordsTheUnknownWordRateAndTheAverageDecayAndRefusesBadValues) {
   const std::string train = write("geo.tsv",
                                   "what is the capital of s0\t( capital:c s0 )\n"
                                   "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
@@ -433,11 +434,17 @@ TEST_F(Cli, TrainRecordsTheUnknownWordRateAndRefusesBadValues) {
   const RunResult trained = run(base + " --out " + path("u.nlbtc") + " --unk-rate 0.25 --unk-max-count 2");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   EXPECT_NE(nlbtc::read_file(path("u.nlbtc")).find("\nunk_rate=0.250000\nunk_max_count=2\n"), std::string::npos);
+  EXPECT_EQ(nlbtc::read_file(path("u.nlbtc")).find("average_decay"), std::string::npos);
+  const RunResult averaged = run(base + " --out " + path("a.nlbtc") + " --average-decay 0.998");
+  ASSERT_EQ(averaged.exit_code, 0) << averaged.err;
+  EXPECT_NE(nlbtc::read_file(path("a.nlbtc")).find("\naverage_decay=0.998000\n"), std::string::npos);
 
   const std::pair<std::string, std::string> bad[] = {
       {"--unk-rate 1", "--unk-rate must be in [0, 1)"},
       {"--unk-rate=-0.5", "--unk-rate must be in [0, 1)"},
       {"--unk-max-count 0", "--unk-max-count must be >= 1"},
+      {"--average-decay 1", "--average-decay must be in [0, 1)"},
+      {"--average-decay=-0.5", "--average-decay must be in [0, 1)"},
   };
   for (const auto& [flags, message] : bad) {
     const RunResult r = run(base + " --out " + path("bad.nlbtc") + " " + flags);
