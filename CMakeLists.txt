@@ -73,6 +73,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(nlbtc_warnings INTERFACE "$<BUILD_INTERFACE:-Wno-restrict>")
 endif()
+# A unity build (CI's sanitizer and aarch64 builds, for compile time) makes every source an #include of a
+# generated file, and GCC's -Wsubobject-linkage, meant for types defined in headers, then fires on every class
+# that uses a type of its source's anonymous namespace (gtest TEST_F fixtures, Server::Impl). The plain build,
+# README's and CI's first, keeps the check.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(nlbtc_warnings INTERFACE "$<BUILD_INTERFACE:-Wno-subobject-linkage>")
+endif()
 # Sanitizer instrumentation defeats GCC's flow analysis: -Wmaybe-uninitialized
 # then fires inside libstdc++ (std::regex, std::function) in code that builds
 # cleanly without it. The sanitizers themselves check what the warning guesses.

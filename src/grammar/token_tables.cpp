@@ -6,22 +6,22 @@
 namespace nlbtc::lf {
 namespace {
 
-using Kind = Parser::symbol_kind_type;
+using Symbol = Parser::symbol_kind_type;
 constexpr int kTokenKinds = Parser::YYNTOKENS;
 
 struct Tables {
-  std::array<Kind, kTerminalCount> symbol_by_terminal{};
+  std::array<Symbol, kTerminalCount> symbol_by_terminal{};
   std::array<Terminal, kTokenKinds> terminal_by_symbol{};
   std::array<int, kTokenKinds> token_by_symbol{};
 };
 
 // The terminals that are token classes, not spellings.
-constexpr std::pair<Terminal, Kind> kClasses[] = {
-    {Terminal::Identifier, Kind::S_IDENTIFIER},   {Terminal::LambdaVar, Kind::S_LAMBDA_VAR},
-    {Terminal::Placeholder, Kind::S_PLACEHOLDER}, {Terminal::Integer, Kind::S_INTEGER},
-    {Terminal::Decimal, Kind::S_DECIMAL},         {Terminal::String, Kind::S_STRING},
-    {Terminal::EndOfInput, Kind::S_YYEOF},        {Terminal::LParen, Kind::S_LPAREN},
-    {Terminal::RParen, Kind::S_RPAREN},
+constexpr std::pair<Terminal, Symbol> kClasses[] = {
+    {Terminal::Identifier, Symbol::S_IDENTIFIER},   {Terminal::LambdaVar, Symbol::S_LAMBDA_VAR},
+    {Terminal::Placeholder, Symbol::S_PLACEHOLDER}, {Terminal::Integer, Symbol::S_INTEGER},
+    {Terminal::Decimal, Symbol::S_DECIMAL},         {Terminal::String, Symbol::S_STRING},
+    {Terminal::EndOfInput, Symbol::S_YYEOF},        {Terminal::LParen, Symbol::S_LPAREN},
+    {Terminal::RParen, Symbol::S_RPAREN},
 };
 
 }  // namespace
@@ -30,7 +30,7 @@ class TokenTablesBuilder {
  public:
   static Tables build() {
     Tables tables;
-    tables.symbol_by_terminal.fill(Kind::S_YYerror);
+    tables.symbol_by_terminal.fill(Symbol::S_YYerror);
     tables.terminal_by_symbol.fill(Terminal::Invalid);
     tables.token_by_symbol.fill(-1);
     for (const auto& [terminal, kind] : kClasses) {
@@ -39,7 +39,7 @@ class TokenTablesBuilder {
     }
     // Keyword tokens: the symbol whose name (the %token alias) is the spelling.
     for (int k = 0; k < kTokenKinds; ++k) {
-      const auto kind = static_cast<Kind>(k);
+      const auto kind = static_cast<Symbol>(k);
       if (tables.terminal_by_symbol[static_cast<std::size_t>(k)] != Terminal::Invalid) continue;
       if (const auto terminal = keyword(Parser::symbol_name(kind))) {
         tables.symbol_by_terminal[static_cast<std::size_t>(*terminal)] = kind;
@@ -49,8 +49,8 @@ class TokenTablesBuilder {
     // Bison numbers tokens 0 and from 256; yytranslate_ maps them to symbols.
     tables.token_by_symbol[static_cast<std::size_t>(Parser::yytranslate_(0))] = 0;
     for (int token = 256; token < 256 + kTokenKinds; ++token) {
-      const Kind kind = Parser::yytranslate_(token);
-      if (kind != Kind::S_YYUNDEF || token == Parser::token::TOK_YYUNDEF) {
+      const Symbol kind = Parser::yytranslate_(token);
+      if (kind != Symbol::S_YYUNDEF || token == Parser::token::TOK_YYUNDEF) {
         tables.token_by_symbol[static_cast<std::size_t>(kind)] = token;
       }
     }
@@ -67,10 +67,10 @@ const Tables& tables() {
 
 TokenTables::Kind TokenTables::symbol_of(Terminal terminal) {
   const auto t = static_cast<std::size_t>(terminal);
-  return t < kTerminalCount ? tables().symbol_by_terminal[t] : Kind::S_YYerror;
+  return t < kTerminalCount ? tables().symbol_by_terminal[t] : Symbol::S_YYerror;
 }
 
-Terminal TokenTables::terminal_of(Kind kind) {
+Terminal TokenTables::terminal_of(Symbol kind) {
   const auto k = static_cast<std::size_t>(kind);
   return k < tables().terminal_by_symbol.size() ? tables().terminal_by_symbol[k] : Terminal::Invalid;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "nlbtc/speech_model.hpp"
+#include "split_words.hpp"
 
 namespace nlbtc::speech {
 namespace {
@@ -65,12 +66,7 @@ std::optional<int> tens_value(std::string_view w) {
   return std::nullopt;
 }
 
-std::vector<std::string> split_words(std::string_view text) {
-  std::vector<std::string> out;
-  std::istringstream in{std::string(text)};
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
+using detail::split_words;
 
 // Reads an integer said in words from words[at..]; returns the value and how many words it took.
 std::optional<std::pair<long, std::size_t>> read_integer(const std::vector<std::string>& w, std::size_t at) {

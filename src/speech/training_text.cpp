@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "nlbtc/speech_model.hpp"
+#include "split_words.hpp"
 
 namespace nlbtc::speech {
 namespace {
@@ -28,12 +29,7 @@ class Rng {
   std::uint64_t state_;
 };
 
-std::vector<std::string> split_words(std::string_view text) {
-  std::vector<std::string> out;
-  std::istringstream in{std::string(text)};
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
+using detail::split_words;
 
 std::string located(const SourceFile& file, int line, int column, const std::string& message) {
   return file.name() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message;

@@ -14,13 +14,13 @@ namespace {
 
 std::string diagnose(const std::string& lf) { return testing::diagnose(lf, testing::default_schema()); }
 
-struct Case {
+struct ControlCase {
   const char* name;
   const char* lf;
   const char* expected;
 };
 
-const Case kCases[] = {
+const ControlCase kControlCases[] = {
     {"parallel_success_count_above_children", "( parallel 3 1 ( gate ) ( goal ) )",
      "case.lf:1:12: error: parallel success count 3 can never be met: it has 2 children\n"
      "( parallel 3 1 ( gate ) ( goal ) )\n"
@@ -94,7 +94,7 @@ const Case kCases[] = {
 };
 
 TEST(ControlSema, EveryRuleReportsItsExactDiagnostics) {
-  for (const Case& c : kCases) EXPECT_EQ(diagnose(c.lf), c.expected) << c.name;
+  for (const ControlCase& c : kControlCases) EXPECT_EQ(diagnose(c.lf), c.expected) << c.name;
 }
 
 TEST(ControlSema, BoundPlaceholderDurationsAreCheckedAndConverted) {

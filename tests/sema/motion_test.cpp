@@ -26,7 +26,7 @@ Schema frd() {
 }
 
 // Every diagnostic of validate + resolve, rendered.
-std::string diagnose(const std::string& lf, const Schema& schema) {
+std::string diagnose_resolved(const std::string& lf, const Schema& schema) {
   SourceFile source("case.lf", lf);
   DiagnosticList diagnostics;
   ast::Program program = parse_lf(source, diagnostics);
@@ -148,47 +148,47 @@ TEST(Motion, IntPortNeedsAnIntegerAfterConversion) {
                              "<Action ID=\"Dive\"><input_port name=\"depth_cm\" type=\"int\" nlbtc_unit=\"cm\" "
                              "nlbtc_axis=\"z\"/></Action>\n"
                              "</TreeNodesModel></root>\n");
-  EXPECT_EQ(diagnose("( dive ( down lambda ( $0 ( 1 in ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( dive ( down lambda ( $0 ( 1 in ) ) ) )", schema),
             "case.lf:1:29: error: dive.depth_cm expects an integer, got 1 in = -2.54 cm\n"
             "( dive ( down lambda ( $0 ( 1 in ) ) ) )\n"
             "                            ^~~~\n");
-  EXPECT_EQ(diagnose("( dive ( down lambda ( $0 ( 2 m ) ) ) )", schema), "");
+  EXPECT_EQ(diagnose_resolved("( dive ( down lambda ( $0 ( 2 m ) ) ) )", schema), "");
 }
 
 TEST(Motion, AConversionThatOverflowsIsAnError) {
   const std::string huge = "1" + std::string(308, '0');  // 1e308: a double, but not in metres once in km
   const std::string lf = "( move ( x lambda ( $0 ( " + huge + " km ) ) ) )";
-  const std::string rendered = diagnose(lf, flu());
+  const std::string rendered = diagnose_resolved(lf, flu());
   EXPECT_EQ(rendered.substr(0, rendered.find('\n')),
             "case.lf:1:26: error: number " + huge + " km is out of range in metres");
 }
 
 TEST(Motion, ValidationErrorsAreLocatedAtTheirCause) {
   const Schema schema = flu();
-  EXPECT_EQ(diagnose("( move ( turn_left lambda ( $0 ( 3 m ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( turn_left lambda ( $0 ( 3 m ) ) ) )", schema),
             "case.lf:1:36: error: unit \"m\" (length) does not fit port yaw, which is in degrees\n"
             "( move ( turn_left lambda ( $0 ( 3 m ) ) ) )\n"
             "                                   ^\n");
-  EXPECT_EQ(diagnose("( move ( forward lambda ( $0 ( 90 deg ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( forward lambda ( $0 ( 90 deg ) ) ) )", schema),
             "case.lf:1:35: error: unit \"deg\" (angle) does not fit port x, which is in metres\n"
             "( move ( forward lambda ( $0 ( 90 deg ) ) ) )\n"
             "                                  ^~~\n");
-  EXPECT_EQ(diagnose("( move ( x lambda ( $0 ( 2 feet ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( x lambda ( $0 ( 2 feet ) ) ) )", schema),
             "case.lf:1:28: error: unknown unit \"feet\"; did you mean \"ft\"?\n"
             "( move ( x lambda ( $0 ( 2 feet ) ) ) )\n"
             "                           ^~~~\n");
-  EXPECT_EQ(diagnose("( move ( x lambda ( $0 ( 2 furlongs ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( x lambda ( $0 ( 2 furlongs ) ) ) )", schema),
             "case.lf:1:28: error: unknown unit \"furlongs\"; known units: m, cm, mm, km, ft, in, yd, deg, rad\n"
             "( move ( x lambda ( $0 ( 2 furlongs ) ) ) )\n"
             "                           ^~~~~~~~\n");
-  EXPECT_EQ(diagnose("( move ( forward lambda ( $0 ( 2 ) ) ) ( x lambda ( $1 ( 3 ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( forward lambda ( $0 ( 2 ) ) ) ( x lambda ( $1 ( 3 ) ) ) )", schema),
             "case.lf:1:42: error: parameters \"forward\" and \"x\" of action \"move\" are both on axis x; give one\n"
             "( move ( forward lambda ( $0 ( 2 ) ) ) ( x lambda ( $1 ( 3 ) ) ) )\n"
             "                                         ^\n"
             "case.lf:1:10: note: first given here\n"
             "( move ( forward lambda ( $0 ( 2 ) ) ) ( x lambda ( $1 ( 3 ) ) ) )\n"
             "         ^~~~~~~\n");
-  EXPECT_EQ(diagnose("( move ( turn_left lambda ( $0 ( 2 ) ) ) ( turn_right lambda ( $1 ( 3 ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( turn_left lambda ( $0 ( 2 ) ) ) ( turn_right lambda ( $1 ( 3 ) ) ) )", schema),
             "case.lf:1:44: error: parameters \"turn_left\" and \"turn_right\" of action \"move\" are both on axis yaw; "
             "give one\n"
             "( move ( turn_left lambda ( $0 ( 2 ) ) ) ( turn_right lambda ( $1 ( 3 ) ) ) )\n"
@@ -196,14 +196,14 @@ TEST(Motion, ValidationErrorsAreLocatedAtTheirCause) {
             "case.lf:1:10: note: first given here\n"
             "( move ( turn_left lambda ( $0 ( 2 ) ) ) ( turn_right lambda ( $1 ( 3 ) ) ) )\n"
             "         ^~~~~~~~~\n");
-  EXPECT_EQ(diagnose("( move ( down lambda ( $0 ( 2 ) ) ) ( down lambda ( $1 ( 3 ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( down lambda ( $0 ( 2 ) ) ) ( down lambda ( $1 ( 3 ) ) ) )", schema),
             "case.lf:1:39: error: duplicate parameter \"down\" for action \"move\"\n"
             "( move ( down lambda ( $0 ( 2 ) ) ) ( down lambda ( $1 ( 3 ) ) ) )\n"
             "                                      ^~~~\n"
             "case.lf:1:10: note: first given here\n"
             "( move ( down lambda ( $0 ( 2 ) ) ) ( down lambda ( $1 ( 3 ) ) ) )\n"
             "         ^~~~\n");
-  EXPECT_EQ(diagnose("( flatten ( down lambda ( $0 ( 2 ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( flatten ( down lambda ( $0 ( 2 ) ) ) )", schema),
             "case.lf:1:13: error: unknown parameter \"down\" for action \"flatten\": it has no port on axis z; valid "
             "parameters: num\n"
             "( flatten ( down lambda ( $0 ( 2 ) ) ) )\n"
@@ -211,26 +211,26 @@ TEST(Motion, ValidationErrorsAreLocatedAtTheirCause) {
             "case.lf:1:3: error: action \"flatten\" is missing required parameter \"num\"\n"
             "( flatten ( down lambda ( $0 ( 2 ) ) ) )\n"
             "  ^~~~~~~\n");
-  EXPECT_EQ(diagnose("( move ( down lambda ( $0 ( \"deep\" ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( down lambda ( $0 ( \"deep\" ) ) ) )", schema),
             "case.lf:1:29: error: move.down expects a number, got \"deep\"\n"
             "( move ( down lambda ( $0 ( \"deep\" ) ) ) )\n"
             "                            ^~~~~~\n");
-  EXPECT_EQ(diagnose("( move ( forwrd lambda ( $0 ( 2 ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( forwrd lambda ( $0 ( 2 ) ) ) )", schema),
             "case.lf:1:10: error: unknown parameter \"forwrd\" for action \"move\"; did you mean \"forward\"?\n"
             "( move ( forwrd lambda ( $0 ( 2 ) ) ) )\n"
             "         ^~~~~~\n");
   // A direction on a placeholder with no value cannot take its sign; a
   // positive one is only a rename.
-  EXPECT_EQ(diagnose("( move ( down lambda ( $0 ( s0 ) ) ) )", schema),
+  EXPECT_EQ(diagnose_resolved("( move ( down lambda ( $0 ( s0 ) ) ) )", schema),
             "case.lf:1:29: error: direction \"down\" needs the number now to apply its sign (move.z = -s0), but s0 "
             "has no value\n"
             "( move ( down lambda ( $0 ( s0 ) ) ) )\n"
             "                            ^~\n");
-  EXPECT_EQ(diagnose("( move ( up lambda ( $0 ( s0 ) ) ) )", schema), "");
+  EXPECT_EQ(diagnose_resolved("( move ( up lambda ( $0 ( s0 ) ) ) )", schema), "");
   // A unit on a port without nlbtc_unit is fine: the number is kept.
-  EXPECT_EQ(diagnose("( flatten ( num lambda ( $0 ( 2 ft ) ) ) )", schema), "");
+  EXPECT_EQ(diagnose_resolved("( flatten ( num lambda ( $0 ( 2 ft ) ) ) )", schema), "");
   // Directions count for nlbtc_min_params.
-  EXPECT_EQ(diagnose("( move ( down lambda ( $0 ( 2 ) ) ) )", schema), "");
+  EXPECT_EQ(diagnose_resolved("( move ( down lambda ( $0 ( 2 ) ) ) )", schema), "");
 }
 
 TEST(Motion, BoundValuesCarryTheirUnits) {
