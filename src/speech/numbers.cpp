@@ -3,7 +3,6 @@
 #include <array>
 #include <cctype>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 #include "nlbtc/speech_model.hpp"

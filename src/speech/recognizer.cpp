@@ -148,12 +148,9 @@ class SoundMass {
   }
   // Words and sounds joined into classes (union-find): a word with each of its sounds.
   const std::string& find(const std::string& key) {
-    auto [it, inserted] = parent_.try_emplace(key, key);
-    if (it->second == key) return it->second;
-    const std::string root = find(it->second);
-    it = parent_.find(key);
-    it->second = root;
-    return it->second;
+    std::string& parent = parent_.try_emplace(key, key).first->second;  // map nodes stay put on insertion
+    if (parent != key) parent = find(parent);                            // path compression
+    return parent;
   }
   void join(const std::string& a, const std::string& b) {
     const std::string ra = find(a), rb = find(b);
