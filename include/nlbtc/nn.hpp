@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -176,6 +177,50 @@ struct DecodeOptions {
   static constexpr int kMaximumAutomaticLength = 1000;
   int length_limit(std::size_t source_tokens) const;
   std::shared_ptr<const Constraint> constraint;  // null: unconstrained
+};
+
+// The shape of a corpus's logical forms when they are s-expressions of the
+// GeoQuery/ATIS kind, learned from its training targets: which tokens head an
+// application "( head arg ... )" and with how many arguments of which kinds
+// (variable, constant, application, lambda term) in each position, what a
+// "( lambda $k ... )" holds after its variable (GeoQuery: a body; ATIS-style
+// forms also a type, "( lambda $0 e body )"), whether variables are numbered in the order the
+// lambdas introduce them and only used where bound. Its constraint() keeps
+// every hypothesis a prefix of a form of that shape, so a model cannot end
+// with an unbalanced ")", an argmax of one argument or an unbound variable.
+class OutputGrammar {
+ public:
+  static constexpr std::uint8_t kVariable = 1, kConstant = 2, kApplication = 4, kLambdaTerm = 8;
+  struct Head {
+    int min_arity = -1, max_arity = 0;
+    std::vector<std::uint8_t> argument_kinds;  // per position, a set of the kinds above
+  };
+  struct Rules {
+    std::uint8_t top_kinds = 0;
+    Head lambda;  // what follows a lambda's variable
+    bool variables_in_order = true, variables_bound = true;
+    std::map<std::string, Head, std::less<>> heads;
+    std::set<std::string, std::less<>> constants;
+    // Constants seen in a target whose source did not hold them (GeoQuery's co0, "the country"); any other
+    // constant is only ever copied from the source, so the constraint allows it only when the source has it.
+    std::set<std::string, std::less<>> free_constants;
+    // Every constant of every training source reappears in its target: so must the decoded form's.
+    bool covers_source = true;
+  };
+
+  // nullopt unless every target is one well-formed s-expression.
+  static std::optional<OutputGrammar> learn(std::span<const TrainingPair> pairs);
+  // One line of words (the model file keeps it in its metadata); nullopt if malformed.
+  std::string to_string() const;
+  static std::optional<OutputGrammar> parse(std::string_view text);
+  // Over `target`'s ids; tokens the grammar does not know are never allowed. With the source tokens of the
+  // utterance, constants follow free_constants and covers_source; without, any constant may appear anywhere.
+  std::shared_ptr<const Constraint> constraint(const Vocabulary& target,
+                                               std::span<const std::string> source = {}) const;
+  const Rules& rules() const { return rules_; }
+
+ private:
+  Rules rules_;
 };
 
 struct Hypothesis {

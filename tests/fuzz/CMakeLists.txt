@@ -20,3 +20,8 @@ endfunction()
 nlbtc_fuzz_target(fuzz_lf_parser nlbtc_grammar)
 nlbtc_fuzz_target(fuzz_text_stage nlbtc_text)
 nlbtc_fuzz_target(fuzz_wav nlbtc_speech)
+# The grammar's own source is compiled into the target, so it alone is instrumented; the rest of nlbtc_nn
+# (Eigen-heavy, and not what this target reads input through) stays as it is. The archive's copy of
+# output_grammar.o is then never pulled in.
+nlbtc_fuzz_target(fuzz_output_grammar nlbtc_nn)
+target_sources(fuzz_output_grammar PRIVATE ${PROJECT_SOURCE_DIR}/src/nn/output_grammar.cpp)
