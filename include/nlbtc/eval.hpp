@@ -168,6 +168,9 @@ struct ExactMatchReport {
 };
 // Compares each prediction with the gold LF token for token (whitespace
 // normalised). Deterministic when `decode` is.
+// Whether `lf` parses as a robot LF and validates under `schema`.
+bool compiles_under(const Schema& schema, const std::string& lf);
+
 ExactMatchReport exact_match(const Corpus& corpus, const Schema& schema, const DecodeFn& decode, bool list_misses);
 // What `nlbtc eval` prints: the misses (if listed), exact match, the compile
 // rate (or why it does not apply) and the breakdown by actions or by length.

@@ -3,12 +3,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <functional>
 #include <optional>
+#include <string_view>
 
 #include "nlbtc/dataset.hpp"
 #include "nlbtc/eval.hpp"
@@ -17,6 +19,7 @@
 #include "nlbtc/lf_tokens.hpp"
 #include "nlbtc/text.hpp"
 #include "nlbtc/nn.hpp"
+#include "nlbtc/parser.hpp"
 #include "nlbtc/resources.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
@@ -76,6 +79,64 @@ void normalize_utterances(std::vector<nn::TrainingPair>& pairs) {
 
 bool model_wants_normalized_text(const nn::Model& model) {
   return model.metadata().find(kNormalizedMetadata) != std::string::npos;
+}
+
+// A model trained on a corpus that is not in the robot LF language keeps that
+// corpus's own output grammar (nn::OutputGrammar) in its metadata, so `nlbtc
+// eval` constrains decoding by it rather than by the robot grammar, which no
+// form of such a corpus fits.
+constexpr std::string_view kOutputGrammarKey = "output_grammar=";
+
+bool parses_as_robot_lf(const std::string& lf) {
+  const SourceFile source("<target>", lf);
+  DiagnosticList diagnostics(source);
+  (void)parse_lf(source, diagnostics);
+  return !diagnostics.has_errors();
+}
+
+// The corpus's own output grammar, or nullopt for a robot corpus (or one that is not s-expressions).
+std::optional<nn::OutputGrammar> output_grammar_of(const std::vector<nn::TrainingPair>& train) {
+  for (const nn::TrainingPair& pair : train)
+    if (parses_as_robot_lf(pair.target)) return std::nullopt;  // a robot corpus: its grammar is the Bison one
+  return nn::OutputGrammar::learn(train);
+}
+
+void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGrammar>& grammar) {
+  if (grammar) model.set_metadata(model.metadata() + std::string(kOutputGrammarKey) + grammar->to_string() + "\n");
+}
+
+// A prediction as `nlbtc eval` makes it for a model with an output grammar: beam search under that grammar,
+// with what the utterance's own constants allow.
+std::string translate_under(const nn::Model& model, const nn::OutputGrammar& grammar, const std::string& utterance,
+                            nn::DecodeOptions options) {
+  options.constraint = grammar.constraint(model.target_vocabulary(), nn::tokenize(utterance));
+  return model.translate(utterance, options);
+}
+
+double dev_exact_match(const nn::Model& model, const nn::OutputGrammar& grammar,
+                       const std::vector<nn::TrainingPair>& dev, int max_length) {
+  if (dev.empty()) return 0;
+  nn::DecodeOptions options;
+  options.beam_size = CompilerOptions{}.beam;
+  options.max_length = max_length;
+  std::size_t right = 0;
+  for (const nn::TrainingPair& pair : dev) {
+    std::string gold;
+    for (const std::string& token : nn::tokenize(pair.target)) gold += (gold.empty() ? "" : " ") + token;
+    right += translate_under(model, grammar, pair.source, options) == gold;
+  }
+  return static_cast<double>(right) / static_cast<double>(dev.size());
+}
+
+std::optional<nn::OutputGrammar> recorded_output_grammar(const nn::Model& model) {
+  const std::string& meta = model.metadata();
+  for (std::size_t at = 0; at < meta.size();) {
+    const std::size_t end = std::min(meta.find('\n', at), meta.size());
+    const std::string_view line(meta.data() + at, end - at);
+    if (line.starts_with(kOutputGrammarKey)) return nn::OutputGrammar::parse(line.substr(kOutputGrammarKey.size()));
+    at = end + 1;
+  }
+  return std::nullopt;
 }
 
 // What an already anonymised utterance offers the decoder: its placeholders
@@ -398,6 +459,7 @@ int run_train(const TrainCommand& c) {
   if (!model) return kExitUsage;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
+  record_output_grammar(*model, output_grammar_of(train));
   if (!save_model(*model, c.out)) return kExitUsage;
   if (!c.quiet) {
     char line[256];
@@ -439,13 +501,28 @@ int run_eval(const EvalCommand& c) {
   nn::DecodeOptions options;
   options.beam_size = c.decoding.beam;
   options.max_length = c.max_length;
+  // The constraint: the model's own output grammar when it has one; else the robot grammar and schema, but
+  // only for a corpus in that language (no form of another corpus fits it, so it could only score 0).
+  bool robot_constraint = false;
+  std::optional<nn::OutputGrammar> grammar;
+  if (c.decoding.constrained) {
+    if ((grammar = recorded_output_grammar(*model))) {
+      // per utterance: which constants it may and must use
+    } else if (std::any_of(corpus->examples.begin(), corpus->examples.end(),
+                           [&](const Example& e) { return eval::compiles_under(*schema, e.logical_form); })) {
+      robot_constraint = true;
+    } else {
+      std::cerr << "nlbtc: note: no form of " << c.input
+                << " is a robot LF and the model records no output grammar of its own: decoding unconstrained\n";
+    }
+  }
   const bool normalize = model_wants_normalized_text(*model);
   const eval::DecodeFn decode = [&](const std::string& text) {
     const std::string utterance = normalize ? text::normalize_anonymized(text) : text;
-    return c.decoding.constrained
-               ? frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
-                                             frontend::Options{c.decoding.beam, c.max_length, true})
-               : model->translate(utterance, options);
+    if (robot_constraint)
+      return frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
+                                         frontend::Options{c.decoding.beam, c.max_length, true});
+    return grammar ? translate_under(*model, *grammar, utterance, options) : model->translate(utterance, options);
   };
   const eval::ExactMatchReport report = eval::exact_match(*corpus, *schema, decode, c.errors);
   std::cout << eval::format_exact_match(report);
@@ -579,6 +656,8 @@ int run_tune(const TuneCommand& c) {
   std::optional<std::size_t> best;
   std::vector<nn::TrainOptions> tried;
   const double full_ratio = static_cast<double>(everything.size()) / static_cast<double>(data->train.size());
+  // A corpus with an output grammar is scored as `nlbtc eval` will score the final model: under it.
+  const std::optional<nn::OutputGrammar> trial_grammar = output_grammar_of(data->train);
   for (std::size_t t = 0; t < trials.size(); ++t) {
     nn::TrainOptions o = base;
     trials[t].apply(o);
@@ -602,7 +681,8 @@ int run_tune(const TuneCommand& c) {
     if (!model) return kExitUsage;
     const double seconds = std::chrono::duration<double>(clock::now() - trial_start).count();
     if (t == 0) base_seconds = seconds;
-    const double score = nn::exact_match(*model, data->dev, o.max_output_length);
+    const double score = trial_grammar ? dev_exact_match(*model, *trial_grammar, data->dev, o.max_output_length)
+                                       : nn::exact_match(*model, data->dev, o.max_output_length);
     if (!best || score > *rows[*best].dev) best = rows.size();
     rows.push_back({trials[t].settings, score, seconds, ""});
     std::snprintf(line, sizeof line, "nlbtc tune: trial %zu/%zu  dev exact match %s in %s  (best %s: %s)\n", t + 1,
@@ -628,6 +708,7 @@ int run_tune(const TuneCommand& c) {
   std::string meta = model->metadata() + "tuned=" + rows[*best].settings + "\n";
   if (command.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   model->set_metadata(meta);
+  record_output_grammar(*model, output_grammar_of(everything));
   if (!save_model(*model, command.out)) return kExitUsage;
 
   std::string table = "trial\tsettings\tdev_exact_match\tseconds\tnote\n";

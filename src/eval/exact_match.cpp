@@ -46,15 +46,6 @@ int action_count(const std::string& lf) {
 // Gold length bucket for corpora that are not robot LFs: "1-10", "11-20", ...
 int length_bucket(const std::string& lf) { return static_cast<int>((whitespace_tokens(lf).size() + 9) / 10); }
 
-bool compiles_under(const Schema& schema, const std::string& lf) {
-  if (lf.empty()) return false;
-  const SourceFile source("<prediction>", lf);
-  DiagnosticList diagnostics(source);
-  const ast::Program program = parse_lf(source, diagnostics);
-  if (!diagnostics.has_errors()) validate(program, schema, diagnostics);
-  return !diagnostics.has_errors();
-}
-
 std::string percent(const ExactMatchReport::Hits& hits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%zu/%zu = %.1f%%", hits.right, hits.total,
@@ -68,6 +59,15 @@ void count(ExactMatchReport::Hits& hits, bool right) {
 }
 
 }  // namespace
+
+bool compiles_under(const Schema& schema, const std::string& lf) {
+  if (lf.empty()) return false;
+  const SourceFile source("<prediction>", lf);
+  DiagnosticList diagnostics(source);
+  const ast::Program program = parse_lf(source, diagnostics);
+  if (!diagnostics.has_errors()) validate(program, schema, diagnostics);
+  return !diagnostics.has_errors();
+}
 
 Split dev_split(std::size_t count, double fraction, std::uint64_t seed) {
   // Fisher-Yates with unbiased draws, so the split is the same on every platform.

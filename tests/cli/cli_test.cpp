@@ -473,12 +473,39 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   const std::string test = write("test.tsv",
                                  "what is the capital of s0\t( capital:c s0 )\n"
                                  "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
+  const std::string expected =
+      "exact match: 2/2 = 100.0%\n"
+      "compiles under the schema: not applicable (no gold form of this corpus is a robot LF)\n"
+      "by gold length:\n"
+      "  1-10 tokens: 1/1 = 100.0%\n"
+      "  11-20 tokens: 1/1 = 100.0%\n";
   const RunResult evaluated = run("eval --unconstrained --model " + path("geo.nlbtc") + " " + test);
   ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
-  EXPECT_EQ(evaluated.out,
-            "exact match: 2/2 = 100.0%\n"
-            "compiles under the schema: not applicable (no gold form of this corpus is a robot LF)\n"
-            "by gold length:\n"
-            "  1-10 tokens: 1/1 = 100.0%\n"
-            "  11-20 tokens: 1/1 = 100.0%\n");
+  EXPECT_EQ(evaluated.out, expected);
+  // The model keeps the corpus's own output grammar, and eval decodes under it by default (the robot
+  // grammar fits no form of this corpus).
+  EXPECT_NE(nlbtc::read_file(path("geo.nlbtc"))
+                .find("\noutput_grammar=top AL in_order 1 bound 1 covers 1 lambda 2 2 C A head and 2 2 A A head "
+                      "capital:c 1 1 C head loc:t 2 2 V C head river:t 1 1 V constant e constant s0 free e\n"),
+            std::string::npos);
+  const RunResult constrained = run("eval --model " + path("geo.nlbtc") + " " + test);
+  ASSERT_EQ(constrained.exit_code, 0) << constrained.err;
+  EXPECT_EQ(constrained.out, expected);
+  EXPECT_EQ(constrained.err, "");
+}
+
+// A corpus of forms that are not s-expressions gets no output grammar; eval says it decodes unconstrained
+// rather than under the robot grammar, which could only score 0.
+TEST_F(Cli, EvalSaysWhenItHasNoGrammarForACorpus) {
+  const std::string corpus = write("sql.tsv", "cities in s0\tselect name from city where state = s0\n"
+                                              "rivers in s0\tselect name from river where state = s0\n");
+  ASSERT_EQ(run("train --train " + corpus + " --out " + path("sql.nlbtc") +
+                " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --quiet").exit_code, 0);
+  EXPECT_EQ(nlbtc::read_file(path("sql.nlbtc")).find("output_grammar="), std::string::npos);
+  const RunResult evaluated = run("eval --model " + path("sql.nlbtc") + " " + corpus);
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  EXPECT_EQ(evaluated.err, "nlbtc: note: no form of " + corpus +
+                               " is a robot LF and the model records no output grammar of its own: decoding "
+                               "unconstrained\n");
+  EXPECT_TRUE(evaluated.out.starts_with("exact match: ")) << evaluated.out;
 }
