@@ -13,11 +13,14 @@
 // With --alternatives N > 1 the N best hypotheses are judged by the compiler as `nlbtc listen` does
 // (nlbtc::speech::choose_command; default model and schema) and the chosen one is "what was heard"; the error
 // rate is that of the chosen words. ALL.tsv gets every hypothesis, "WAV<TAB>k<TAB>confidence<TAB>compiles
-// (0/1)<TAB>command<TAB>words<TAB>rest", for trying other choices offline.
+// (0/1)<TAB>command<TAB>words<TAB>rest<TAB>tree", for trying other choices offline; tree names the XML it
+// compiles to (a hash, "-" when it compiles to none), so that hypotheses of one tree can be told apart offline.
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <fstream>
 #include <iostream>
@@ -53,6 +56,15 @@ std::size_t edit_distance(const std::vector<std::string>& a, const std::vector<s
     }
   }
   return row[b.size()];
+}
+
+// FNV-1a: a name for a tree that is the same in every run.
+std::string tree_name(const std::string& xml) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : xml) h = (h ^ c) * 1099511628211ull;
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 const char* hearing_name(nlbtc::speech::Hearing h) {
@@ -141,8 +153,9 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; all && k < recognized.alternatives.size(); ++k) {
         const nlbtc::speech::Hypothesis& h = recognized.alternatives[k];
         const nlbtc::CompileResult r = compiler->compile_text(h.command, wav);
-        all << wav << '\t' << k << '\t' << h.confidence << '\t' << (r.ok() && r.has_output()) << '\t' << h.command
-            << '\t' << h.words << '\t' << rest << '\n';
+        const bool compiles = r.ok() && r.has_output();
+        all << wav << '\t' << k << '\t' << h.confidence << '\t' << compiles << '\t' << h.command << '\t' << h.words
+            << '\t' << rest << '\t' << (compiles ? tree_name(r.xml) : "-") << '\n';
       }
     }
     const std::vector<std::string> ref = words(reference), hyp = words(heard.words);
