@@ -223,6 +223,20 @@ class OutputGrammar {
   Rules rules_;
 };
 
+// Data recombination (Jia & Liang 2016, AbsWholePhrases) for a corpus of
+// s-expression forms with anonymized entities ("s0", "c1": a type in letters,
+// numbered per utterance): up to `count` new pairs, each an example with one
+// named entity replaced, in the utterance by a whole noun phrase taken from an
+// example whose entire form denotes an entity of that type ("what is the
+// largest state" -> "the largest state") and in the form by that example's
+// form, variables and entities renumbered as the corpus numbers them. A
+// phrase's type is learned: the entity type whose argument slots its kind of
+// form (its head and the predicates on its lambda variable) shares most. Never
+// a pair already in the corpus, nor a form longer than its longest. Empty for
+// a corpus it does not apply to. The same pairs, seed and count give the same
+// pairs on every platform.
+std::vector<TrainingPair> recombine(std::span<const TrainingPair> pairs, std::size_t count, std::uint64_t seed);
+
 struct Hypothesis {
   std::vector<int> tokens;  // output ids, without </s>
   double log_prob = 0;      // sum of token log-probabilities, </s> included when complete
