@@ -105,6 +105,23 @@ void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGramm
   if (grammar) model.set_metadata(model.metadata() + std::string(kOutputGrammarKey) + grammar->to_string() + "\n");
 }
 
+// The training pairs plus the recombined ones (for a corpus with an output grammar of its own: the robot
+// corpus has its generator instead), and how many were added.
+std::pair<std::vector<nn::TrainingPair>, std::size_t> with_recombined(const std::vector<nn::TrainingPair>& train,
+                                                                      const std::optional<nn::OutputGrammar>& grammar,
+                                                                      double per_pair, std::uint64_t seed) {
+  std::vector<nn::TrainingPair> all = train;
+  if (!grammar || per_pair <= 0) return {all, 0};
+  const auto count = static_cast<std::size_t>(std::llround(per_pair * static_cast<double>(train.size())));
+  const std::vector<nn::TrainingPair> extra = nn::recombine(train, count, seed);
+  all.insert(all.end(), extra.begin(), extra.end());
+  return {all, extra.size()};
+}
+
+void record_recombined(nn::Model& model, std::size_t added) {
+  if (added > 0) model.set_metadata(model.metadata() + "recombined=" + std::to_string(added) + "\n");
+}
+
 // A prediction as `nlbtc eval` makes it for a model with an output grammar: beam search under that grammar,
 // with what the utterance's own constants allow.
 std::string translate_under(const nn::Model& model, const nn::OutputGrammar& grammar, const std::string& utterance,
@@ -287,6 +304,12 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
                   "Keep an exponential moving average of the weights with this decay, updated after every batch; "
                   "the average is what a dev set scores and what is saved (0: off; recorded in the model)")
       ->capture_default_str();
+  sub->add_option("--recombine", c.recombine,
+                  "Data recombination for a corpus of s-expression forms with anonymized entities: add this many "
+                  "new pairs per training pair, each an example with an entity replaced by a whole phrase of its "
+                  "type from another (0: off; recorded in the model)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   sub->add_option("--seed", c.seed, "Random seed (initialization, shuffling, dropout)")->capture_default_str();
   sub->add_option("--threads", c.threads, "Worker threads (results depend on seed and thread count)")
       ->capture_default_str();
@@ -441,11 +464,14 @@ bool save_model(const nn::Model& model, const std::string& path) {
 int run_train(const TrainCommand& c) {
   std::optional<TrainingData> data = load_training_data(c);
   if (!data) return kExitUsage;
-  const std::vector<nn::TrainingPair>& train = data->train;
+  const std::optional<nn::OutputGrammar> grammar = output_grammar_of(data->train);
+  const auto [train, recombined] = with_recombined(data->train, grammar, c.recombine, c.seed);
   const std::vector<nn::TrainingPair>& dev = data->dev;
   const nn::TrainOptions o = train_options(c);
   if (!c.quiet) {
-    std::cerr << "nlbtc: training on " << train.size() << " examples" << (dev.empty() ? "" : ", dev ")
+    std::cerr << "nlbtc: training on " << train.size() << " examples"
+              << (recombined > 0 ? " (" + std::to_string(recombined) + " of them recombined)" : "")
+              << (dev.empty() ? "" : ", dev ")
               << (dev.empty() ? std::string() : std::to_string(dev.size())) << ", " << o.epochs << " epochs, "
               << o.threads << " threads";
     if (o.ensemble > 1) std::cerr << ", an ensemble of " << o.ensemble;
@@ -459,7 +485,8 @@ int run_train(const TrainCommand& c) {
   if (!model) return kExitUsage;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
-  record_output_grammar(*model, output_grammar_of(train));
+  record_output_grammar(*model, grammar);
+  record_recombined(*model, recombined);
   if (!save_model(*model, c.out)) return kExitUsage;
   if (!c.quiet) {
     char line[256];
@@ -658,6 +685,8 @@ int run_tune(const TuneCommand& c) {
   const double full_ratio = static_cast<double>(everything.size()) / static_cast<double>(data->train.size());
   // A corpus with an output grammar is scored as `nlbtc eval` will score the final model: under it.
   const std::optional<nn::OutputGrammar> trial_grammar = output_grammar_of(data->train);
+  const std::vector<nn::TrainingPair> trial_train =
+      with_recombined(data->train, trial_grammar, command.recombine, command.seed).first;
   for (std::size_t t = 0; t < trials.size(); ++t) {
     nn::TrainOptions o = base;
     trials[t].apply(o);
@@ -677,7 +706,7 @@ int run_tune(const TuneCommand& c) {
     const auto trial_start = clock::now();
     ProgressReporter reporter(command.quiet, false);
     // No dev set given to the trainer: the trial is scored on its last epoch, as the final model will be.
-    std::optional<nn::Model> model = train_model(data->train, {}, o, reporter);
+    std::optional<nn::Model> model = train_model(trial_train, {}, o, reporter);
     if (!model) return kExitUsage;
     const double seconds = std::chrono::duration<double>(clock::now() - trial_start).count();
     if (t == 0) base_seconds = seconds;
@@ -703,12 +732,15 @@ int run_tune(const TuneCommand& c) {
   std::cerr << "nlbtc tune: training the final model (" << rows[*best].settings << ", " << everything.size()
             << " examples, ensemble " << final_options.ensemble << ")\n";
   ProgressReporter reporter(command.quiet, false);
-  std::optional<nn::Model> model = train_model(everything, {}, final_options, reporter);
+  const std::optional<nn::OutputGrammar> grammar = output_grammar_of(everything);
+  const auto [final_train, recombined] = with_recombined(everything, grammar, command.recombine, command.seed);
+  std::optional<nn::Model> model = train_model(final_train, {}, final_options, reporter);
   if (!model) return kExitUsage;
   std::string meta = model->metadata() + "tuned=" + rows[*best].settings + "\n";
   if (command.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   model->set_metadata(meta);
-  record_output_grammar(*model, output_grammar_of(everything));
+  record_output_grammar(*model, grammar);
+  record_recombined(*model, recombined);
   if (!save_model(*model, command.out)) return kExitUsage;
 
   std::string table = "trial\tsettings\tdev_exact_match\tseconds\tnote\n";

@@ -42,6 +42,9 @@ struct TrainCommand {
   double unk_rate = 0;      // source-word dropout to <unk> (issue 14)
   int unk_max_count = 1;
   double average_decay = 0;  // Polyak averaging of the weights (issue 14); 0: off
+  // Recombined pairs per training pair (data recombination, issue 14): +31 of 600 on GeoQuery's 5-fold CV,
+  // ahead in every fold (README); the robot corpus gets none (its forms are robot LFs). 0: off.
+  double recombine = 1;
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;

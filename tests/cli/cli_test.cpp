@@ -494,6 +494,29 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   EXPECT_EQ(constrained.err, "");
 }
 
+// Data recombination (issue 14): the pairs it adds are counted and recorded; a robot corpus gets none.
+TEST_F(Cli, TrainRecombinesACorpusOfItsOwnAndRecordsHowMany) {
+  const std::string corpus = write(
+      "geo.tsv",
+      "which states border s0\t( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 s0 ) ) )\n"
+      "what is the largest state\t( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<> $1 ) ) )\n"
+      "which states border the largest state\t( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 ( argmax:<> ( "
+      "lambda $1 ( state:<> $1 ) ) ( lambda $2 ( size:<> $2 ) ) ) ) ) )\n"
+      "what is the capital of s0\t( capital:<> s0 )\n");
+  const std::string small = " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --threads 1";
+  const RunResult trained = run("train --train " + corpus + " --out " + path("r.nlbtc") + " --recombine 1" + small);
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  EXPECT_TRUE(trained.err.starts_with("nlbtc: training on 5 examples (1 of them recombined), 1 epochs, 1 threads\n"))
+      << trained.err;
+  EXPECT_NE(nlbtc::read_file(path("r.nlbtc")).find("\nrecombined=1\n"), std::string::npos);
+  const RunResult plain = run("train --train " + corpus + " --out " + path("p.nlbtc") + " --recombine 0 --quiet" + small);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlbtc::read_file(path("p.nlbtc")).find("recombined="), std::string::npos);
+  const RunResult bad = run("train --train " + corpus + " --out " + path("b.nlbtc") + " --recombine=-1" + small);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(path("b.nlbtc")));
+}
+
 // A corpus of forms that are not s-expressions gets no output grammar; eval says it decodes unconstrained
 // rather than under the robot grammar, which could only score 0.
 TEST_F(Cli, EvalSaysWhenItHasNoGrammarForACorpus) {
