@@ -15,7 +15,7 @@
 namespace nlbtc::nn {
 namespace {
 
-constexpr std::string_view kLambda = "lambda";
+constexpr std::string_view kLambdaHead = "lambda";  // (not kLambda: unity builds join this file with output_grammar.cpp)
 
 // An s-expression: an atom, or "( head args... )" as kids (head first).
 struct Node {
@@ -76,7 +76,7 @@ std::optional<std::string> entity_type(std::string_view token) {
   return std::string(token.substr(0, letters));
 }
 
-bool is_lambda(const Node& n) { return n.list && n.kids.size() >= 3 && n.head() == kLambda; }
+bool is_lambda(const Node& n) { return n.list && n.kids.size() >= 3 && n.head() == kLambdaHead; }
 
 // What kind of thing an application denotes, as far as its form tells: its head, and when its first
 // argument is a lambda term (argmax:<>, the:<>), the one-argument predicates its body puts on that
@@ -106,7 +106,7 @@ using SlotCounts = std::map<Slot, int>;
 void count_slots(const Node& n, const std::set<std::string>& source, std::map<std::string, SlotCounts>& by_type,
                  std::map<std::string, SlotCounts>& by_signature) {
   if (!n.list) return;
-  if (n.head() != kLambda) {
+  if (n.head() != kLambdaHead) {
     for (std::size_t i = 1; i < n.kids.size(); ++i) {
       const Node& argument = n.kids[i];
       if (!argument.list) {
