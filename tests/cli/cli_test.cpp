@@ -523,7 +523,7 @@ TEST_F(Cli, EvalSaysWhenItHasNoGrammarForACorpus) {
   const std::string corpus = write("sql.tsv", "cities in s0\tselect name from city where state = s0\n"
                                               "rivers in s0\tselect name from river where state = s0\n");
   ASSERT_EQ(run("train --train " + corpus + " --out " + path("sql.nlbtc") +
-                " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --quiet").exit_code, 0);
+                " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --threads 1 --quiet").exit_code, 0);
   EXPECT_EQ(nlbtc::read_file(path("sql.nlbtc")).find("output_grammar="), std::string::npos);
   const RunResult evaluated = run("eval --model " + path("sql.nlbtc") + " " + corpus);
   ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
