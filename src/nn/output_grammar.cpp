@@ -189,8 +189,26 @@ class GrammarConstraint final : public Constraint {
     return start;
   }
 
+  // A token keeps the hypothesis a prefix of a form of the grammar's shape
+  // only if the slots still open can hold the source's constants yet to come:
+  // without that look-ahead, "( count:<> ( lambda $0 ( and:<> ( state:<> $0 )
+  // ( next_to:<> $0 s0 ) ) )" for "how many states border s0 and s1" could
+  // close the and:<> and leave s1 nowhere to go, a dead end the beam only
+  // finds when every hypothesis has died (an empty prediction).
   void allow(const State& state, std::vector<std::uint8_t>& allowed) const override {
     const auto& p = static_cast<const Position&>(state);
+    allow_shape(p, allowed);
+    if (p.uncovered.empty()) return;
+    Position next;
+    for (std::size_t id = 0; id < allowed.size(); ++id) {
+      if (!allowed[id]) continue;
+      next = p;
+      advance(next, static_cast<int>(id));
+      if (!room_for_uncovered(next)) allowed[id] = 0;
+    }
+  }
+
+  void allow_shape(const Position& p, std::vector<std::uint8_t>& allowed) const {
     if (p.done) {
       allowed[Vocabulary::kEnd] = 1;
       return;
@@ -272,6 +290,31 @@ class GrammarConstraint final : public Constraint {
     return number >= 0 && static_cast<std::size_t>(number) < id_of_variable_.size()
                ? id_of_variable_[static_cast<std::size_t>(number)]
                : -1;
+  }
+
+  // Whether the open slots of `p` can still take every constant it has yet
+  // to use: a slot that may hold an application or a lambda term can take any
+  // number, one that may hold only atoms takes one.
+  bool room_for_uncovered(const Position& p) const {
+    if (p.uncovered.empty()) return true;
+    if (p.done) return false;
+    if (p.frames.empty()) return true;
+    constexpr std::uint8_t kNested = OutputGrammar::kApplication | OutputGrammar::kLambdaTerm;
+    std::size_t room = 0;
+    for (const Frame& f : p.frames) {
+      if (f.wants == Frame::Wants::head) {
+        if (f.slot_kinds & kNested) return true;
+        continue;
+      }
+      // A lambda's body comes after its variable, in the lambda rule's slots.
+      const Head& rule = *f.rule;
+      for (int slot = f.arguments; slot < rule.max_arity; ++slot) {
+        const std::uint8_t kinds = rule.argument_kinds[static_cast<std::size_t>(slot)];
+        if (kinds & kNested) return true;
+        if (kinds & OutputGrammar::kConstant) ++room;
+      }
+    }
+    return room >= p.uncovered.size();
   }
 
   // What the next argument of the innermost open frame may be.

@@ -120,9 +120,14 @@ TEST(OutputGrammar, ConstraintAllowsOnlyWhatTheGrammarHolds) {
   const Vocabulary vocabulary = target_vocabulary(kGeo);
   const Tokens source = tokenize("which states border s0");
   const std::shared_ptr<const Constraint> c = grammar.constraint(vocabulary, source);
+  // The shape alone: a constraint without a source requires no constant.
+  const std::shared_ptr<const Constraint> shape = grammar.constraint(vocabulary);
   EXPECT_EQ(allowed_after(*c, vocabulary, ""), (Tokens{"("}));
-  EXPECT_EQ(allowed_after(*c, vocabulary, "("),
+  EXPECT_EQ(allowed_after(*shape, vocabulary, "("),
             (Tokens{"and:<>", "area:<>", "argmax:<>", "lambda", "next_to:<>", "size:<>", "state:<>"}));
+  // ( state:<> $0 ) as the whole form would have no room for the source's s0.
+  EXPECT_EQ(allowed_after(*c, vocabulary, "("),
+            (Tokens{"and:<>", "area:<>", "argmax:<>", "lambda", "next_to:<>", "size:<>"}));
   // The first lambda binds $0, and nothing else.
   EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda"), (Tokens{"$0"}));
   // argmax's arguments are lambda terms; the second lambda binds $1.
@@ -130,12 +135,22 @@ TEST(OutputGrammar, ConstraintAllowsOnlyWhatTheGrammarHolds) {
   EXPECT_EQ(allowed_after(*c, vocabulary, "( argmax:<> ("), (Tokens{"lambda"}));
   EXPECT_EQ(allowed_after(*c, vocabulary, "( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda"), (Tokens{"$1"}));
   // Inside the second lambda only $1 is bound.
-  EXPECT_EQ(allowed_after(*c, vocabulary, "( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<>"),
+  EXPECT_EQ(allowed_after(*shape, vocabulary, "( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<>"),
             (Tokens{"$1", "co0", "s0"}));
+  // With the source, that slot is s0's last chance.
+  EXPECT_EQ(allowed_after(*c, vocabulary, "( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<>"),
+            (Tokens{"s0"}));
   // size:<> takes one argument: then only ")".
-  EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( size:<> $0"), (Tokens{")"}));
-  // The last ")" waits for the source's s0; once the form is whole, only the end.
-  EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( state:<> $0 )"), (Tokens{}));
+  EXPECT_EQ(allowed_after(*shape, vocabulary, "( lambda $0 ( size:<> $0"), (Tokens{")"}));
+  // The source's s0 must find a place: no head whose slots cannot hold it
+  // where nothing after it could (state:<> as the lambda's whole body), and
+  // the last ")" waits for it; once the form is whole, only the end.
+  EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ("),
+            (Tokens{"and:<>", "area:<>", "argmax:<>", "next_to:<>", "size:<>"}));
+  EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( and:<> ( state:<> $0 )"), (Tokens{"("}));
+  EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( and:<> ( state:<> $0 ) ("),
+            (Tokens{"and:<>", "area:<>", "argmax:<>", "next_to:<>", "size:<>"}));
+  EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0"), (Tokens{"s0"}));
   EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 s0 ) )"),
             (Tokens{")"}));
   EXPECT_EQ(allowed_after(*c, vocabulary, "( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 s0 ) ) )"),
