@@ -75,6 +75,11 @@ struct Hyperparameters {
   bool copy = false;
 };
 
+struct TrainingPair {
+  std::string source;  // whitespace-tokenized utterance
+  std::string target;  // whitespace-tokenized logical form
+};
+
 struct TrainOptions {
   Hyperparameters model;
   int epochs = 90;
@@ -111,11 +116,16 @@ struct TrainOptions {
   // With no dev set: hold out this fraction of the training set (member k its
   // own slice) and keep each member's best epoch on it. 0: keep the last epoch.
   double auto_dev = 0.0;
-};
-
-struct TrainingPair {
-  std::string source;  // whitespace-tokenized utterance
-  std::string target;  // whitespace-tokenized logical form
+  // Extra pairs (recombined ones, say) drawn afresh every epoch: each epoch
+  // trains on the training set plus `per_epoch` pairs of `pool` taken without
+  // replacement, so the network sees many more of them than an epoch's worth
+  // at an epoch's cost. per_epoch 0, or the whole pool: all of them every
+  // epoch. The pool is not owned: it must outlive train(). Its words join the
+  // vocabularies.
+  struct Augmentation {
+    std::span<const TrainingPair> pool;
+    std::size_t per_epoch = 0;
+  } augmentation;
 };
 
 // Called after every batch and after every epoch (epoch_done).

@@ -105,21 +105,41 @@ void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGramm
   if (grammar) model.set_metadata(model.metadata() + std::string(kOutputGrammarKey) + grammar->to_string() + "\n");
 }
 
-// The training pairs plus the recombined ones (for a corpus with an output grammar of its own: the robot
-// corpus has its generator instead), and how many were added.
-std::pair<std::vector<nn::TrainingPair>, std::size_t> with_recombined(const std::vector<nn::TrainingPair>& train,
-                                                                      const std::optional<nn::OutputGrammar>& grammar,
-                                                                      double per_pair, std::uint64_t seed) {
-  std::vector<nn::TrainingPair> all = train;
-  if (!grammar || per_pair <= 0) return {all, 0};
-  const auto count = static_cast<std::size_t>(std::llround(per_pair * static_cast<double>(train.size())));
-  const std::vector<nn::TrainingPair> extra = nn::recombine(train, count, seed);
-  all.insert(all.end(), extra.begin(), extra.end());
-  return {all, extra.size()};
-}
+// Recombined pairs for a corpus with an output grammar of its own (the robot corpus has its generator
+// instead): a pool of `pool_per_pair` per training pair, of which `per_pair` per training pair are drawn
+// afresh every epoch (all of them every epoch when the pool is no larger).
+struct Recombined {
+  std::vector<nn::TrainingPair> pool;
+  std::size_t per_epoch = 0;  // 0: the whole pool every epoch
 
-void record_recombined(nn::Model& model, std::size_t added) {
-  if (added > 0) model.set_metadata(model.metadata() + "recombined=" + std::to_string(added) + "\n");
+  nn::TrainOptions::Augmentation augmentation() const { return {pool, per_epoch}; }
+  std::size_t each_epoch() const { return per_epoch > 0 ? per_epoch : pool.size(); }
+
+  // "(480 of them recombined)", "(+480 recombined each epoch, drawn from 4800)"
+  std::string describe() const {
+    if (pool.empty()) return "";
+    if (per_epoch == 0) return " (" + std::to_string(pool.size()) + " of them recombined)";
+    return " (+" + std::to_string(per_epoch) + " recombined each epoch, drawn from " + std::to_string(pool.size()) +
+           ")";
+  }
+  void record(nn::Model& model) const {
+    if (pool.empty()) return;
+    std::string meta = model.metadata() + "recombined=" + std::to_string(pool.size()) + "\n";
+    if (per_epoch > 0) meta += "recombined_per_epoch=" + std::to_string(per_epoch) + "\n";
+    model.set_metadata(meta);
+  }
+};
+
+Recombined recombined_for(const std::vector<nn::TrainingPair>& train, const std::optional<nn::OutputGrammar>& grammar,
+                          const TrainCommand& c) {
+  if (!grammar || c.recombine <= 0) return {};
+  const auto times = [&](double per_pair) {
+    return static_cast<std::size_t>(std::llround(per_pair * static_cast<double>(train.size())));
+  };
+  Recombined out;
+  out.pool = nn::recombine(train, times(std::max(c.recombine, c.recombine_pool)), c.seed);
+  if (times(c.recombine) < out.pool.size()) out.per_epoch = times(c.recombine);
+  return out;
 }
 
 // A prediction as `nlbtc eval` makes it for a model with an output grammar: beam search under that grammar,
@@ -310,6 +330,11 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
                   "type from another (0: off; recorded in the model)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--recombine-pool", c.recombine_pool,
+                  "Recombined pairs per training pair to draw --recombine's from, afresh every epoch (at most "
+                  "--recombine: the same ones every epoch; recorded in the model)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   sub->add_option("--seed", c.seed, "Random seed (initialization, shuffling, dropout)")->capture_default_str();
   sub->add_option("--threads", c.threads, "Worker threads (results depend on seed and thread count)")
       ->capture_default_str();
@@ -465,12 +490,14 @@ int run_train(const TrainCommand& c) {
   std::optional<TrainingData> data = load_training_data(c);
   if (!data) return kExitUsage;
   const std::optional<nn::OutputGrammar> grammar = output_grammar_of(data->train);
-  const auto [train, recombined] = with_recombined(data->train, grammar, c.recombine, c.seed);
+  const Recombined recombined = recombined_for(data->train, grammar, c);
+  const std::vector<nn::TrainingPair>& train = data->train;
   const std::vector<nn::TrainingPair>& dev = data->dev;
-  const nn::TrainOptions o = train_options(c);
+  nn::TrainOptions o = train_options(c);
+  o.augmentation = recombined.augmentation();
   if (!c.quiet) {
-    std::cerr << "nlbtc: training on " << train.size() << " examples"
-              << (recombined > 0 ? " (" + std::to_string(recombined) + " of them recombined)" : "")
+    std::cerr << "nlbtc: training on " << train.size() + recombined.each_epoch() << " examples"
+              << recombined.describe()
               << (dev.empty() ? "" : ", dev ")
               << (dev.empty() ? std::string() : std::to_string(dev.size())) << ", " << o.epochs << " epochs, "
               << o.threads << " threads";
@@ -486,7 +513,7 @@ int run_train(const TrainCommand& c) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
   record_output_grammar(*model, grammar);
-  record_recombined(*model, recombined);
+  recombined.record(*model);
   if (!save_model(*model, c.out)) return kExitUsage;
   if (!c.quiet) {
     char line[256];
@@ -685,8 +712,7 @@ int run_tune(const TuneCommand& c) {
   const double full_ratio = static_cast<double>(everything.size()) / static_cast<double>(data->train.size());
   // A corpus with an output grammar is scored as `nlbtc eval` will score the final model: under it.
   const std::optional<nn::OutputGrammar> trial_grammar = output_grammar_of(data->train);
-  const std::vector<nn::TrainingPair> trial_train =
-      with_recombined(data->train, trial_grammar, command.recombine, command.seed).first;
+  const Recombined trial_recombined = recombined_for(data->train, trial_grammar, command);
   for (std::size_t t = 0; t < trials.size(); ++t) {
     nn::TrainOptions o = base;
     trials[t].apply(o);
@@ -706,7 +732,8 @@ int run_tune(const TuneCommand& c) {
     const auto trial_start = clock::now();
     ProgressReporter reporter(command.quiet, false);
     // No dev set given to the trainer: the trial is scored on its last epoch, as the final model will be.
-    std::optional<nn::Model> model = train_model(trial_train, {}, o, reporter);
+    o.augmentation = trial_recombined.augmentation();
+    std::optional<nn::Model> model = train_model(data->train, {}, o, reporter);
     if (!model) return kExitUsage;
     const double seconds = std::chrono::duration<double>(clock::now() - trial_start).count();
     if (t == 0) base_seconds = seconds;
@@ -733,14 +760,15 @@ int run_tune(const TuneCommand& c) {
             << " examples, ensemble " << final_options.ensemble << ")\n";
   ProgressReporter reporter(command.quiet, false);
   const std::optional<nn::OutputGrammar> grammar = output_grammar_of(everything);
-  const auto [final_train, recombined] = with_recombined(everything, grammar, command.recombine, command.seed);
-  std::optional<nn::Model> model = train_model(final_train, {}, final_options, reporter);
+  const Recombined recombined = recombined_for(everything, grammar, command);
+  final_options.augmentation = recombined.augmentation();
+  std::optional<nn::Model> model = train_model(everything, {}, final_options, reporter);
   if (!model) return kExitUsage;
   std::string meta = model->metadata() + "tuned=" + rows[*best].settings + "\n";
   if (command.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   model->set_metadata(meta);
   record_output_grammar(*model, grammar);
-  record_recombined(*model, recombined);
+  recombined.record(*model);
   if (!save_model(*model, command.out)) return kExitUsage;
 
   std::string table = "trial\tsettings\tdev_exact_match\tseconds\tnote\n";

@@ -45,6 +45,9 @@ struct TrainCommand {
   // Recombined pairs per training pair (data recombination, issue 14): +31 of 600 on GeoQuery's 5-fold CV,
   // ahead in every fold (README); the robot corpus gets none (its forms are robot LFs). 0: off.
   double recombine = 1;
+  // How many recombined pairs per training pair to draw from, afresh each epoch (at most --recombine's worth
+  // per epoch); at --recombine or below, the same pairs every epoch.
+  double recombine_pool = 1;
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;

@@ -212,8 +212,10 @@ struct TrainedNetwork {
 
 // Trains one network from scratch on `data` (already encoded with the shared
 // vocabularies), keeping the best epoch on `dev_set` when it is not empty.
-TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<const TrainingPair> dev_set,
-                             const Vocabulary& source, const Vocabulary& target, const TrainOptions& options,
+// With `per_epoch` > 0, every epoch adds that many pairs of `pool`, drawn afresh.
+TrainedNetwork train_network(const std::vector<EncodedPair>& originals, const std::vector<EncodedPair>& pool,
+                             std::size_t per_epoch, std::span<const TrainingPair> dev_set, const Vocabulary& source,
+                             const Vocabulary& target, const TrainOptions& options,
                              const detail::UnknownWordDropout& unknown_words, int member, int members,
                              std::vector<Worker>& workers, const ProgressFn& progress) {
   using clock = std::chrono::steady_clock;
@@ -235,6 +237,12 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
   if (shapes.copy)
     for (int id = 0; id < source.size(); ++id) copy_of_source.push_back(detail::copy_target(target, source.token(id)));
 
+  // `data` is this epoch's examples: the originals, then the pairs drawn from the pool.
+  std::vector<EncodedPair> data = originals;
+  data.resize(originals.size() + per_epoch);
+  std::vector<std::size_t> pool_order(pool.size());
+  std::iota(pool_order.begin(), pool_order.end(), std::size_t{0});
+
   std::vector<std::size_t> order(data.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   const int batches = static_cast<int>((data.size() + options.batch_size - 1) / options.batch_size);
@@ -253,6 +261,14 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& data, std::span<con
 
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto epoch_start = clock::now();
+    if (per_epoch > 0) {
+      // A stream of its own, so the shuffles and dropout draw what they would without a pool.
+      std::mt19937_64 draw(detail::mix_key(detail::mix_key(options.seed, 0xA06'3E57ull), static_cast<std::uint64_t>(epoch)));
+      for (std::size_t i = 0; i < per_epoch; ++i) {
+        std::swap(pool_order[i], pool_order[i + detail::uniform_below(draw, pool_order.size() - i)]);
+        data[originals.size() + i] = pool[pool_order[i]];
+      }
+    }
     shuffle(order, rng);
     if (options.bucket_by_length) {
       // Sort the shuffled examples by target length (ties stay shuffled), cut
@@ -403,16 +419,24 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
 
   // One pair of vocabularies for every member (built on the whole training
   // set, automatic dev parts included), so their distributions can be averaged.
+  // The pool's pairs follow the training set's, so a pool used whole every
+  // epoch trains exactly as the same pairs appended to the training set.
+  const std::span<const TrainingPair> pool = options.augmentation.pool;
   std::vector<std::vector<std::string>> src_tokens, tgt_tokens;
-  for (const TrainingPair& p : train_set) {
-    src_tokens.push_back(tokenize(p.source));
-    tgt_tokens.push_back(tokenize(p.target));
+  for (std::span<const TrainingPair> pairs : {train_set, pool}) {
+    for (const TrainingPair& p : pairs) {
+      src_tokens.push_back(tokenize(p.source));
+      tgt_tokens.push_back(tokenize(p.target));
+    }
   }
   Vocabulary source = Vocabulary::build(src_tokens, options.min_frequency);
   Vocabulary target = Vocabulary::build(tgt_tokens, options.min_frequency);
-  std::vector<EncodedPair> data;
-  for (std::size_t i = 0; i < train_set.size(); ++i)
-    data.push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
+  const bool drawn = options.augmentation.per_epoch > 0 && options.augmentation.per_epoch < pool.size();
+  const std::size_t per_epoch = drawn ? options.augmentation.per_epoch : 0;
+  std::vector<EncodedPair> data, drawn_pool;
+  for (std::size_t i = 0; i < src_tokens.size(); ++i)
+    (drawn && i >= train_set.size() ? drawn_pool : data)
+        .push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
   detail::UnknownWordDropout unknown_words;  // off unless asked for: no copy of the sources to count them
   if (options.unk_rate > 0) {
     std::vector<std::vector<int>> encoded_sources;
@@ -444,8 +468,8 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     TrainOptions member_options = options;
     member_options.seed = options.seed + static_cast<std::uint64_t>(k);
     if (held_out == 0) {
-      trained.push_back(train_network(data, dev_set, source, target, member_options, unknown_words, k + 1, members,
-                                      workers, progress));
+      trained.push_back(train_network(data, drawn_pool, per_epoch, dev_set, source, target, member_options,
+                                      unknown_words, k + 1, members, workers, progress));
     } else {
       const std::size_t begin = (static_cast<std::size_t>(k) * held_out) % data.size();
       std::vector<bool> is_dev(data.size(), false);
@@ -454,13 +478,13 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
       std::vector<TrainingPair> dev_part;
       for (std::size_t i = 0; i < data.size(); ++i) {
         if (is_dev[i]) {
-          dev_part.push_back(train_set[i]);
+          dev_part.push_back(i < train_set.size() ? train_set[i] : pool[i - train_set.size()]);
         } else {
           part.push_back(data[i]);
         }
       }
-      trained.push_back(train_network(part, dev_part, source, target, member_options, unknown_words, k + 1, members,
-                                      workers, progress));
+      trained.push_back(train_network(part, drawn_pool, per_epoch, dev_part, source, target, member_options,
+                                      unknown_words, k + 1, members, workers, progress));
     }
   }
 
@@ -469,7 +493,9 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     impl.more_members.push_back(make_model_impl(options.model, source, target, std::move(trained[k].params)));
   Model model = ModelAccess::make(std::move(impl));
   std::string meta = "trainer=nlbtc train\n";
-  meta += "examples=" + std::to_string(train_set.size()) + "\n";
+  // An epoch's examples: the training set and what it adds from the pool.
+  meta += "examples=" + std::to_string(train_set.size() + (drawn ? per_epoch : pool.size())) + "\n";
+  if (drawn) meta += "drawn_per_epoch=" + std::to_string(per_epoch) + " of " + std::to_string(pool.size()) + "\n";
   meta += "epochs=" + std::to_string(options.epochs) + "\n";
   meta += "seed=" + std::to_string(options.seed) + "\n";
   meta += "threads=" + std::to_string(options.threads) + "\n";

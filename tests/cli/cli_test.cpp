@@ -502,13 +502,24 @@ TEST_F(Cli, TrainRecombinesACorpusOfItsOwnAndRecordsHowMany) {
       "what is the largest state\t( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<> $1 ) ) )\n"
       "which states border the largest state\t( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 ( argmax:<> ( "
       "lambda $1 ( state:<> $1 ) ) ( lambda $2 ( size:<> $2 ) ) ) ) ) )\n"
-      "what is the capital of s0\t( capital:<> s0 )\n");
+      "what is the capital of s0\t( capital:<> s0 )\n"
+      "how big is s0\t( size:<> s0 )\n");
   const std::string small = " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --threads 1";
   const RunResult trained = run("train --train " + corpus + " --out " + path("r.nlbtc") + " --recombine 1" + small);
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
-  EXPECT_TRUE(trained.err.starts_with("nlbtc: training on 5 examples (1 of them recombined), 1 epochs, 1 threads\n"))
+  EXPECT_TRUE(trained.err.starts_with("nlbtc: training on 7 examples (2 of them recombined), 1 epochs, 1 threads\n"))
       << trained.err;
-  EXPECT_NE(nlbtc::read_file(path("r.nlbtc")).find("\nrecombined=1\n"), std::string::npos);
+  EXPECT_NE(nlbtc::read_file(path("r.nlbtc")).find("\nrecombined=2\n"), std::string::npos);
+  // One pair each epoch (0.2 of 5), drawn from the two there are.
+  const RunResult drawn = run("train --train " + corpus + " --out " + path("d.nlbtc") +
+                              " --recombine 0.2 --recombine-pool 10" + small);
+  ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
+  EXPECT_TRUE(drawn.err.starts_with(
+      "nlbtc: training on 6 examples (+1 recombined each epoch, drawn from 2), 1 epochs, 1 threads\n"))
+      << drawn.err;
+  const std::string drawn_model = nlbtc::read_file(path("d.nlbtc"));
+  EXPECT_NE(drawn_model.find("\ndrawn_per_epoch=1 of 2\n"), std::string::npos);
+  EXPECT_NE(drawn_model.find("\nrecombined=2\nrecombined_per_epoch=1\n"), std::string::npos);
   const RunResult plain = run("train --train " + corpus + " --out " + path("p.nlbtc") + " --recombine 0 --quiet" + small);
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(nlbtc::read_file(path("p.nlbtc")).find("recombined="), std::string::npos);

@@ -1192,5 +1192,42 @@ TEST(Averaging, DecaysOutsideZeroToOneAreRefused) {
   }
 }
 
+// Augmentation: pairs of a pool drawn afresh every epoch.
+TEST(Augmentation, AWholePoolTrainsAsThePairsAppendedToTheTrainingSet) {
+  const std::span<const TrainingPair> first(kTiny.data(), 6), rest(kTiny.data() + 6, kTiny.size() - 6);
+  for (std::size_t per_epoch : {std::size_t{0}, rest.size(), rest.size() + 5}) {
+    TrainOptions o = tiny_options();
+    o.augmentation = {rest, per_epoch};
+    EXPECT_EQ(train(first, {}, o).to_bytes(), tiny_model().to_bytes()) << per_epoch;
+  }
+}
+
+TEST(Augmentation, DrawsDifferentPairsEachEpochTheSameForTheSameSeed) {
+  const std::span<const TrainingPair> first(kTiny.data(), 6), rest(kTiny.data() + 6, kTiny.size() - 6);
+  TrainOptions o = tiny_options();
+  o.augmentation = {rest, 2};
+  std::set<int> batches;
+  const Model drawn = train(first, {}, o, [&](const TrainingProgress& p) {
+    if (!p.epoch_done) batches.insert(p.batches);
+  });
+  EXPECT_EQ(batches, (std::set<int>{4}));  // 6 + 2 examples an epoch, 2 a batch
+  EXPECT_NE(drawn.metadata().find("\nexamples=8\ndrawn_per_epoch=2 of 4\n"), std::string::npos) << drawn.metadata();
+  // Two pool pairs an epoch, yet over the epochs every one of the four is drawn and learned.
+  EXPECT_DOUBLE_EQ(exact_match(drawn, kTiny), 1.0);
+  EXPECT_EQ(train(first, {}, o).to_bytes(), drawn.to_bytes());
+  o.seed = 8;
+  EXPECT_NE(train(first, {}, o).to_bytes(), drawn.to_bytes());
+}
+
+TEST(Augmentation, TwoPairsEveryEpochLeaveTheOtherTwoUnlearned) {
+  // The control for the test above: two of the four pool pairs, the same two every epoch.
+  const std::span<const TrainingPair> first(kTiny.data(), 6), rest(kTiny.data() + 6, kTiny.size() - 6);
+  TrainOptions o = tiny_options();
+  o.augmentation = {rest.first(2), 0};
+  const Model same_two = train(first, {}, o);
+  EXPECT_DOUBLE_EQ(exact_match(same_two, rest.first(2)), 1.0);
+  EXPECT_DOUBLE_EQ(exact_match(same_two, rest.last(2)), 0.0);
+}
+
 }  // namespace
 }  // namespace nlbtc::nn
