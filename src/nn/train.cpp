@@ -437,6 +437,9 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   for (std::size_t i = 0; i < src_tokens.size(); ++i)
     (drawn && i >= train_set.size() ? drawn_pool : data)
         .push_back({encode(src_tokens[i], source), encode(tgt_tokens[i], target)});
+  // A recombination pool makes these ten times the training set: freed before training grows its workspaces.
+  src_tokens = {};
+  tgt_tokens = {};
   detail::UnknownWordDropout unknown_words;  // off unless asked for: no copy of the sources to count them
   if (options.unk_rate > 0) {
     std::vector<std::vector<int>> encoded_sources;
