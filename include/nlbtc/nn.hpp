@@ -26,6 +26,11 @@ class ModelError : public std::runtime_error {
 
 // Splits on runs of ASCII whitespace.
 std::vector<std::string> tokenize(std::string_view text);
+// The form with every "(" and ")" a token of its own and one space between
+// tokens: "(find (at $1 l0))" -> "( find ( at $1 l0 ) )". A corpus that writes
+// its s-expressions without spaces is then learned as s-expressions (an output
+// grammar, recombination) rather than as tokens like "(find" and "l0))".
+std::string spaced_parentheses(std::string_view form);
 
 // Token <-> id. Ids 0..3 are always <pad>, <unk>, <s>, </s>.
 class Vocabulary {

@@ -94,11 +94,38 @@ bool parses_as_robot_lf(const std::string& lf) {
   return !diagnostics.has_errors();
 }
 
-// The corpus's own output grammar, or nullopt for a robot corpus (or one that is not s-expressions).
+bool is_robot_corpus(const std::vector<nn::TrainingPair>& pairs) {
+  return std::any_of(pairs.begin(), pairs.end(), [](const nn::TrainingPair& p) { return parses_as_robot_lf(p.target); });
+}
+
+// The corpus's own output grammar, or nullopt for a robot corpus (its grammar is the Bison one) or one that
+// is not s-expressions.
 std::optional<nn::OutputGrammar> output_grammar_of(const std::vector<nn::TrainingPair>& train) {
-  for (const nn::TrainingPair& pair : train)
-    if (parses_as_robot_lf(pair.target)) return std::nullopt;  // a robot corpus: its grammar is the Bison one
+  if (is_robot_corpus(train)) return std::nullopt;
   return nn::OutputGrammar::learn(train);
+}
+
+// A model trained on a corpus whose forms had parentheses joined to other tokens ("(find (at $1 l0))") learned
+// them spaced (nn::spaced_parentheses), so eval compares spaced gold forms with its predictions.
+constexpr std::string_view kSpacedMetadata = "spaced_parentheses=1";
+
+bool model_wants_spaced_forms(const nn::Model& model) {
+  return model.metadata().find(kSpacedMetadata) != std::string::npos;
+}
+
+// Spaces the parentheses of every target of a corpus that is not in the robot LF language (whose
+// forms are already spaced, and whose strings may hold parentheses); true when a target changed.
+bool space_parentheses(std::vector<nn::TrainingPair>& train, std::vector<nn::TrainingPair>& dev) {
+  if (is_robot_corpus(train)) return false;
+  bool changed = false;
+  for (std::vector<nn::TrainingPair>* pairs : {&train, &dev}) {
+    for (nn::TrainingPair& pair : *pairs) {
+      std::string spaced = nn::spaced_parentheses(pair.target);
+      changed |= nn::tokenize(spaced) != nn::tokenize(pair.target);
+      pair.target = std::move(spaced);
+    }
+  }
+  return changed;
 }
 
 void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGrammar>& grammar) {
@@ -392,6 +419,7 @@ struct TrainingData {
   std::vector<nn::TrainingPair> train;
   std::vector<nn::TrainingPair> dev;
   bool dev_is_split = false;  // dev came out of --train (--dev-split)
+  bool spaced = false;        // the targets' parentheses were spaced (space_parentheses)
 };
 
 // --train (corrected), --dev or --dev-split, --also and --normalize-text;
@@ -423,6 +451,7 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
     normalize_utterances(d.train);
     normalize_utterances(d.dev);
   }
+  d.spaced = space_parentheses(d.train, d.dev);
   if (d.train.empty()) {
     cli::report_error(c.train + ": no usable training examples");
     return std::nullopt;
@@ -512,6 +541,7 @@ int run_train(const TrainCommand& c) {
   if (!model) return kExitUsage;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
+  if (data->spaced) model->set_metadata(model->metadata() + std::string(kSpacedMetadata) + "\n");
   record_output_grammar(*model, grammar);
   recombined.record(*model);
   if (!save_model(*model, c.out)) return kExitUsage;
@@ -545,6 +575,8 @@ int run_eval(const EvalCommand& c) {
   }
   std::optional<Corpus> corpus = load_corpus(c.input, c.corrections);
   if (!corpus) return kExitUsage;
+  if (model_wants_spaced_forms(*model))
+    for (Example& e : corpus->examples) e.logical_form = nn::spaced_parentheses(e.logical_form);
 
   CompilerOptions schema_only = cli::compiler_options(c.decoding);
   schema_only.load_model = false;
@@ -766,6 +798,7 @@ int run_tune(const TuneCommand& c) {
   if (!model) return kExitUsage;
   std::string meta = model->metadata() + "tuned=" + rows[*best].settings + "\n";
   if (command.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
+  if (data->spaced) meta += std::string(kSpacedMetadata) + "\n";
   model->set_metadata(meta);
   record_output_grammar(*model, grammar);
   recombined.record(*model);

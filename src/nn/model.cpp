@@ -16,6 +16,26 @@ using detail::Mat;
 // Whitespace splitting is the LF's own (lf_tokens); source and target text split the same way.
 std::vector<std::string> tokenize(std::string_view text) { return lf::split_lf_tokens(text); }
 
+std::string spaced_parentheses(std::string_view form) {
+  std::string spaced;
+  const auto token_break = [&] {
+    if (!spaced.empty() && spaced.back() != ' ') spaced += ' ';
+  };
+  for (const char c : form) {
+    if (c == '(' || c == ')') {
+      token_break();
+      spaced += c;
+      spaced += ' ';
+    } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f') {
+      token_break();
+    } else {
+      spaced += c;
+    }
+  }
+  if (!spaced.empty() && spaced.back() == ' ') spaced.pop_back();
+  return spaced;
+}
+
 // ---------------------------------------------------------------- Vocabulary
 
 namespace {

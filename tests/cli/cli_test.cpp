@@ -528,6 +528,29 @@ TEST_F(Cli, TrainRecombinesACorpusOfItsOwnAndRecordsHowMany) {
   EXPECT_FALSE(std::filesystem::exists(path("b.nlbtc")));
 }
 
+// A corpus that writes its s-expressions without spaces around the parentheses is learned spaced, with an
+// output grammar; eval compares its spaced gold forms.
+TEST_F(Cli, TrainSpacesTheParenthesesOfACorpusThatJoinsThem) {
+  const std::string corpus = write(
+      "gpsr.tsv",
+      "find the o0 in the l0\t(find (λ$1:e (is_a $1 o0) (at $1 l0)))\n"
+      "bring me the o0\t(bring (λ$1:e (is_a $1 o0)))\n"
+      "go to the l0\t(go l0)\n");
+  const std::string small = " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --threads 1 --quiet";
+  ASSERT_EQ(run("train --train " + corpus + " --out " + path("g.nlbtc") + small).exit_code, 0);
+  const std::string model = nlbtc::read_file(path("g.nlbtc"));
+  EXPECT_NE(model.find("\nspaced_parentheses=1\n"), std::string::npos);
+  EXPECT_NE(model.find("\noutput_grammar=top A "), std::string::npos);
+  const RunResult eval = run("eval --model " + path("g.nlbtc") + " --errors " + corpus);
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_NE(eval.out.find("\n  gold:      ( find ( λ$1:e ( is_a $1 o0 ) ( at $1 l0 ) ) )\n"), std::string::npos)
+      << eval.out;
+  // A corpus already spaced records nothing.
+  const std::string spaced = write("spaced.tsv", "go to the l0\t( go l0 )\nbring me the o0\t( bring o0 )\n");
+  ASSERT_EQ(run("train --train " + spaced + " --out " + path("s.nlbtc") + small).exit_code, 0);
+  EXPECT_EQ(nlbtc::read_file(path("s.nlbtc")).find("spaced_parentheses"), std::string::npos);
+}
+
 // A corpus of forms that are not s-expressions gets no output grammar; eval says it decodes unconstrained
 // rather than under the robot grammar, which could only score 0.
 TEST_F(Cli, EvalSaysWhenItHasNoGrammarForACorpus) {

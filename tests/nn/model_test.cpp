@@ -82,6 +82,14 @@ TEST(Tokenize, SplitsOnWhitespaceRuns) {
   EXPECT_TRUE(tokenize(" \t ").empty());
 }
 
+TEST(Tokenize, SpacedParenthesesAreTokensOfTheirOwn) {
+  EXPECT_EQ(spaced_parentheses("(find (λ$1:e (is_a $1 o0) (at $1 l0)))"),
+            "( find ( λ$1:e ( is_a $1 o0 ) ( at $1 l0 ) ) )");
+  EXPECT_EQ(spaced_parentheses("  ( seq\t( gate )  )\n"), "( seq ( gate ) )");
+  EXPECT_EQ(spaced_parentheses("answer(x)"), "answer ( x )");
+  EXPECT_EQ(spaced_parentheses(" \t "), "");
+}
+
 TEST(Vocabulary, SpecialsFirstThenByFrequency) {
   const std::vector<std::vector<std::string>> sentences = {{"b", "a", "a"}, {"c", "a", "b"}, {"d"}};
   const Vocabulary v = Vocabulary::build(sentences, 1);
