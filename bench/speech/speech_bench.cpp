@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   nlbtc::speech::RecognizerOptions options;
-  std::string list_path, out_path, all_path;
+  std::string list_path, out_path, all_path, warp_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--lm") options.language_model = value;
@@ -109,6 +109,13 @@ int main(int argc, char** argv) {
       std::istringstream list_of(value);
       for (std::string w; value != "none" && std::getline(list_of, w, ',');) options.warps.push_back(std::stod(w));
     } else if (flag == "--rewarp-below") options.rewarp_below = std::stod(value);
+    else if (flag == "--vtln") {  // 0.88,0.94,1,1.06: maximum-likelihood warp grid (RecognizerOptions::vtln_warps)
+      std::istringstream list_of(value);
+      for (std::string w; value != "none" && std::getline(list_of, w, ',');) options.vtln_warps.push_back(std::stod(w));
+    } else if (flag == "--vtln-below") options.vtln_below = std::stod(value);
+    else if (flag == "--vtln-keep-surer") options.vtln_keep_surer = value == "1";
+    else if (flag == "--vtln-decode-down") options.vtln_decode_down = value == "1";
+    else if (flag == "--warp-out") warp_path = value;
     else if (flag == "--setting") {
       const std::size_t eq = value.find('=');
       options.decoder_settings.emplace_back(value.substr(0, eq), value.substr(eq + 1));
@@ -128,6 +135,8 @@ int main(int argc, char** argv) {
   std::ofstream out, all;
   if (!out_path.empty()) out.open(out_path);
   if (!all_path.empty()) all.open(all_path);
+  std::ofstream warps_out;  // WAV, the warp heard, then warp:score for every warp aligned
+  if (!warp_path.empty()) warps_out.open(warp_path);
   double choose_seconds = 0;
   std::size_t errors = 0, reference_words = 0, utterances = 0, exact = 0, usable = 0;
   // Per voice and speed: the file name without its leading "N-" and extension (run.sh names them so).
@@ -146,6 +155,11 @@ int main(int argc, char** argv) {
     bytes << in.rdbuf();
     const nlbtc::speech::Transcript recognized = recognizer.transcribe_wav(bytes.str(), wav);
     nlbtc::speech::Transcript heard = recognized;
+    if (warps_out) {
+      warps_out << wav << '\t' << recognized.warp;
+      for (const auto& [warp, score] : recognized.alignment_scores) warps_out << '\t' << warp << ':' << score;
+      warps_out << '\n';
+    }
     if (compiler) {
       const auto started = std::chrono::steady_clock::now();
       heard = nlbtc::speech::choose_command(*compiler, recognized, options.min_confidence, wav).heard;

@@ -79,6 +79,9 @@ struct Transcript {
   double audio_seconds = 0;
   double decode_seconds = 0;  // CPU time spent recognizing
   double warp = 1;            // the vocal-tract-length warp of the pass heard (RecognizerOptions::warps)
+  // RecognizerOptions::vtln_warps: each warp with the per-frame acoustic score of the first pass's best words
+  // aligned to its features (-1e30: no alignment within the beams); empty when not tried.
+  std::vector<std::pair<double, double>> alignment_scores;
   // The distinct hypotheses (RecognizerOptions::alternatives at most), best first: alternatives[0] is
   // words/command/confidence. Empty when nothing was heard. A caller that can tell a command from a
   // misrecognition (the compiler, include/nlbtc/speech_command.hpp) chooses among them with choose().
@@ -95,6 +98,10 @@ class SpeechError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The warp grid of RecognizerOptions::vtln_warps that was measured (bench/speech/README.md): 1 and three
+// steps of 6% either way.
+inline constexpr double kVtlnWarps[] = {0.88, 0.94, 1.0, 1.06, 1.12, 1.18, 1.24};
+
 struct RecognizerOptions {
   std::string acoustic_model;  // empty: PocketSphinx's en-us model (Debian: pocketsphinx-en-us)
   std::string language_model;  // ARPA file (nlbtc speech-model); required
@@ -110,6 +117,17 @@ struct RecognizerOptions {
   // a wrong tree is worse than a refusal; a team whose voices sit high turns it on (listen --rewarp-below 0.5).
   std::vector<double> warps = {1.2};
   double rewarp_below = 0;
+  // Maximum-likelihood vocal-tract-length normalization: the plain pass's best words are aligned to the
+  // features of each of these warps, and the recording decoded again at the warp that fits them best (when not
+  // 1). Tried when the plain pass's best hypothesis is less than `vtln_below` sure (above 1: always); with
+  // vtln_keep_surer the warped pass is kept only when its best hypothesis is surer. Empty: off, the default:
+  // chosen on the tuning set (13 more right trees for no more wrong ones), it gave 16 more right trees for 19
+  // more wrong ones on the README's held-out sets (bench/speech/README.md), and a wrong tree is worse than a
+  // refusal.
+  std::vector<double> vtln_warps;  // kVtlnWarps: the grid measured (listen/serve --vtln)
+  double vtln_below = 2;
+  bool vtln_keep_surer = false;
+  bool vtln_decode_down = false;  // also decode again when a warp under 1 fits best (else those only vote "plain")
   // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;
 };

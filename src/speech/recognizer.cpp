@@ -3,6 +3,7 @@
 #include <sphinxbase/cmd_ln.h>
 #include <sphinxbase/err.h>
 #include <sphinxbase/fe.h>
+#include <sphinxbase/fsg_model.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +12,8 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "nlbtc/speech.hpp"
@@ -26,8 +29,13 @@ struct Recognizer::Decoder {
   ps_decoder_t* ps = nullptr;
   // Front ends like the decoder's own but with a vocal-tract-length warp (RecognizerOptions::warps), in order.
   std::vector<fe_t*> warped;
+  // The same for RecognizerOptions::vtln_warps (null for 1: the decoder's own front end), in order.
+  std::vector<fe_t*> vtln;
+  std::string lm_search;  // the name of the decoder's n-gram search, to return to after an alignment
   ~Decoder() {
     for (fe_t* fe : warped) fe_free(fe);
+    for (fe_t* fe : vtln)
+      if (fe) fe_free(fe);
     if (ps) ps_free(ps);
   }
 };
@@ -305,11 +313,10 @@ Cepstra cepstra(fe_t* fe, const Audio& audio) {
   return out;
 }
 
-// One decoding pass over a whole recording, its cepstra made by `fe` (null: the decoder's own front end):
-// the distinct hypotheses, best first, with their confidences.
-std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const Audio& audio, int alternatives) {
-  // A new stream for every recording: the decoder's noise estimate (and its frame count) would otherwise carry
-  // over from the previous call, and what a server hears would depend on what it heard before.
+// Runs the decoder's current search over a whole recording, its cepstra made by `fe` (null: the decoder's own
+// front end). A new stream for every recording: the decoder's noise estimate (and its frame count) would
+// otherwise carry over from the previous call, and what a server hears would depend on what it heard before.
+void search_whole(ps_decoder_t* ps, fe_t* fe, const Audio& audio) {
   if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0) throw SpeechError("PocketSphinx failed to start decoding");
   int searched = 0;
   if (fe) {
@@ -319,6 +326,12 @@ std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const Audio& audio, i
     searched = ps_process_raw(ps, audio.samples.data(), audio.samples.size(), FALSE, TRUE);
   }
   if (searched < 0 || ps_end_utt(ps) < 0) throw SpeechError("PocketSphinx failed while decoding the audio");
+}
+
+// One decoding pass over a whole recording, its cepstra made by `fe` (null: the decoder's own front end):
+// the distinct hypotheses, best first, with their confidences.
+std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const Audio& audio, int alternatives) {
+  search_whole(ps, fe, audio);
   std::int32_t score = 0;
   const char* best_words = ps_get_hyp(ps, &score);
   if (!best_words || !*best_words) return {};
@@ -329,6 +342,82 @@ std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const Audio& audio, i
   Hypothesis best = hypothesis(segments);
   best.words = best_words;
   return distinct_hypotheses(ps, mass, best, alternatives);
+}
+
+
+constexpr const char* kAlignSearch = "nlbtc-align";
+
+std::vector<std::string> split_words(const std::string& words) {
+  std::vector<std::string> out;
+  for (std::size_t at = 0; at < words.size();) {
+    const std::size_t space = words.find(' ', at);
+    const std::size_t end = space == std::string::npos ? words.size() : space;
+    if (end > at) out.push_back(words.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
+// A sentence's words with pronunciation variants ("to(2)") written as the word, single spaces.
+std::string plain_sentence(const std::string& words) {
+  std::string out;
+  for (const std::string& word : split_words(words)) out += (out.empty() ? "" : " ") + base_word(word);
+  return out;
+}
+
+// Makes the decoder's alignment search a grammar of one sentence, `words` (the dictionary's words, spaces
+// between), which fillers (silence, noise) may interleave: PocketSphinx's FSG search adds them, and every
+// pronunciation of each word. False when a word is not in the dictionary.
+bool set_alignment(ps_decoder_t* ps, const std::string& words) {
+  const std::vector<std::string> list = split_words(words);
+  if (list.empty()) return false;
+  const auto language_weight = static_cast<float32>(cmd_ln_float32_r(ps_get_config(ps), "-lw"));
+  fsg_model_t* fsg = fsg_model_init("nlbtc-align", ps_get_logmath(ps), language_weight, static_cast<int32>(list.size() + 1));
+  fsg->start_state = 0;
+  fsg->final_state = static_cast<int32>(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    char* phones = ps_lookup_word(ps, list[i].c_str());
+    if (!phones) {
+      fsg_model_free(fsg);
+      return false;
+    }
+    std::free(phones);
+    const int32 word = fsg_model_word_add(fsg, list[i].c_str());
+    fsg_model_trans_add(fsg, static_cast<int32>(i), static_cast<int32>(i + 1), 0, word);  // probability 1
+  }
+  const int set = ps_set_fsg(ps, kAlignSearch, fsg);  // replaces (and frees) the previous recording's
+  fsg_model_free(fsg);                                // the search holds its own reference
+  return set == 0;
+}
+
+// The acoustic score per frame of the alignment search's sentence in the recording (its cepstra made by `fe`,
+// null: the decoder's own front end): the summed acoustic log-likelihood of the best path through the
+// sentence, in the decoder's log base, over the frames. Nothing when the search did not reach the sentence's
+// end within the beams. PocketSphinx's PTM model scores every frame against its best Gaussian of that frame,
+// so this compares how well the sentence's sounds fit each warp's features, not the features' likelihood.
+std::optional<double> alignment_score(ps_decoder_t* ps, const std::string& lm_search, fe_t* fe, const Audio& audio,
+                                      const std::string& words) {
+  if (ps_set_search(ps, kAlignSearch) < 0) return std::nullopt;
+  // The n-gram search is the decoder's again however this ends (search_whole throws on a decoder failure).
+  struct Restore {
+    ps_decoder_t* ps;
+    const std::string& name;
+    ~Restore() { ps_set_search(ps, name.c_str()); }
+  } restore{ps, lm_search};
+  search_whole(ps, fe, audio);
+  std::int32_t path = 0;
+  const char* heard = ps_get_hyp(ps, &path);
+  // A search that ran out of beam before the sentence's end gives its best partial path: no alignment.
+  if (!heard || plain_sentence(heard) != plain_sentence(words)) return std::nullopt;
+  double acoustic = 0;
+  for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
+    std::int32_t ascr = 0, lscr = 0, lback = 0;
+    ps_seg_prob(seg, &ascr, &lscr, &lback);
+    acoustic += ascr;
+  }
+  const int frames = ps_get_n_frames(ps);
+  if (frames <= 0) return std::nullopt;
+  return acoustic / frames;
 }
 
 }  // namespace
@@ -367,6 +456,13 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
     // Off (rewarp_below 0, the default): no front end is built that no pass would use.
     if (options.rewarp_below > 0) decoder->warped.push_back(warped_front_end(decoder->ps, warp));
   }
+  if (!options.vtln_warps.empty()) {
+    if (const char* name = ps_get_search(decoder->ps)) decoder->lm_search = name;
+    for (const double warp : options.vtln_warps) {
+      if (!(warp >= 0.5 && warp <= 2.0)) throw SpeechError("a warp must be 0.5 to 2, not " + std::to_string(warp));
+      decoder->vtln.push_back(warp == 1.0 ? nullptr : warped_front_end(decoder->ps, warp));
+    }
+  }
   return Recognizer(std::move(decoder), std::move(options));
 }
 
@@ -393,6 +489,34 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
     if (sureness(warped) > sureness(out.alternatives)) {
       out.alternatives = std::move(warped);
       out.warp = options_.warps[i];
+    }
+  }
+  // Maximum-likelihood vocal-tract-length normalization (the textbook way, Lee & Rose 1996): the words the
+  // plain pass heard best are aligned to the features of every warp of the grid, and the recording is decoded
+  // again at the warp whose alignment scores best per frame, when that is not 1. The first pass's words are
+  // only a guide to which sounds to fit; the second pass searches the whole LM again.
+  if (!decoder_->vtln.empty() && !out.alternatives.empty() && sureness(out.alternatives) < options_.vtln_below &&
+      set_alignment(decoder_->ps, out.alternatives.front().words)) {
+    std::optional<std::size_t> best;
+    std::optional<double> best_score;
+    for (std::size_t i = 0; i < decoder_->vtln.size(); ++i) {
+      const std::optional<double> score =
+          alignment_score(decoder_->ps, decoder_->lm_search, decoder_->vtln[i], floored, out.alternatives.front().words);
+      out.alignment_scores.emplace_back(options_.vtln_warps[i], score.value_or(-1e30));
+      if (score && (!best_score || *score > *best_score)) {
+        best = i;
+        best_score = score;
+      }
+    }
+    // A voice that fits a warp under 1 best sits lower than the model's speakers (a man's, most male
+    // synthesizers'): warping it down lost trees on the tuning set (312 right against the plain pass's 317,
+    // bench/speech/README.md), so unless vtln_decode_down it is heard as the plain pass heard it.
+    if (best && options_.vtln_warps[*best] != out.warp && (options_.vtln_warps[*best] > 1 || options_.vtln_decode_down)) {
+      std::vector<Hypothesis> warped = decode(decoder_->ps, decoder_->vtln[*best], floored, options_.alternatives);
+      if (!warped.empty() && (!options_.vtln_keep_surer || sureness(warped) > sureness(out.alternatives))) {
+        out.alternatives = std::move(warped);
+        out.warp = options_.vtln_warps[*best];
+      }
     }
   }
   out.decode_seconds = thread_cpu_seconds() - started;
