@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <iterator>
 
 #include "nlbtc/io.hpp"
 #include "nlbtc/resources.hpp"
@@ -41,6 +42,8 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
                      "decode again with a vocal-tract-length warp when the first pass is less sure than this (0: never)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  listen->add_flag("--vtln", l.vtln,
+                   "decode again at the vocal-tract-length warp that best fits the words first heard (voices higher than the model's)");
   listen->add_option("--decoder-setting", l.decoder_settings,
                      "a PocketSphinx setting NAME=VALUE, for tuning (--decoder-setting -lw=8); repeatable");
   listen->add_option("--alternatives", l.alternatives,
@@ -118,6 +121,7 @@ int run_listen(const ListenCommand& command) {
   options.min_confidence = command.min_confidence;
   options.noise_floor_db = command.noise_floor_db;
   options.rewarp_below = command.rewarp_below;
+  if (command.vtln) options.vtln_warps.assign(std::begin(speech::kVtlnWarps), std::end(speech::kVtlnWarps));
   options.language_model = command.language_model;
   options.dictionary = command.dictionary;
   for (const std::string& setting : command.decoder_settings) {

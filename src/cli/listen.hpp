@@ -28,6 +28,7 @@ struct ListenCommand {
   double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   double rewarp_below = speech::RecognizerOptions{}.rewarp_below;
+  bool vtln = false;  // RecognizerOptions::vtln_warps = kVtlnWarps
   int alternatives = 10;  // N-best hypotheses judged by the compiler
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <iterator>
 
 #include "nlbtc/server.hpp"
 #include "nlbtc/speech.hpp"
@@ -24,6 +25,8 @@ void add_speech_options(CLI::App& serve, ServeCommand& command) {
   serve.add_option("--noise-floor", command.noise_floor_db, "white noise up to a floor this many dB under the recording's level, as a real room has (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 60.0));
+  serve.add_flag("--vtln", command.vtln,
+                 "decode again at the vocal-tract-length warp that best fits the words first heard (as nlbtc listen)");
   serve.add_option("--alternatives", command.alternatives,
                    "hypotheses of the recognizer the compiler chooses among (as nlbtc listen)")
       ->capture_default_str()
@@ -44,6 +47,7 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
   options.min_confidence = command.min_confidence;
   options.noise_floor_db = command.noise_floor_db;
   options.alternatives = command.alternatives;
+  if (command.vtln) options.vtln_warps.assign(std::begin(speech::kVtlnWarps), std::end(speech::kVtlnWarps));
   speech::SpeechModelPaths paths{command.speech_lm, command.speech_dict};
   if (!compiler.model_path().empty()) paths = speech::speech_model_paths(paths, compiler.model_path());
   options.language_model = paths.language_model;

@@ -22,6 +22,7 @@ struct ServeCommand {
   std::string speech_lm, speech_dict;
   double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
+  bool vtln = false;      // RecognizerOptions::vtln_warps = kVtlnWarps (as nlbtc listen --vtln)
   int alternatives = 10;  // N-best hypotheses the compiler chooses among (as nlbtc listen)
   std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;
 };

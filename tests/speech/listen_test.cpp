@@ -93,13 +93,17 @@ TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
 
 // A female formant voice (en-us+f2): its formants sit higher than those of the acoustic model's speakers, and
 // the plain pass (the default) heard "guide three meters", unsure. With --rewarp-below, listen decodes a recording it is unsure
-// of again with the frequencies divided by 1.2 (a vocal-tract-length warp) and keeps the surer pass.
+// of again with the frequencies divided by 1.2 (a vocal-tract-length warp) and keeps the surer pass. With --vtln
+// the words first heard are aligned to the features of every warp of kVtlnWarps, and the recording decoded
+// again at the warp they fit best (one over 1 here).
 TEST_F(Listen, AFemaleVoiceIsHeardRightThroughAWarpedPass) {
   const std::string wav = say("dive three meters", "en-us+f2", 160);
-  const RunResult warped = listen(wav + " --rewarp-below 0.5 --emit lf");
-  EXPECT_EQ(warped.exit_code, 0) << warped.err;
-  EXPECT_EQ(warped.err.substr(0, warped.err.find("  (")), "heard: dive three meters") << warped.err;
-  EXPECT_EQ(warped.out, "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n");
+  for (const std::string flag : {"--rewarp-below 0.5", "--vtln"}) {
+    const RunResult warped = listen(wav + " " + flag + " --emit lf");
+    EXPECT_EQ(warped.exit_code, 0) << flag << ": " << warped.err;
+    EXPECT_EQ(warped.err.substr(0, warped.err.find("  (")), "heard: dive three meters") << flag << ": " << warped.err;
+    EXPECT_EQ(warped.out, "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n") << flag;
+  }
   const RunResult plain = listen(wav + " --emit lf");
   EXPECT_NE(plain.err.substr(0, plain.err.find("  (")), "heard: dive three meters") << plain.err;
 }
