@@ -46,8 +46,9 @@ struct TrainCommand {
   // ahead in every fold (README); the robot corpus gets none (its forms are robot LFs). 0: off.
   double recombine = 1;
   // How many recombined pairs per training pair to draw from, afresh each epoch (at most --recombine's worth
-  // per epoch); at --recombine or below, the same pairs every epoch.
-  double recombine_pool = 1;
+  // per epoch); at --recombine or below, the same pairs every epoch. 10: GeoQuery's 5-fold CV 514 -> 518 of
+  // 600 for the default ensemble, 499 -> 509 for one model, at the same cost per epoch (README).
+  double recombine_pool = 10;
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;
