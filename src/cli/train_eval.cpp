@@ -749,9 +749,11 @@ int run_tune(const TuneCommand& c) {
     nn::TrainOptions o = base;
     trials[t].apply(o);
     tried.push_back(o);
-    // Leave room for the final single model of the best settings so far.
+    // Leave room for the final model of the best settings so far as a whole ensemble (--max-ensemble): on
+    // GeoQuery's CV an ensemble of 3 is 4 points ahead of its single members, while a trial's lead on a
+    // dev split of a few dozen pairs is a pair or two (README), so the ensemble comes before more trials.
     const double final_estimate =
-        base_seconds * full_ratio * (best ? relative_cost(tried[*best], base) : 1.0);
+        base_seconds * full_ratio * (best ? relative_cost(tried[*best], base) : 1.0) * c.max_ensemble;
     const double estimate = base_seconds * relative_cost(o, base);
     if (t > 0 && elapsed() + estimate + final_estimate > *budget) {
       rows.push_back({trials[t].settings, std::nullopt, 0, "not tried: over budget"});
