@@ -738,14 +738,33 @@ int run_tune(const TuneCommand& c) {
     std::string note;
   };
   std::vector<Row> rows;
-  double base_seconds = 0;  // the first trial's time: what the others are estimated from
+  double base_seconds = 0;  // a base model's time (the probe's, then the first trial's): what the others are estimated from
   std::optional<std::size_t> best;
   std::vector<nn::TrainOptions> tried;
   const double full_ratio = static_cast<double>(everything.size()) / static_cast<double>(data->train.size());
   // A corpus with an output grammar is scored as `nlbtc eval` will score the final model: under it.
   const std::optional<nn::OutputGrammar> trial_grammar = output_grammar_of(data->train);
   const Recombined trial_recombined = recombined_for(data->train, trial_grammar, command);
-  for (std::size_t t = 0; t < trials.size(); ++t) {
+  // One epoch of the base settings tells what a trial costs before one is spent. A budget that cannot hold
+  // two trials and the final ensemble goes to the final ensemble alone: a lone trial has nothing to beat, so
+  // it could not change the final model's settings.
+  {
+    nn::TrainOptions probe = base;
+    probe.epochs = std::min(base.epochs, 1);
+    probe.augmentation = trial_recombined.augmentation();
+    ProgressReporter silent(true, false);
+    const auto probe_start = clock::now();
+    if (!train_model(data->train, {}, probe, silent)) return kExitUsage;
+    base_seconds = std::chrono::duration<double>(clock::now() - probe_start).count() * std::max(1, base.epochs);
+  }
+  if (elapsed() + base_seconds * (2 + full_ratio * c.max_ensemble) > *budget) {
+    std::cerr << "nlbtc tune: a model takes about " << format_duration(base_seconds)
+              << ": the budget holds the final ensemble, not two trials before it\n";
+    for (const Trial& trial : trials) rows.push_back({trial.settings, std::nullopt, 0, "not tried: over budget"});
+    best = 0;
+    tried.push_back(base);
+  }
+  for (std::size_t t = 0; t < trials.size() && rows.size() < trials.size(); ++t) {
     nn::TrainOptions o = base;
     trials[t].apply(o);
     tried.push_back(o);
@@ -788,7 +807,8 @@ int run_tune(const TuneCommand& c) {
   final_options.ensemble = 1;
   while (final_options.ensemble < c.max_ensemble && elapsed() + one * (final_options.ensemble + 1) <= *budget)
     ++final_options.ensemble;
-  rows[*best].note = "best; final model: all " + std::to_string(everything.size()) + " examples" +
+  rows[*best].note = std::string(rows[*best].dev ? "best; " : "not tried: over budget; ") + "final model: all " +
+                     std::to_string(everything.size()) + " examples" +
                      (final_options.ensemble > 1 ? ", an ensemble of " + std::to_string(final_options.ensemble) : "");
   std::cerr << "nlbtc tune: training the final model (" << rows[*best].settings << ", " << everything.size()
             << " examples, ensemble " << final_options.ensemble << ")\n";

@@ -408,16 +408,22 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   const RunResult evaluated = run("eval --unconstrained --model " + path("t.nlbtc") + " " + train);
   EXPECT_EQ(evaluated.exit_code, 0) << evaluated.err;
 
-  // A budget the first trial already uses up: the rest are listed, not tried.
+  // A budget too short for two trials and the final model: no trial, all of it for the final model.
   const RunResult hurried = run("tune --train " + train + " --out " + path("h.nlbtc") + " --table " +
                                 path("h.tsv") + " --budget 0.001s --epochs 2 --hidden 8 --embedding 8 --quiet");
   ASSERT_EQ(hurried.exit_code, 0) << hurried.err;
+  EXPECT_NE(hurried.err.find(": the budget holds the final ensemble, not two trials before it\n"), std::string::npos)
+      << hurried.err;
   const std::string short_table = nlbtc::read_file(path("h.tsv"));
   std::size_t skipped = 0;
   for (std::size_t at = short_table.find("not tried: over budget"); at != std::string::npos;
        at = short_table.find("not tried: over budget", at + 1))
     ++skipped;
-  EXPECT_EQ(skipped, 11u) << short_table;
+  EXPECT_EQ(skipped, 12u) << short_table;
+  EXPECT_NE(short_table.find("1\t(base settings)\t-\t-\tnot tried: over budget; final model: all 24 examples\n"),
+            std::string::npos)
+      << short_table;
+  EXPECT_TRUE(std::filesystem::exists(path("h.nlbtc")));
 
   const RunResult bad = run("tune --train " + train + " --out " + path("x.nlbtc") + " --budget 10x");
   EXPECT_EQ(bad.exit_code, 2);
