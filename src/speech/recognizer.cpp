@@ -457,7 +457,14 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
     if (options.rewarp_below > 0) decoder->warped.push_back(warped_front_end(decoder->ps, warp));
   }
   if (!options.vtln_warps.empty()) {
-    if (const char* name = ps_get_search(decoder->ps)) decoder->lm_search = name;
+    // ps_init names the search of -lm "_default" (PS_DEFAULT_SEARCH, a private header's). Looked up by that
+    // name: ps_get_search iterates a hash table and leaks the iterator (24 bytes a decoder; LeakSanitizer).
+    constexpr const char* kDefaultSearch = "_default";
+    if (ps_get_lm(decoder->ps, kDefaultSearch) != nullptr) {
+      decoder->lm_search = kDefaultSearch;
+    } else if (const char* name = ps_get_search(decoder->ps)) {
+      decoder->lm_search = name;
+    }
     for (const double warp : options.vtln_warps) {
       if (!(warp >= 0.5 && warp <= 2.0)) throw SpeechError("a warp must be 0.5 to 2, not " + std::to_string(warp));
       decoder->vtln.push_back(warp == 1.0 ? nullptr : warped_front_end(decoder->ps, warp));
