@@ -100,8 +100,8 @@ bool is_robot_corpus(const std::vector<nn::TrainingPair>& pairs) {
 
 // The corpus's own output grammar, or nullopt for a robot corpus (its grammar is the Bison one) or one that
 // is not s-expressions.
-std::optional<nn::OutputGrammar> output_grammar_of(const std::vector<nn::TrainingPair>& train) {
-  if (is_robot_corpus(train)) return std::nullopt;
+std::optional<nn::OutputGrammar> output_grammar_of(const std::vector<nn::TrainingPair>& train, bool robot_corpus) {
+  if (robot_corpus) return std::nullopt;
   return nn::OutputGrammar::learn(train);
 }
 
@@ -115,8 +115,8 @@ bool model_wants_spaced_forms(const nn::Model& model) {
 
 // Spaces the parentheses of every target of a corpus that is not in the robot LF language (whose
 // forms are already spaced, and whose strings may hold parentheses); true when a target changed.
-bool space_parentheses(std::vector<nn::TrainingPair>& train, std::vector<nn::TrainingPair>& dev) {
-  if (is_robot_corpus(train)) return false;
+bool space_parentheses(std::vector<nn::TrainingPair>& train, std::vector<nn::TrainingPair>& dev, bool robot_corpus) {
+  if (robot_corpus) return false;
   bool changed = false;
   for (std::vector<nn::TrainingPair>* pairs : {&train, &dev}) {
     for (nn::TrainingPair& pair : *pairs) {
@@ -149,11 +149,9 @@ struct Recombined {
     return " (+" + std::to_string(per_epoch) + " recombined each epoch, drawn from " + std::to_string(pool.size()) +
            ")";
   }
+  // The pool's size; the trainer records how many it drew each epoch (drawn_per_epoch).
   void record(nn::Model& model) const {
-    if (pool.empty()) return;
-    std::string meta = model.metadata() + "recombined=" + std::to_string(pool.size()) + "\n";
-    if (per_epoch > 0) meta += "recombined_per_epoch=" + std::to_string(per_epoch) + "\n";
-    model.set_metadata(meta);
+    if (!pool.empty()) model.set_metadata(model.metadata() + "recombined=" + std::to_string(pool.size()) + "\n");
   }
 };
 
@@ -419,8 +417,17 @@ struct TrainingData {
   std::vector<nn::TrainingPair> train;
   std::vector<nn::TrainingPair> dev;
   bool dev_is_split = false;  // dev came out of --train (--dev-split)
+  bool robot_corpus = false;  // a target parses as a robot LF: no output grammar, no spacing
   bool spaced = false;        // the targets' parentheses were spaced (space_parentheses)
 };
+
+// What the model must know of how its training text was prepared, so eval prepares its own the same way.
+std::string preparation_metadata(const TrainCommand& c, const TrainingData& data) {
+  std::string meta;
+  if (c.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
+  if (data.spaced) meta += std::string(kSpacedMetadata) + "\n";
+  return meta;
+}
 
 // --train (corrected), --dev or --dev-split, --also and --normalize-text;
 // nullopt (reported) when a file cannot be read or nothing is left to train on.
@@ -451,7 +458,8 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
     normalize_utterances(d.train);
     normalize_utterances(d.dev);
   }
-  d.spaced = space_parentheses(d.train, d.dev);
+  d.robot_corpus = is_robot_corpus(d.train);
+  d.spaced = space_parentheses(d.train, d.dev, d.robot_corpus);
   if (d.train.empty()) {
     cli::report_error(c.train + ": no usable training examples");
     return std::nullopt;
@@ -518,7 +526,7 @@ bool save_model(const nn::Model& model, const std::string& path) {
 int run_train(const TrainCommand& c) {
   std::optional<TrainingData> data = load_training_data(c);
   if (!data) return kExitUsage;
-  const std::optional<nn::OutputGrammar> grammar = output_grammar_of(data->train);
+  const std::optional<nn::OutputGrammar> grammar = output_grammar_of(data->train, data->robot_corpus);
   const Recombined recombined = recombined_for(data->train, grammar, c);
   const std::vector<nn::TrainingPair>& train = data->train;
   const std::vector<nn::TrainingPair>& dev = data->dev;
@@ -540,8 +548,7 @@ int run_train(const TrainCommand& c) {
   std::optional<nn::Model> model = train_model(train, dev, o, reporter);
   if (!model) return kExitUsage;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (c.normalize_text) model->set_metadata(model->metadata() + kNormalizedMetadata + "\n");
-  if (data->spaced) model->set_metadata(model->metadata() + std::string(kSpacedMetadata) + "\n");
+  model->set_metadata(model->metadata() + preparation_metadata(c, *data));
   record_output_grammar(*model, grammar);
   recombined.record(*model);
   if (!save_model(*model, c.out)) return kExitUsage;
@@ -743,7 +750,7 @@ int run_tune(const TuneCommand& c) {
   std::vector<nn::TrainOptions> tried;
   const double full_ratio = static_cast<double>(everything.size()) / static_cast<double>(data->train.size());
   // A corpus with an output grammar is scored as `nlbtc eval` will score the final model: under it.
-  const std::optional<nn::OutputGrammar> trial_grammar = output_grammar_of(data->train);
+  const std::optional<nn::OutputGrammar> trial_grammar = output_grammar_of(data->train, data->robot_corpus);
   const Recombined trial_recombined = recombined_for(data->train, trial_grammar, command);
   // One epoch of the base settings tells what a trial costs before one is spent. A budget that cannot hold
   // two trials and the final ensemble goes to the final ensemble alone: a lone trial has nothing to beat, so
@@ -757,14 +764,15 @@ int run_tune(const TuneCommand& c) {
     if (!train_model(data->train, {}, probe, silent)) return kExitUsage;
     base_seconds = std::chrono::duration<double>(clock::now() - probe_start).count() * std::max(1, base.epochs);
   }
-  if (elapsed() + base_seconds * (2 + full_ratio * c.max_ensemble) > *budget) {
+  const bool try_settings = elapsed() + base_seconds * (2 + full_ratio * c.max_ensemble) <= *budget;
+  if (!try_settings) {
     std::cerr << "nlbtc tune: a model takes about " << format_duration(base_seconds)
               << ": the budget holds the final ensemble, not two trials before it\n";
     for (const Trial& trial : trials) rows.push_back({trial.settings, std::nullopt, 0, "not tried: over budget"});
     best = 0;
     tried.push_back(base);
   }
-  for (std::size_t t = 0; t < trials.size() && rows.size() < trials.size(); ++t) {
+  for (std::size_t t = 0; try_settings && t < trials.size(); ++t) {
     nn::TrainOptions o = base;
     trials[t].apply(o);
     tried.push_back(o);
@@ -813,15 +821,12 @@ int run_tune(const TuneCommand& c) {
   std::cerr << "nlbtc tune: training the final model (" << rows[*best].settings << ", " << everything.size()
             << " examples, ensemble " << final_options.ensemble << ")\n";
   ProgressReporter reporter(command.quiet, false);
-  const std::optional<nn::OutputGrammar> grammar = output_grammar_of(everything);
+  const std::optional<nn::OutputGrammar> grammar = output_grammar_of(everything, data->robot_corpus);
   const Recombined recombined = recombined_for(everything, grammar, command);
   final_options.augmentation = recombined.augmentation();
   std::optional<nn::Model> model = train_model(everything, {}, final_options, reporter);
   if (!model) return kExitUsage;
-  std::string meta = model->metadata() + "tuned=" + rows[*best].settings + "\n";
-  if (command.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
-  if (data->spaced) meta += std::string(kSpacedMetadata) + "\n";
-  model->set_metadata(meta);
+  model->set_metadata(model->metadata() + "tuned=" + rows[*best].settings + "\n" + preparation_metadata(command, *data));
   record_output_grammar(*model, grammar);
   recombined.record(*model);
   if (!save_model(*model, command.out)) return kExitUsage;

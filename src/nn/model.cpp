@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -26,7 +27,7 @@ std::string spaced_parentheses(std::string_view form) {
       token_break();
       spaced += c;
       spaced += ' ';
-    } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f') {
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
       token_break();
     } else {
       spaced += c;

@@ -210,9 +210,10 @@ struct TrainedNetwork {
   int best_epoch = 0;
 };
 
-// Trains one network from scratch on `data` (already encoded with the shared
-// vocabularies), keeping the best epoch on `dev_set` when it is not empty.
-// With `per_epoch` > 0, every epoch adds that many pairs of `pool`, drawn afresh.
+// Trains one network from scratch on `originals` (already encoded with the
+// shared vocabularies), keeping the best epoch on `dev_set` when it is not
+// empty. With `per_epoch` > 0, every epoch adds that many pairs of `pool`,
+// drawn afresh.
 TrainedNetwork train_network(const std::vector<EncodedPair>& originals, const std::vector<EncodedPair>& pool,
                              std::size_t per_epoch, std::span<const TrainingPair> dev_set, const Vocabulary& source,
                              const Vocabulary& target, const TrainOptions& options,

@@ -525,7 +525,7 @@ TEST_F(Cli, TrainRecombinesACorpusOfItsOwnAndRecordsHowMany) {
       << drawn.err;
   const std::string drawn_model = nlbtc::read_file(path("d.nlbtc"));
   EXPECT_NE(drawn_model.find("\ndrawn_per_epoch=1 of 2\n"), std::string::npos);
-  EXPECT_NE(drawn_model.find("\nrecombined=2\nrecombined_per_epoch=1\n"), std::string::npos);
+  EXPECT_NE(drawn_model.find("\nrecombined=2\n"), std::string::npos);
   const RunResult plain = run("train --train " + corpus + " --out " + path("p.nlbtc") + " --recombine 0 --quiet" + small);
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(nlbtc::read_file(path("p.nlbtc")).find("recombined="), std::string::npos);
