@@ -138,6 +138,7 @@ void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGramm
 struct Recombined {
   std::vector<nn::TrainingPair> pool;
   std::size_t per_epoch = 0;  // 0: the whole pool every epoch
+  std::uint64_t seed = 0;
 
   nn::TrainOptions::Augmentation augmentation() const { return {pool, per_epoch}; }
   std::size_t each_epoch() const { return per_epoch > 0 ? per_epoch : pool.size(); }
@@ -151,7 +152,9 @@ struct Recombined {
   }
   // The pool's size; the trainer records how many it drew each epoch (drawn_per_epoch).
   void record(nn::Model& model) const {
-    if (!pool.empty()) model.set_metadata(model.metadata() + "recombined=" + std::to_string(pool.size()) + "\n");
+    if (pool.empty()) return;
+    model.set_metadata(model.metadata() + "recombined=" + std::to_string(pool.size()) +
+                       "\nrecombine_seed=" + std::to_string(seed) + "\n");
   }
 };
 
@@ -162,7 +165,8 @@ Recombined recombined_for(const std::vector<nn::TrainingPair>& train, const std:
     return static_cast<std::size_t>(std::llround(per_pair * static_cast<double>(train.size())));
   };
   Recombined out;
-  out.pool = nn::recombine(train, times(std::max(c.recombine, c.recombine_pool)), c.seed);
+  out.seed = c.recombine_seed;
+  out.pool = nn::recombine(train, times(std::max(c.recombine, c.recombine_pool)), out.seed);
   if (times(c.recombine) < out.pool.size()) out.per_epoch = times(c.recombine);
   return out;
 }
@@ -360,6 +364,10 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
                   "--recombine: the same ones every epoch; recorded in the model)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--recombine-seed", c.recombine_seed,
+                  "Seed of the recombined pairs, apart from --seed so that models trained with other seeds share "
+                  "them and their vocabularies (recorded in the model)")
+      ->capture_default_str();
   sub->add_option("--seed", c.seed, "Random seed (initialization, shuffling, dropout)")->capture_default_str();
   sub->add_option("--threads", c.threads, "Worker threads (results depend on seed and thread count)")
       ->capture_default_str();

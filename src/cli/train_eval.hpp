@@ -49,6 +49,9 @@ struct TrainCommand {
   // per epoch); at --recombine or below, the same pairs every epoch. 10: GeoQuery's 5-fold CV 514 -> 518 of
   // 600 for the default ensemble, 499 -> 509 for one model, at the same cost per epoch (README).
   double recombine_pool = 10;
+  // The recombined pairs' own seed, not --seed's: models trained apart with other seeds then share their pairs and
+  // vocabularies, so they ensemble with --ensemble-with as the members of one --ensemble do.
+  std::uint64_t recombine_seed = 1;
   std::uint64_t seed = 1;
   int threads = 2;
   int eval_every = 1;

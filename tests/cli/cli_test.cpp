@@ -379,6 +379,51 @@ TEST_F(Cli, AnEnsembleDecodesAsItsMembersAveragedAtEvalTime) {
   EXPECT_EQ(mismatch.err, "nlbtc: error: --ensemble-with: ensemble member 2 has other hyperparameters\n");
 }
 
+// The recombined pairs come from --recombine-seed, not --seed: a model trained apart with the next seed is the
+// second member of an ensemble, pairs and vocabularies included, so --ensemble-with gives the ensemble's answers.
+TEST_F(Cli, ModelsTrainedApartOnARecombinedCorpusEnsembleAsOneEnsemble) {
+  const std::string train = write(
+      "geo.tsv",
+      "which states border s0\t( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 s0 ) ) )\n"
+      "what is the largest state\t( argmax:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<> $1 ) ) )\n"
+      "what is the smallest state\t( argmin:<> ( lambda $0 ( state:<> $0 ) ) ( lambda $1 ( size:<> $1 ) ) )\n"
+      "which states border the largest state\t( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 ( argmax:<> ( "
+      "lambda $1 ( state:<> $1 ) ) ( lambda $2 ( size:<> $2 ) ) ) ) ) )\n"
+      "what is the capital of s0\t( capital:<> s0 )\n"
+      "which rivers run through s0\t( lambda $0 ( and:<> ( river:<> $0 ) ( loc:<> $0 s0 ) ) )\n"
+      "how big is s0\t( size:<> s0 )\n"
+      "what is the population of s0\t( population:<> s0 )\n"
+      "which states border the smallest state\t( lambda $0 ( and:<> ( state:<> $0 ) ( next_to:<> $0 ( argmin:<> ( "
+      "lambda $1 ( state:<> $1 ) ) ( lambda $2 ( size:<> $2 ) ) ) ) ) )\n");
+  // 5 of the 8 pairs recombination can make, 2 of them each epoch.
+  const std::string small =
+      " --epochs 12 --hidden 16 --embedding 16 --threads 1 --recombine 0.25 --recombine-pool 0.5";
+  const RunResult ensemble = run("train --train " + train + " --out " + path("e.nlbtc") + " --ensemble 2" + small);
+  ASSERT_EQ(ensemble.exit_code, 0) << ensemble.err;
+  EXPECT_NE(ensemble.err.find("(+2 recombined each epoch, drawn from 5)"), std::string::npos) << ensemble.err;
+  ASSERT_EQ(run("train --train " + train + " --out " + path("a.nlbtc") + " --ensemble 1 --seed 1 --quiet" + small)
+                .exit_code,
+            0);
+  ASSERT_EQ(run("train --train " + train + " --out " + path("b.nlbtc") + " --ensemble 1 --seed 2 --quiet" + small)
+                .exit_code,
+            0);
+  EXPECT_NE(nlbtc::read_file(path("b.nlbtc")).find("\nrecombined=5\nrecombine_seed=1\n"), std::string::npos);
+  const RunResult whole = run("eval --model " + path("e.nlbtc") + " --predictions " + path("whole.txt") + " " + train);
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const RunResult parts = run("eval --model " + path("a.nlbtc") + " --ensemble-with " + path("b.nlbtc") +
+                              " --predictions " + path("parts.txt") + " " + train);
+  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+  EXPECT_EQ(whole.out, parts.out);
+  EXPECT_EQ(nlbtc::read_file(path("whole.txt")), nlbtc::read_file(path("parts.txt")));
+
+  // Another recombination seed draws other pairs: the same seed is then another model.
+  ASSERT_EQ(run("train --train " + train + " --out " + path("c.nlbtc") + " --ensemble 1 --seed 2 --quiet" +
+                " --recombine-seed 7" + small)
+                .exit_code,
+            0);
+  EXPECT_NE(nlbtc::read_file(path("c.nlbtc")), nlbtc::read_file(path("b.nlbtc")));
+}
+
 TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   const std::string train = write("geo.tsv", geo_like_corpus(8));
   const RunResult tuned = run("tune --train " + train + " --out " + path("t.nlbtc") +
