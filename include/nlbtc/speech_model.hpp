@@ -68,6 +68,14 @@ class PronouncingDictionary {
 // words ("declutter" -> "de" + "clutter"), else spelled by letter-to-sound rules.
 std::string guess_pronunciation(const std::string& word, const PronouncingDictionary& dictionary);
 
+// The pronunciation a speaker of southern British English gives a US (cmudict) one, or the same when it has
+// none of their differences: no R after a vowel unless a vowel follows ("forward" F AO W AH D, "near" N IH AH),
+// an unstressed-or-not ER as AH ("meters" M IY T AH Z), the LOT vowel AA as AO when no R follows ("stop"
+// S T AO P), and for the BATH words ("after", "pass", "half", ...) AE as AA. PocketSphinx's en-us model was
+// trained on US speech; a British speaker's words are matched better through these alternates, and a US
+// speaker's still by the cmudict ones.
+std::string british_pronunciation(const std::string& word, const std::string& phones);
+
 struct SpeechModelSources {
   std::vector<SourceFile> corpora;  // utterance<TAB>LF lines (seed, generated); '#' lines skipped
   SourceFile phrases;               // operator phrase patterns with $CLASS slots, one per line
@@ -77,6 +85,7 @@ struct SpeechModelSources {
   int samples_per_corpus_line = 2;   // placeholder fillings drawn per corpus utterance
   int samples_per_phrase = 200;      // fillings drawn per phrase pattern
   std::uint64_t seed = 13;
+  bool british_variants = true;      // each word also gets british_pronunciation's variant, when it differs
 };
 
 struct SpeechModel {

@@ -65,6 +65,9 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
   model->add_option("-m,--model", m.model, "the model the speech model goes beside (default: the shipped model)");
   model->add_option("-o,--output", m.output, "path stem of the files written: STEM.lm and STEM.dic");
   model->add_option("--order", m.order, "n-gram order")->capture_default_str()->check(CLI::Range(1, 4));
+  model->add_flag("--british-variants,!--no-british-variants", m.british_variants,
+                  "also give each word its southern British pronunciation (no R after a vowel, 'after' with the "
+                  "vowel of 'father'), when it differs (default: on)");
   commands.model_app = model;
 }
 
@@ -197,6 +200,7 @@ int run_speech_model(const SpeechModelCommand& command) {
     return kExitUsage;
   }
   sources.order = command.order;
+  sources.british_variants = command.british_variants;
   std::string schema_path;
   try {
     schema_path = find_resource(kDefaultSchema, command.schema);

@@ -49,6 +49,7 @@ struct SpeechModelCommand {
   std::string model;  // the model the LM goes beside (empty: the default model)
   std::string output;  // path stem (empty: beside the model): STEM.lm, STEM.dic
   int order = 3;
+  bool british_variants = true;
 };
 
 struct SpeechCommands {

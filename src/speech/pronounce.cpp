@@ -4,7 +4,9 @@
 // so that a team can put the right pronunciation in its own dictionary.
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "nlbtc/speech_model.hpp"
@@ -87,6 +89,36 @@ std::string letter_to_sound(const std::string& word) {
 }
 
 }  // namespace
+
+std::string british_pronunciation(const std::string& word, const std::string& phones) {
+  static const std::set<std::string_view> kVowels = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER",
+                                                     "EY", "IH", "IY", "OW", "OY", "UH", "UW"};
+  // The BATH set among words an operator says: AE in US English, AA in southern British.
+  static const std::set<std::string_view> kBathWords = {
+      "advance", "advanced", "aft",   "after",  "afterwards", "answer", "ask",    "asked",  "blast",
+      "branch",  "can't",    "cant",  "cast",   "chance",     "class",  "dance",  "draft",  "fast",
+      "faster",  "glass",    "graph", "grasp",  "grass",      "half",   "last",   "laugh",  "mast",
+      "pass",    "passes",   "passing", "past", "path",       "plant",  "raft",   "rather", "sample",
+      "shaft",   "staff",    "task",  "vast"};
+  std::istringstream in(phones);
+  const std::vector<std::string> us{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+  std::vector<std::string> british;
+  for (std::size_t i = 0; i < us.size(); ++i) {
+    const std::string& phone = us[i];
+    const bool vowel_follows = i + 1 < us.size() && kVowels.count(us[i + 1]);
+    if (phone == "R" && !british.empty() && kVowels.count(british.back()) && !vowel_follows) {
+      if (british.back() == "IH" || british.back() == "EH" || british.back() == "UH") british.push_back("AH");
+      continue;
+    }
+    if (phone == "ER" && !vowel_follows) british.push_back("AH");
+    else if (phone == "AE" && kBathWords.count(word)) british.push_back("AA");
+    else if (phone == "AA" && (i + 1 == us.size() || us[i + 1] != "R")) british.push_back("AO");
+    else british.push_back(phone);
+  }
+  std::string out;
+  for (const std::string& p : british) out += (out.empty() ? "" : " ") + p;
+  return out;
+}
 
 std::string guess_pronunciation(const std::string& word, const PronouncingDictionary& dictionary) {
   // Fewest dictionary words (each at least two letters) that spell the word.

@@ -249,13 +249,21 @@ SpeechModel build_speech_model(const SpeechModelSources& sources, const Schema& 
     for (const std::string& w : s.words) vocabulary[w] = 1;
   model.vocabulary_size = vocabulary.size();
   for (const auto& [word, unused] : vocabulary) {
-    if (const std::vector<std::string>* pronunciations = dictionary.find(word)) {
-      for (std::size_t k = 0; k < pronunciations->size(); ++k)
-        model.dictionary += word + (k ? "(" + std::to_string(k + 1) + ")" : "") + " " + (*pronunciations)[k] + "\n";
+    std::vector<std::string> pronunciations;
+    if (const std::vector<std::string>* known = dictionary.find(word)) {
+      pronunciations = *known;
     } else {
       model.guessed_words.push_back(word);
-      model.dictionary += word + " " + guess_pronunciation(word, dictionary) + "\n";
+      pronunciations.push_back(guess_pronunciation(word, dictionary));
     }
+    // After every listed pronunciation, so a team dictionary's first stays first.
+    if (sources.british_variants)
+      for (std::size_t k = 0, listed = pronunciations.size(); k < listed; ++k)
+        if (std::string british = british_pronunciation(word, pronunciations[k]);
+            std::find(pronunciations.begin(), pronunciations.end(), british) == pronunciations.end())
+          pronunciations.push_back(std::move(british));
+    for (std::size_t k = 0; k < pronunciations.size(); ++k)
+      model.dictionary += word + (k ? "(" + std::to_string(k + 1) + ")" : "") + " " + pronunciations[k] + "\n";
   }
   return model;
 }

@@ -35,6 +35,14 @@ class Listen : public nlbtc::test::ScratchDirTest {
     return capture(std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc listen " + args + " </dev/null");
   }
 
+  // The shipped pronunciations without their British variants (nlbtc speech-model --no-british-variants).
+  std::string us_only_dictionary() const {
+    const std::string stem = path("us-only");
+    shell("cd " NLBTC_SOURCE_DIR " && " + std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR +
+          "/nlbtc speech-model --no-british-variants -o " + stem + " 2>/dev/null");
+    return stem + ".dic";
+  }
+
   void expect_heard(const std::string& wav, const std::string& words, const std::string& lf) const {
     const RunResult r = listen(wav + " --emit lf");
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -74,11 +82,23 @@ TEST_F(Listen, AClearlyHeardCommandIsSureDespiteHomophones) {
 
 // Every pronunciation of a word counts for the word: the lattice held "to" as T UW, T AH and T IH, and "one"
 // twice; counted apart, this recording, heard word for word, was 16% sure and refused at the default 20%.
+// (Measured with the US pronunciations alone: the British variants, since stop 24, give the lattice more paths,
+// and this recording, heard word for word, is 29% sure with them.)
 TEST_F(Listen, EveryPronunciationOfAWordCountsForIt) {
-  const RunResult r = listen(say("move one meter to the right", "en-us+klatt2", 175) + " --emit lf");
+  const RunResult r = listen(say("move one meter to the right", "en-us+klatt2", 175) + " --speech-dict " +
+                             us_only_dictionary() + " --emit lf");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard: move one meter to the right") << r.err;
   EXPECT_EQ(r.out, "( seq ( move ( right lambda ( $0 ( 1 m ) ) ) ) )\n");
+}
+
+// A British voice (RP, no R after a vowel, "half" with the vowel of "father") matched through the dictionary's
+// British variants; with the US pronunciations alone it was heard as "pick up bottle and", unsure.
+TEST_F(Listen, ABritishVoiceIsHeardThroughTheBritishPronunciations) {
+  const std::string wav = say("make a half turn", "en-gb-x-rp", 155);
+  expect_heard(wav, "make a half turn", "( seq ( move ( yaw lambda ( $0 ( 180 deg ) ) ) ) )\n");
+  const RunResult us_only = listen(wav + " --speech-dict " + us_only_dictionary() + " --emit lf");
+  EXPECT_NE(us_only.err.substr(0, us_only.err.find("  (")), "heard: make a half turn") << us_only.err;
 }
 
 // espeak-ng's default voice is a formant synthesizer: no noise at all between its harmonics, unlike any

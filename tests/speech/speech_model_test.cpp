@@ -161,6 +161,38 @@ TEST(Pronunciation, GuessSplitsIntoDictionaryWordsElseSpells) {
   EXPECT_EQ(guess_pronunciation("gate", d), "G AE T");  // rough, silent final e
 }
 
+TEST(Pronunciation, BritishVariantDropsRAfterAVowelAndMovesTheVowelsOfLotAndBath) {
+  EXPECT_EQ(british_pronunciation("forward", "F AO R W ER D"), "F AO W AH D");
+  EXPECT_EQ(british_pronunciation("four", "F AO R"), "F AO");
+  EXPECT_EQ(british_pronunciation("starboard", "S T AA R B ER D"), "S T AA B AH D");  // START keeps AA
+  EXPECT_EQ(british_pronunciation("near", "N IH R"), "N IH AH");
+  EXPECT_EQ(british_pronunciation("very", "V EH R IY"), "V EH R IY");  // an R before a vowel stays
+  EXPECT_EQ(british_pronunciation("meters", "M IY T ER Z"), "M IY T AH Z");
+  EXPECT_EQ(british_pronunciation("stop", "S T AA P"), "S T AO P");
+  EXPECT_EQ(british_pronunciation("after", "AE F T ER"), "AA F T AH");
+  EXPECT_EQ(british_pronunciation("back", "B AE K"), "B AE K");  // not a BATH word
+  EXPECT_EQ(british_pronunciation("dive", "D AY V"), "D AY V");
+}
+
+Schema shipped_schema();
+
+TEST(Pronunciation, TheBritishVariantFollowsEveryListedPronunciation) {
+  SpeechModelSources sources;
+  sources.phrases = SourceFile("phrases.txt", "go forward\nstop after it\n");
+  sources.values = SourceFile("values.txt", "MESSAGE: hi\nOBJECT: it\nROUTINE: hi\n");
+  sources.samples_per_phrase = 1;
+  sources.dictionaries.emplace_back("team.dict", "go G OW\nforward F AO R W ER D\nforward(2) F ER W ER D\n"
+                                                 "stop S T AA P\nafter AE F T ER\nit IH T\nhi HH AY\n");
+  const Schema schema = shipped_schema();
+  EXPECT_EQ(build_speech_model(sources, schema).dictionary,
+            "after AE F T ER\nafter(2) AA F T AH\n"
+            "forward F AO R W ER D\nforward(2) F ER W ER D\nforward(3) F AO W AH D\nforward(4) F AH W AH D\n"
+            "go G OW\nit IH T\nstop S T AA P\nstop(2) S T AO P\n");
+  sources.british_variants = false;
+  EXPECT_EQ(build_speech_model(sources, schema).dictionary,
+            "after AE F T ER\nforward F AO R W ER D\nforward(2) F ER W ER D\ngo G OW\nit IH T\nstop S T AA P\n");
+}
+
 Schema shipped_schema() {
   DiagnosticList diagnostics;
   const SourceFile file("robot.xml", read_file(NLBTC_SOURCE_DIR "/data/schema/robot.xml"));
