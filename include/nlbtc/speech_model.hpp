@@ -70,8 +70,8 @@ std::string guess_pronunciation(const std::string& word, const PronouncingDictio
 
 // The pronunciation a speaker of southern British English gives a US (cmudict) one, or the same when it has
 // none of their differences: no R after a vowel unless a vowel follows ("forward" F AO W AH D, "near" N IH AH),
-// an unstressed-or-not ER as AH ("meters" M IY T AH Z), the LOT vowel AA as AO when no R follows ("stop"
-// S T AO P), and for the BATH words ("after", "pass", "half", ...) AE as AA. PocketSphinx's en-us model was
+// ER as AH, the nearest vowel without the R colouring ("meters" M IY T AH Z, "turn" T AH N), the LOT vowel AA
+// as AO when no R follows ("stop" S T AO P), and for the BATH words ("after", "pass", "half", ...) AE as AA. PocketSphinx's en-us model was
 // trained on US speech; a British speaker's words are matched better through these alternates, and a US
 // speaker's still by the cmudict ones.
 std::string british_pronunciation(const std::string& word, const std::string& phones);
