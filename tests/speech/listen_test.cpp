@@ -39,7 +39,7 @@ class Listen : public nlbtc::test::ScratchDirTest {
   std::string us_only_dictionary() const {
     const std::string stem = path("us-only");
     shell("cd " NLBTC_SOURCE_DIR " && " + std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR +
-          "/nlbtc speech-model --no-british-variants -o " + stem + " 2>/dev/null");
+          "/nlbtc speech-model --no-british-variants -o " + stem);
     return stem + ".dic";
   }
 
