@@ -65,6 +65,14 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
   model->add_option("-m,--model", m.model, "the model the speech model goes beside (default: the shipped model)");
   model->add_option("-o,--output", m.output, "path stem of the files written: STEM.lm and STEM.dic");
   model->add_option("--order", m.order, "n-gram order")->capture_default_str()->check(CLI::Range(1, 4));
+  model->add_option("--samples-per-line", m.samples_per_line, "fillings of its placeholders drawn per corpus utterance")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  model->add_option("--samples-per-phrase", m.samples_per_phrase, "fillings drawn per phrase pattern")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  model->add_option("--fill-seed", m.fill_seed, "seed of the fillings (the same seed writes the same files)")
+      ->capture_default_str();
   model->add_flag("--british-variants,!--no-british-variants", m.british_variants,
                   "also give each word its southern British pronunciation (no R after a vowel, 'after' with the "
                   "vowel of 'father'), when it differs (default: on)");
@@ -201,6 +209,9 @@ int run_speech_model(const SpeechModelCommand& command) {
   }
   sources.order = command.order;
   sources.british_variants = command.british_variants;
+  sources.samples_per_corpus_line = command.samples_per_line;
+  sources.samples_per_phrase = command.samples_per_phrase;
+  sources.seed = command.fill_seed;
   std::string schema_path;
   try {
     schema_path = find_resource(kDefaultSchema, command.schema);

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "nlbtc/speech.hpp"
+#include "nlbtc/speech_model.hpp"
 
 namespace CLI {
 class App;
@@ -50,6 +51,10 @@ struct SpeechModelCommand {
   std::string output;  // path stem (empty: beside the model): STEM.lm, STEM.dic
   int order = 3;
   bool british_variants = true;
+  // Defaults of speech::SpeechModelSources.
+  int samples_per_line = speech::SpeechModelSources{}.samples_per_corpus_line;
+  int samples_per_phrase = speech::SpeechModelSources{}.samples_per_phrase;
+  std::uint64_t fill_seed = speech::SpeechModelSources{}.seed;
 };
 
 struct SpeechCommands {

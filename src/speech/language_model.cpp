@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -40,10 +41,9 @@ std::string format_log(double probability) {
 std::string witten_bell_arpa(const std::vector<WeightedSentence>& sentences, int order) {
   if (order < 1 || order > 4) throw std::invalid_argument("n-gram order must be 1 to 4");
   // Word ids in lexical order, so that ordered maps of ids list n-grams sorted by their words.
-  std::vector<std::string> words = {"<s>", "</s>"};
-  for (const WeightedSentence& s : sentences) words.insert(words.end(), s.words.begin(), s.words.end());
-  std::sort(words.begin(), words.end());
-  words.erase(std::unique(words.begin(), words.end()), words.end());
+  std::set<std::string> vocabulary = {"<s>", "</s>"};
+  for (const WeightedSentence& s : sentences) vocabulary.insert(s.words.begin(), s.words.end());
+  const std::vector<std::string> words(vocabulary.begin(), vocabulary.end());
   std::unordered_map<std::string, int> id;
   for (std::size_t i = 0; i < words.size(); ++i) id[words[i]] = static_cast<int>(i);
   const int start = id["<s>"];
@@ -98,7 +98,7 @@ std::string witten_bell_arpa(const std::vector<WeightedSentence>& sentences, int
   }
   for (int n = 1; n <= order; ++n) {
     out += "\n\\" + std::to_string(n) + "-grams:\n";
-    std::map<Gram, double> grams = probability[static_cast<std::size_t>(n - 1)];
+    std::map<Gram, double>& grams = probability[static_cast<std::size_t>(n - 1)];
     if (n == 1) grams.emplace(Gram{start}, 0.0);  // <s> is never predicted: log10 0 -> -99
     for (const auto& [gram, p] : grams) {
       out += format_log(p) + "\t";

@@ -58,6 +58,22 @@ class Listen : public nlbtc::test::ScratchDirTest {
   }
 };
 
+// The LM's fillings are drawn from a seed: the same seed and sample counts write the same files, another seed
+// other counts (bench/speech/README.md measures how much a draw moves what is heard).
+TEST_F(Listen, SpeechModelFillingsFollowTheirSeedAndSampleCounts) {
+  const auto lm = [&](const std::string& name, int per_phrase, int seed) {
+    shell("cd " NLBTC_SOURCE_DIR " && " + std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR +
+          "/nlbtc speech-model --samples-per-line 1 --samples-per-phrase " + std::to_string(per_phrase) +
+          " --fill-seed " + std::to_string(seed) + " -o " + path(name) + " 2>/dev/null");
+    return nlbtc::read_file(path(name + ".lm"));
+  };
+  const std::string seed_14 = lm("a", 3, 14);
+  EXPECT_EQ(lm("b", 3, 14), seed_14);
+  EXPECT_NE(lm("c", 3, 15), seed_14);
+  EXPECT_NE(lm("d", 4, 14), seed_14);
+  EXPECT_EQ(seed_14.rfind("\\data\\\nngram 1=", 0), 0u) << seed_14.substr(0, 100);
+}
+
 TEST_F(Listen, CommandsInTwoVoicesAtTwoSpeeds) {
   expect_heard(say("go forward five meters", "en-us+klatt2", 140), "go forward five meters",
                "( seq ( move ( forward lambda ( $0 ( 5 m ) ) ) ) )\n");
