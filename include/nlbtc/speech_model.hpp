@@ -82,8 +82,11 @@ struct SpeechModelSources {
   SourceFile values;                // "CLASS: value | value" lines ($CLASS allowed inside values)
   std::vector<SourceFile> dictionaries;  // team dictionaries first (they win), then PocketSphinx's cmudict
   int order = 3;
-  int samples_per_corpus_line = 2;   // placeholder fillings drawn per corpus utterance
-  int samples_per_phrase = 200;      // fillings drawn per phrase pattern
+  // Fillings drawn per corpus utterance and per phrase pattern. Ten times stop 24's 2 and 200: with those,
+  // another fill seed changed what 57-73 of 280 tuning recordings were heard as and could lose "dive two
+  // meters"; with these, 30 (bench/speech/README.md).
+  int samples_per_corpus_line = 20;
+  int samples_per_phrase = 2000;
   std::uint64_t seed = 13;
   bool british_variants = true;      // each word also gets british_pronunciation's variant, when it differs
 };
@@ -105,8 +108,10 @@ class SpeechModelError : public std::runtime_error {
 
 // Builds the LM text from the sources (each placeholder of a corpus utterance
 // filled by the kind of its LF parameter in `schema`: a number port -> $NUMBER,
-// the say action's string -> $MESSAGE, any other string -> $OBJECT; r0.. ->
-// $ROUTINE), then the model and the dictionary. With `known`, a corpus utterance
+// the say action's string -> $MESSAGE, any other string -> $OBJECT, or
+// $OBJECT_SAID when the values define it and the word before is none of
+// OBJECT_LEAD's ("grab s0" is said "grab the net", "the item s0" as it stands);
+// r0.. -> $ROUTINE), then the model and the dictionary. With `known`, a corpus utterance
 // holding a word it lacks is left out (the seed's typos: "foward", "pelase") and
 // counted in `*dropped`; words of the phrases and values are always kept.
 std::vector<WeightedSentence> speech_training_text(const SpeechModelSources& sources, const Schema& schema,

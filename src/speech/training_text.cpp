@@ -82,6 +82,13 @@ class Filler {
 
   bool defines(const std::string& name) const { return name == "NUMBER" || classes_.count(name) != 0; }
 
+  // Whether `word` alone is one of class `name`'s values.
+  bool has_value(const std::string& name, const std::string& word) const {
+    const auto found = classes_.find(name);
+    return found != classes_.end() && std::any_of(found->second.begin(), found->second.end(),
+                                                  [&](const std::vector<std::string>& v) { return v == std::vector{word}; });
+  }
+
   // Appends one filling of `pattern` (words and $CLASS) to `out`.
   void fill(const std::vector<std::string>& pattern, std::vector<std::string>& out, int depth = 0) {
     for (const std::string& token : pattern) {
@@ -203,7 +210,13 @@ std::vector<WeightedSentence> speech_training_text(const SpeechModelSources& sou
       std::vector<std::string> pattern;
       for (const std::string& w : normalized_words(line.substr(0, tab))) {
         if (is_index_token(w, 's')) {
-          pattern.push_back(placeholder_class(lf, w, schema));
+          std::string kind = placeholder_class(lf, w, schema);
+          // The corpora write "grab s0" where an operator says "grab the net": without the article the LM
+          // preferred "grab blue net" to what was said (bench/speech/README.md).
+          if (kind == "$OBJECT" && filler.defines("OBJECT_SAID") &&
+              (pattern.empty() || !filler.has_value("OBJECT_LEAD", pattern.back())))
+            kind = "$OBJECT_SAID";
+          pattern.push_back(std::move(kind));
         } else if (is_index_token(w, 'r')) {
           pattern.push_back("$ROUTINE");
         } else if (std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '.') {

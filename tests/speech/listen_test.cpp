@@ -127,13 +127,14 @@ TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
   EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: go back three feet") << without.err;
 }
 
-// A female formant voice (en-us+f2): its formants sit higher than those of the acoustic model's speakers, and
-// the plain pass (the default) heard "guide three meters", unsure. With --rewarp-below, listen decodes a recording it is unsure
+// A female formant voice (en-us+f3): its formants sit higher than those of the acoustic model's speakers, and
+// the plain pass (the default) hears "nine three meters", unsure. (Until stop 25 this was en-us+f2, heard
+// "guide three meters"; the LM drawn from ten times the fillings hears that one right.) With --rewarp-below, listen decodes a recording it is unsure
 // of again with the frequencies divided by 1.2 (a vocal-tract-length warp) and keeps the surer pass. With --vtln
 // the words first heard are aligned to the features of every warp of kVtlnWarps, and the recording decoded
 // again at the warp they fit best (one over 1 here).
 TEST_F(Listen, AFemaleVoiceIsHeardRightThroughAWarpedPass) {
-  const std::string wav = say("dive three meters", "en-us+f2", 160);
+  const std::string wav = say("dive three meters", "en-us+f3", 160);
   for (const std::string flag : {"--rewarp-below 0.5", "--vtln"}) {
     const RunResult warped = listen(wav + " " + flag + " --emit lf");
     EXPECT_EQ(warped.exit_code, 0) << flag << ": " << warped.err;
@@ -160,12 +161,14 @@ TEST_F(Listen, StandardInput) {
   EXPECT_EQ(nlbtc::read_file(path("stdout.txt")), "( seq ( move ( forward lambda ( $0 ( 5 m ) ) ) ) )\n");
 }
 
+// A recording heard 84% sure: "go forward five meters" is heard 100% sure (as sure as a posterior rounds to),
+// which even --min-confidence 1 accepts.
 TEST_F(Listen, LowConfidenceSaysSoInsteadOfCompilingAGuess) {
-  const std::string wav = say("go forward five meters", "en-us+klatt2", 140);
+  const std::string wav = say("dive two meters then turn left ninety degrees", "en-us+klatt2", 140);
   const RunResult r = listen(wav + " --min-confidence 1");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard (unsure): go forward five meters") << r.err;
+  EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard (unsure): dive two meters then turn left ninety degrees") << r.err;
   EXPECT_NE(r.err.find("nlbtc: error: " + wav + ": not sure what was said (confidence "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(", below 100%); say it again; nothing compiled\n"), std::string::npos) << r.err;
 }

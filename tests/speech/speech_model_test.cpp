@@ -234,6 +234,29 @@ TEST(TrainingText, PlaceholdersFilledByTheirPortsKind) {
     EXPECT_TRUE(lines[i] == "grab the red box x1" || lines[i] == "clean the red box x1") << lines[i];
 }
 
+TEST(TrainingText, AnObjectPlaceholderIsSaidWithAnArticleUnlessAWordLeadsIt) {
+  SpeechModelSources sources = tiny_sources();
+  sources.corpora = {SourceFile("corpus.tsv",
+                                "grab s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
+                                "grab item s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
+                                "say s0\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )\n")};
+  sources.phrases = SourceFile("phrases.txt", "");
+  sources.samples_per_corpus_line = 1;
+  auto lines_of = [&] {
+    std::vector<std::string> lines;
+    for (const WeightedSentence& s : speech_training_text(sources, shipped_schema())) {
+      std::string line;
+      for (const std::string& w : s.words) line += (line.empty() ? "" : " ") + w;
+      lines.push_back(line);
+    }
+    return lines;
+  };
+  // Without OBJECT_SAID, as before.
+  EXPECT_EQ(lines_of(), (std::vector<std::string>{"grab red box", "grab item red box", "say hello there"}));
+  sources.values = SourceFile("values.txt", sources.values.text() + "OBJECT_SAID: the $OBJECT\nOBJECT_LEAD: item\n");
+  EXPECT_EQ(lines_of(), (std::vector<std::string>{"grab the red box", "grab item red box", "say hello there"}));
+}
+
 TEST(TrainingText, Deterministic) {
   const Schema schema = shipped_schema();
   EXPECT_EQ(build_speech_model(tiny_sources(), schema).arpa, build_speech_model(tiny_sources(), schema).arpa);
