@@ -216,14 +216,16 @@ SpeechModelSources tiny_sources() {
   return sources;
 }
 
+std::string joined(const WeightedSentence& sentence) {
+  std::string line;
+  for (const std::string& w : sentence.words) line += (line.empty() ? "" : " ") + w;
+  return line;
+}
+
 TEST(TrainingText, PlaceholdersFilledByTheirPortsKind) {
-  const std::vector<WeightedSentence> text = speech_training_text(tiny_sources(), shipped_schema());
   std::vector<std::string> lines;
-  for (const WeightedSentence& s : text) {
-    std::string line;
-    for (const std::string& w : s.words) line += (line.empty() ? "" : " ") + w;
-    lines.push_back(line + " x" + std::to_string(s.count));
-  }
+  for (const WeightedSentence& s : speech_training_text(tiny_sources(), shipped_schema()))
+    lines.push_back(joined(s) + " x" + std::to_string(s.count));
   ASSERT_EQ(lines.size(), 2u + 2u + 2u + 3u) << ::testing::PrintToString(lines);
   // The move's number is said as words, then the unit the corpus gives.
   EXPECT_TRUE(lines[0].rfind("move ", 0) == 0 && lines[0].find(" feet in the x direction x1") != std::string::npos)
@@ -244,11 +246,7 @@ TEST(TrainingText, AnObjectPlaceholderIsSaidWithAnArticleUnlessAWordLeadsIt) {
   sources.samples_per_corpus_line = 1;
   auto lines_of = [&] {
     std::vector<std::string> lines;
-    for (const WeightedSentence& s : speech_training_text(sources, shipped_schema())) {
-      std::string line;
-      for (const std::string& w : s.words) line += (line.empty() ? "" : " ") + w;
-      lines.push_back(line);
-    }
+    for (const WeightedSentence& s : speech_training_text(sources, shipped_schema())) lines.push_back(joined(s));
     return lines;
   };
   // Without OBJECT_SAID, as before.
