@@ -228,6 +228,39 @@ bool lacks_what_its_action_needs(const text::Utterance& utterance, const text::C
   return true;
 }
 
+// "go forward 5 meters, 3 meters", "roll right 7 10 degrees": a measurement right after another one, with no
+// verb, direction or axis of its own. The model gave it an axis of its choosing (a sideways move, a roll): a
+// guess that looks right, so it is refused. The seed's "move s0 in the x direction and s1 in the y direction"
+// names its axis, and no utterance of the seed or the generated corpus has the refused shape.
+// The unit words the model reads (the text stage writes every unit as one of the seed's).
+bool is_unit_word(std::string_view token) {
+  static constexpr std::string_view unit_words[] = {"meters", "meter", "feet",    "foot",   "inches",
+                                                    "inch",   "degrees", "degree", "units", "unit"};
+  return std::find(std::begin(unit_words), std::end(unit_words), token) != std::end(unit_words);
+}
+
+std::optional<std::size_t> measurement_without_motion(const text::Utterance& utterance, const text::ClauseGroup& group) {
+  const std::vector<std::string>& tokens = utterance.tokens;
+  for (std::size_t k = group.begin + 1; k < group.end; ++k) {
+    const auto value = lf::parse_placeholder(tokens[k]);
+    if (!value || *value >= static_cast<int>(utterance.values.size())) continue;
+    const text::ExtractedValue& extracted = utterance.values[static_cast<std::size_t>(*value)];
+    if (!std::holds_alternative<ast::Number>(extracted.value) || !extracted.direction.empty() || extracted.axis_named)
+      continue;
+    std::size_t before = k - 1;
+    if (tokens[before] == "and" && before > group.begin) --before;
+    if (!lf::parse_placeholder(tokens[before]) && !is_unit_word(tokens[before]) && tokens[before] != "direction")
+      continue;
+    std::size_t after = k + 1;
+    if (after < group.end && is_unit_word(tokens[after])) ++after;
+    if (after + 3 < group.end + 1 && tokens[after] == "in" && tokens[after + 1] == "the" &&
+        tokens[after + 3] == "direction")
+      continue;  // "... and s1 in the y direction"
+    return k;
+  }
+  return std::nullopt;
+}
+
 // Every word of a clause must be one the model was trained on (or a value)
 // and some word must name an action (a verb of the seed's, or an action's LF
 // name): otherwise the clause is refused instead of guessed. The model's
@@ -255,7 +288,20 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
       if (first_unplaced == group.end) first_unplaced = k;
     }
   }
-  if (unplaced.empty() && has_action && !lacks_what_its_action_needs(utterance, group)) return true;
+  if (unplaced.empty() && has_action && !lacks_what_its_action_needs(utterance, group)) {
+    const std::optional<std::size_t> orphan = measurement_without_motion(utterance, group);
+    if (!orphan) return true;
+    text::ByteRange where = utterance.token_sources[*orphan];
+    const bool unit_follows = *orphan + 1 < group.end && is_unit_word(utterance.tokens[*orphan + 1]);
+    if (unit_follows && utterance.token_sources[*orphan + 1].end > where.end)
+      where.end = utterance.token_sources[*orphan + 1].end;
+    const std::string said(line_text.substr(where.begin, where.end - where.begin));
+    const bool angle = unit_follows && utterance.tokens[*orphan + 1].rfind("degree", 0) == 0;
+    diagnostics.error(range_of(line, where),
+                      "\"" + said + "\" has no motion of its own (no verb, direction or axis): the robot would be "
+                      "guessing which way; say it, for example \"then " + (angle ? "turn left " : "go left ") + said + "\"");
+    return false;
+  }
   // "run patrol twice" with no line "patrol: ...".
   if (first_unplaced < group.end && first_unplaced > group.begin) {
     const std::string& verb = utterance.tokens[first_unplaced - 1];

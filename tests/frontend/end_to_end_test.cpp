@@ -166,6 +166,28 @@ TEST_F(EndToEnd, AClauseWithNothingToActOnOrAnUnknownVerbIsRefused) {
             "^~~~\n");
 }
 
+// A measurement after another with no verb, direction or axis of its own came out with an axis the model
+// chose ("go forward 5 meters, 3 meters" moved 3 m sideways): refused. The seed's wording, which names the
+// axis of each, and a direction word, still compile.
+TEST_F(EndToEnd, AMeasurementWithNoMotionOfItsOwnIsRefused) {
+  Compiled c = compile("r.txt", "go forward 5 meters, 3 meters\nroll right 7 10 degrees\n");
+  EXPECT_TRUE(c.program.forms.empty());
+  EXPECT_EQ(c.rendered,
+            "r.txt:1:22: error: \"3 meters\" has no motion of its own (no verb, direction or axis): the robot would be "
+            "guessing which way; say it, for example \"then go left 3 meters\"\n"
+            "go forward 5 meters, 3 meters\n"
+            "                     ^~~~~~~~\n"
+            "r.txt:2:14: error: \"10 degrees\" has no motion of its own (no verb, direction or axis): the robot would be "
+            "guessing which way; say it, for example \"then turn left 10 degrees\"\n"
+            "roll right 7 10 degrees\n"
+            "             ^~~~~~~~~~\n");
+  Compiled ok = compile("r.txt", "move 2 in the x direction and 3 in the y direction\ngo forward 2 meters and left 3 meters\n");
+  ASSERT_FALSE(ok.diagnostics.has_errors()) << ok.rendered;
+  EXPECT_EQ(emit_lf(ok.program),
+            "( seq ( move ( x lambda ( $0 ( 2 ) ) ) ) ( move ( y lambda ( $1 ( 3 ) ) ) ) )\n"
+            "( seq ( move ( forward lambda ( $0 ( 2 m ) ) ) ) ( move ( left lambda ( $1 ( 3 m ) ) ) ) )\n");
+}
+
 // Each clause group is decoded on its own, so twelve steps read like one.
 TEST_F(EndToEnd, TwelveStepsComeOutStepByStep) {
   Compiled c = compile("long.txt",
