@@ -167,10 +167,10 @@ TEST_F(EndToEnd, AClauseWithNothingToActOnOrAnUnknownVerbIsRefused) {
 }
 
 // A measurement after another with no verb, direction or axis of its own came out with an axis the model
-// chose ("go forward 5 meters, 3 meters" moved 3 m sideways): refused. The seed's wording, which names the
+// chose ("go forward 5 meters, 3 meters" moved 3 m sideways; "move 3 4 in the z direction" rolled 3): refused. The seed's wording, which names the
 // axis of each, and a direction word, still compile.
 TEST_F(EndToEnd, AMeasurementWithNoMotionOfItsOwnIsRefused) {
-  Compiled c = compile("r.txt", "go forward 5 meters, 3 meters\nroll right 7 10 degrees\n");
+  Compiled c = compile("r.txt", "go forward 5 meters, 3 meters\nroll right 7 10 degrees\nmove 3 4 in the z direction\n");
   EXPECT_TRUE(c.program.forms.empty());
   EXPECT_EQ(c.rendered,
             "r.txt:1:22: error: \"3 meters\" has no motion of its own (no verb, direction or axis): the robot would be "
@@ -180,7 +180,11 @@ TEST_F(EndToEnd, AMeasurementWithNoMotionOfItsOwnIsRefused) {
             "r.txt:2:14: error: \"10 degrees\" has no motion of its own (no verb, direction or axis): the robot would be "
             "guessing which way; say it, for example \"then turn left 10 degrees\"\n"
             "roll right 7 10 degrees\n"
-            "             ^~~~~~~~~~\n");
+            "             ^~~~~~~~~~\n"
+            "r.txt:3:8: error: \"4\" follows the number \"3\" with nothing between: one motion takes one number (put "
+            "\"then\" and a verb between two)\n"
+            "move 3 4 in the z direction\n"
+            "       ^\n");
   Compiled ok = compile("r.txt", "move 2 in the x direction and 3 in the y direction\ngo forward 2 meters and left 3 meters\n");
   ASSERT_FALSE(ok.diagnostics.has_errors()) << ok.rendered;
   EXPECT_EQ(emit_lf(ok.program),
