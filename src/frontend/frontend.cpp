@@ -228,12 +228,6 @@ bool lacks_what_its_action_needs(const text::Utterance& utterance, const text::C
   return true;
 }
 
-// "go forward 5 meters, 3 meters", "roll right 7 10 degrees": a measurement right after another one, with no
-// verb, direction or axis of its own. The model gave it an axis of its choosing (a sideways move, a roll): a
-// guess that looks right, so it is refused, and so is a number right after another ("move 3 4 in the z
-// direction" rolled 3). The seed's "move s0 in the x direction and s1 in the y direction" names its axis; no
-// utterance of the seed or the generated corpus has the refused shapes but five of the seed's mislabelled
-// "move upwards s2 s2" lines.
 // The unit words the model reads (the text stage writes every unit as one of the seed's).
 bool is_unit_word(std::string_view token) {
   static constexpr std::string_view unit_words[] = {"meters", "meter", "feet",    "foot",   "inches",
@@ -241,6 +235,12 @@ bool is_unit_word(std::string_view token) {
   return std::find(std::begin(unit_words), std::end(unit_words), token) != std::end(unit_words);
 }
 
+// "go forward 5 meters, 3 meters", "roll right 7 10 degrees": a measurement right after another one, with no
+// verb, direction or axis of its own. The model gave it an axis of its choosing (a sideways move, a roll): a
+// guess that looks right, so it is refused, and so is a number right after another ("move 3 4 in the z
+// direction" rolled 3). The seed's "move s0 in the x direction and s1 in the y direction" names its axis; no
+// utterance of the seed or the generated corpus has the refused shapes but five of the seed's mislabelled
+// "move upwards s2 s2" lines. Returns the token of the measurement.
 std::optional<std::size_t> measurement_without_motion(const text::Utterance& utterance, const text::ClauseGroup& group) {
   const std::vector<std::string>& tokens = utterance.tokens;
   for (std::size_t k = group.begin + 1; k < group.end; ++k) {
@@ -249,19 +249,39 @@ std::optional<std::size_t> measurement_without_motion(const text::Utterance& utt
     const text::ExtractedValue& extracted = utterance.values[static_cast<std::size_t>(*value)];
     if (!std::holds_alternative<ast::Number>(extracted.value) || !extracted.direction.empty() || extracted.axis_named)
       continue;
-    if (lf::parse_placeholder(tokens[k - 1])) return k;  // "move 3 4 in the z direction": two numbers, one motion
+    if (lf::parse_placeholder(tokens[k - 1])) return k;  // two numbers, one motion
     std::size_t before = k - 1;
     if (tokens[before] == "and" && before > group.begin) --before;
     if (!lf::parse_placeholder(tokens[before]) && !is_unit_word(tokens[before]) && tokens[before] != "direction")
       continue;
     std::size_t after = k + 1;
     if (after < group.end && is_unit_word(tokens[after])) ++after;
-    if (after + 3 < group.end + 1 && tokens[after] == "in" && tokens[after + 1] == "the" &&
-        tokens[after + 3] == "direction")
+    if (after + 3 < group.end && tokens[after] == "in" && tokens[after + 1] == "the" && tokens[after + 3] == "direction")
       continue;  // "... and s1 in the y direction"
     return k;
   }
   return std::nullopt;
+}
+
+void report_measurement_without_motion(const text::Utterance& utterance, const text::ClauseGroup& group,
+                                       std::size_t measurement, std::string_view line_text, int line,
+                                       DiagnosticList& diagnostics) {
+  text::ByteRange where = utterance.token_sources[measurement];
+  const bool unit_follows = measurement + 1 < group.end && is_unit_word(utterance.tokens[measurement + 1]);
+  if (unit_follows) where.end = std::max(where.end, utterance.token_sources[measurement + 1].end);
+  const std::string said(line_text.substr(where.begin, where.end - where.begin));
+  if (lf::parse_placeholder(utterance.tokens[measurement - 1])) {
+    const text::ByteRange first = utterance.token_sources[measurement - 1];
+    diagnostics.error(range_of(line, where), "\"" + said + "\" follows the number \"" +
+                                                 std::string(line_text.substr(first.begin, first.end - first.begin)) +
+                                                 "\" with nothing between: one motion takes one number (put \"then\" "
+                                                 "and a verb between two)");
+    return;
+  }
+  const bool angle = unit_follows && utterance.tokens[measurement + 1].rfind("degree", 0) == 0;
+  diagnostics.error(range_of(line, where),
+                    "\"" + said + "\" has no motion of its own (no verb, direction or axis): the robot would be "
+                    "guessing which way; say it, for example \"then " + (angle ? "turn left " : "go left ") + said + "\"");
 }
 
 // Every word of a clause must be one the model was trained on (or a value)
@@ -292,25 +312,9 @@ bool check_group(const text::Utterance& utterance, const text::ClauseGroup& grou
     }
   }
   if (unplaced.empty() && has_action && !lacks_what_its_action_needs(utterance, group)) {
-    const std::optional<std::size_t> orphan = measurement_without_motion(utterance, group);
-    if (!orphan) return true;
-    text::ByteRange where = utterance.token_sources[*orphan];
-    const bool unit_follows = *orphan + 1 < group.end && is_unit_word(utterance.tokens[*orphan + 1]);
-    if (unit_follows && utterance.token_sources[*orphan + 1].end > where.end)
-      where.end = utterance.token_sources[*orphan + 1].end;
-    const std::string said(line_text.substr(where.begin, where.end - where.begin));
-    if (lf::parse_placeholder(utterance.tokens[*orphan - 1])) {
-      const text::ByteRange first = utterance.token_sources[*orphan - 1];
-      diagnostics.error(range_of(line, where),
-                        "\"" + said + "\" follows the number \"" +
-                            std::string(line_text.substr(first.begin, first.end - first.begin)) +
-                            "\" with nothing between: one motion takes one number (put \"then\" and a verb between two)");
-      return false;
-    }
-    const bool angle = unit_follows && utterance.tokens[*orphan + 1].rfind("degree", 0) == 0;
-    diagnostics.error(range_of(line, where),
-                      "\"" + said + "\" has no motion of its own (no verb, direction or axis): the robot would be "
-                      "guessing which way; say it, for example \"then " + (angle ? "turn left " : "go left ") + said + "\"");
+    const std::optional<std::size_t> measurement = measurement_without_motion(utterance, group);
+    if (!measurement) return true;
+    report_measurement_without_motion(utterance, group, *measurement, line_text, line, diagnostics);
     return false;
   }
   // "run patrol twice" with no line "patrol: ...".
