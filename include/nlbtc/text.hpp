@@ -142,6 +142,9 @@ std::vector<std::string> action_verbs();
 // "tilt up 30 degrees"); nullopt for any other word. The front end's advice
 // when such a verb comes without a number.
 std::optional<std::string> motion_example(std::string_view verb, std::string_view said);
+// Whether the model reads `token` as a unit: the text stage writes every unit as one of the seed's words
+// ("meters", "feet", "inches", "degrees", "units").
+bool is_unit_token(std::string_view token);
 
 // Adds each error as a diagnostic on `line` of a file (column = offset + 1 +
 // column_offset, for text that starts mid-line).

@@ -228,13 +228,6 @@ bool lacks_what_its_action_needs(const text::Utterance& utterance, const text::C
   return true;
 }
 
-// The unit words the model reads (the text stage writes every unit as one of the seed's).
-bool is_unit_word(std::string_view token) {
-  static constexpr std::string_view unit_words[] = {"meters", "meter", "feet",    "foot",   "inches",
-                                                    "inch",   "degrees", "degree", "units", "unit"};
-  return std::find(std::begin(unit_words), std::end(unit_words), token) != std::end(unit_words);
-}
-
 // "go forward 5 meters, 3 meters", "roll right 7 10 degrees": a measurement right after another one, with no
 // verb, direction or axis of its own. The model gave it an axis of its choosing (a sideways move, a roll): a
 // guess that looks right, so it is refused, and so is a number right after another ("move 3 4 in the z
@@ -252,10 +245,10 @@ std::optional<std::size_t> measurement_without_motion(const text::Utterance& utt
     if (lf::parse_placeholder(tokens[k - 1])) return k;  // two numbers, one motion
     std::size_t before = k - 1;
     if (tokens[before] == "and" && before > group.begin) --before;
-    if (!lf::parse_placeholder(tokens[before]) && !is_unit_word(tokens[before]) && tokens[before] != "direction")
+    if (!lf::parse_placeholder(tokens[before]) && !text::is_unit_token(tokens[before]) && tokens[before] != "direction")
       continue;
     std::size_t after = k + 1;
-    if (after < group.end && is_unit_word(tokens[after])) ++after;
+    if (after < group.end && text::is_unit_token(tokens[after])) ++after;
     if (after + 3 < group.end && tokens[after] == "in" && tokens[after + 1] == "the" && tokens[after + 3] == "direction")
       continue;  // "... and s1 in the y direction"
     return k;
@@ -267,7 +260,7 @@ void report_measurement_without_motion(const text::Utterance& utterance, const t
                                        std::size_t measurement, std::string_view line_text, int line,
                                        DiagnosticList& diagnostics) {
   text::ByteRange where = utterance.token_sources[measurement];
-  const bool unit_follows = measurement + 1 < group.end && is_unit_word(utterance.tokens[measurement + 1]);
+  const bool unit_follows = measurement + 1 < group.end && text::is_unit_token(utterance.tokens[measurement + 1]);
   if (unit_follows) where.end = std::max(where.end, utterance.token_sources[measurement + 1].end);
   const std::string said(line_text.substr(where.begin, where.end - where.begin));
   if (lf::parse_placeholder(utterance.tokens[measurement - 1])) {

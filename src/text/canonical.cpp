@@ -846,6 +846,11 @@ void canonicalize(std::vector<Item>& items, bool placeholders_are_numbers) {
 
 namespace nlbtc::text {
 
+bool is_unit_token(std::string_view token) {
+  return std::any_of(detail::unit_words.begin(), detail::unit_words.end(),
+                     [token](const detail::UnitWord& unit) { return unit.token == token; });
+}
+
 std::optional<std::string> motion_example(std::string_view verb, std::string_view said) {
   for (const detail::Verb& known : detail::verbs) {
     if (known.words != verb) continue;
