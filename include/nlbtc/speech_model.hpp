@@ -5,7 +5,7 @@
 // recognizer: it writes an ARPA n-gram model and a pronunciation dictionary
 // that PocketSphinx (include/nlbtc/speech.hpp) reads.
 //
-//   nlbtc::speech::SpeechModelSources sources = ...;       // files, read by the caller
+//   nlbtc::speech::SpeechModelSources sources = ...;       // corpora and files, read by the caller
 //   nlbtc::speech::SpeechModel model = nlbtc::speech::build_speech_model(sources, schema);
 //   write(model.arpa); write(model.dictionary);
 //
@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "nlbtc/dataset.hpp"
 #include "nlbtc/schema.hpp"
 #include "nlbtc/source.hpp"
 
@@ -77,7 +78,9 @@ std::string guess_pronunciation(const std::string& word, const PronouncingDictio
 std::string british_pronunciation(const std::string& word, const std::string& phones);
 
 struct SpeechModelSources {
-  std::vector<SourceFile> corpora;  // utterance<TAB>LF lines (seed, generated); '#' lines skipped
+  // Utterance / LF examples (seed, generated), read and corrected by the caller (read_corpus, apply_corrections):
+  // a placeholder is filled by the kind of the port its LF gives it, so a mislabelled LF says it wrongly.
+  std::vector<Corpus> corpora;
   SourceFile phrases;               // operator phrase patterns with $CLASS slots, one per line
   SourceFile values;                // "CLASS: value | value" lines ($CLASS allowed inside values)
   std::vector<SourceFile> dictionaries;  // team dictionaries first (they win), then PocketSphinx's cmudict

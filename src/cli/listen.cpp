@@ -8,6 +8,7 @@
 #include <iostream>
 #include <iterator>
 
+#include "nlbtc/eval.hpp"
 #include "nlbtc/io.hpp"
 #include "nlbtc/resources.hpp"
 #include "nlbtc/schema.hpp"
@@ -57,6 +58,8 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
   CLI::App* model = app.add_subcommand(
       "speech-model", "Write the speech recognizer's language model (ARPA) and dictionary beside the model");
   model->add_option("--corpus", m.corpora, "utterance<TAB>LF corpora (placeholders filled by kind)")->capture_default_str();
+  model->add_option("--corrections", m.corrections, "label corrections applied to the first --corpus ('': none)")
+      ->capture_default_str();
   model->add_option("--phrases", m.phrases, "operator phrase patterns")->capture_default_str();
   model->add_option("--values", m.values, "value classes")->capture_default_str();
   model->add_option("--dict", m.dictionaries, "pronouncing dictionaries, the first that has a word wins")
@@ -197,8 +200,18 @@ int run_listen(const ListenCommand& command) {
 
 int run_speech_model(const SpeechModelCommand& command) {
   speech::SpeechModelSources sources;
+  DiagnosticList corpus_diagnostics;
+  int corrections_applied = 0;
   try {
-    for (const std::string& path : command.corpora) sources.corpora.emplace_back(path, read_file(path));
+    for (std::size_t i = 0; i < command.corpora.size(); ++i) {
+      const SourceFile corpus(command.corpora[i], read_file(command.corpora[i]));
+      const bool corrected = i == 0 && !command.corrections.empty();
+      const std::optional<SourceFile> corrections =
+          corrected ? std::optional<SourceFile>(SourceFile(command.corrections, read_file(command.corrections)))
+                    : std::nullopt;
+      sources.corpora.push_back(eval::read_corrected_corpus(corpus, corrections ? &*corrections : nullptr,
+                                                            corpus_diagnostics, corrected ? &corrections_applied : nullptr));
+    }
     sources.phrases = SourceFile(command.phrases, read_file(command.phrases));
     sources.values = SourceFile(command.values, read_file(command.values));
     for (const std::string& path : command.dictionaries) sources.dictionaries.emplace_back(path, read_file(path));
@@ -207,6 +220,11 @@ int run_speech_model(const SpeechModelCommand& command) {
                  "\n(the defaults are paths in the source tree: run from there, or name the files)");
     return kExitUsage;
   }
+  std::cerr << render_all(corpus_diagnostics);
+  if (corpus_diagnostics.has_errors()) return kExitInputErrors;
+  if (!command.corrections.empty() && !command.corpora.empty())
+    std::cerr << "nlbtc: " << command.corrections << ": applied " << corrections_applied << " corrections to "
+              << command.corpora.front() << "\n";
   sources.order = command.order;
   sources.british_variants = command.british_variants;
   sources.samples_per_corpus_line = command.samples_per_line;

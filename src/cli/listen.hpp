@@ -42,6 +42,9 @@ struct ListenCommand {
 
 struct SpeechModelCommand {
   std::vector<std::string> corpora = {"data/seed/train_data.txt", "data/generated/train.tsv"};
+  // Applied to the first corpus, as `nlbtc train --corrections` to --train: a mislabelled LF gives its placeholder
+  // the wrong kind (the seed's "say s3" labelled as a bring was said "say the small net"). Empty: none.
+  std::string corrections = "data/corrections/train.tsv";
   std::string phrases = "data/speech/phrases.txt";
   std::string values = "data/speech/values.txt";
   std::vector<std::string> dictionaries = {"data/speech/names.dict",

@@ -6,7 +6,7 @@
 #                       it the library still builds and Recognizer::load says what to install.
 add_library(nlbtc_speech_model language_model.cpp numbers.cpp pronounce.cpp training_text.cpp)
 target_include_directories(nlbtc_speech_model PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(nlbtc_speech_model PUBLIC nlbtc_schema nlbtc_diagnostics PRIVATE nlbtc_warnings)
+target_link_libraries(nlbtc_speech_model PUBLIC nlbtc_dataset nlbtc_schema nlbtc_diagnostics PRIVATE nlbtc_warnings)
 
 option(NLBTC_SPEECH "Recognize speech (nlbtc listen) when PocketSphinx is installed" ON)
 find_package(PkgConfig REQUIRED)

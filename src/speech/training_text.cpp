@@ -201,14 +201,11 @@ std::vector<WeightedSentence> speech_training_text(const SpeechModelSources& sou
       throw SpeechModelError(sources.values.name() + ": error: the value class " + needed +
                              " is not defined (corpus placeholders are filled from it)");
   std::vector<WeightedSentence> out;
-  for (const SourceFile& corpus : sources.corpora) {
-    std::istringstream in(corpus.text());
-    for (std::string line; std::getline(in, line);) {
-      if (line.empty() || line[0] == '#') continue;
-      const std::size_t tab = line.find('\t');
-      const std::vector<std::string> lf = split_words(tab == std::string::npos ? "" : line.substr(tab + 1));
+  for (const Corpus& corpus : sources.corpora) {
+    for (const Example& example : corpus.examples) {
+      const std::vector<std::string> lf = split_words(example.logical_form);
       std::vector<std::string> pattern;
-      for (const std::string& w : normalized_words(line.substr(0, tab))) {
+      for (const std::string& w : normalized_words(example.utterance)) {
         if (is_index_token(w, 's')) {
           std::string kind = placeholder_class(lf, w, schema);
           // The corpora write "grab s0" where an operator says "grab the net": without the article the LM

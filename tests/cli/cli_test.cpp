@@ -617,3 +617,42 @@ TEST_F(Cli, EvalSaysWhenItHasNoGrammarForACorpus) {
                                "unconstrained\n");
   EXPECT_TRUE(evaluated.out.starts_with("exact match: ")) << evaluated.out;
 }
+
+// The speech LM fills a corpus placeholder by the kind of the port its LF gives it, so a mislabelled LF says it
+// wrongly: the seed's "say s3" labelled as a bring was said "say the small net". `nlbtc speech-model` applies the
+// label corrections to its first corpus, as `nlbtc train --corrections` does, and reports one that does not match.
+TEST_F(Cli, SpeechModelAppliesTheLabelCorrectionsToItsFirstCorpus) {
+  const std::string corpus = write("seed.tsv", "say s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n");
+  const std::string values = write("values.txt",
+                                   "MESSAGE: hello\nOBJECT: net\nROUTINE: patrol\nOBJECT_SAID: the $OBJECT\nOBJECT_LEAD: the\n");
+  const std::string phrases = write("phrases.txt", "");
+  const std::string dict = write("d.dict", "say S EY\nhello HH AH L OW\nthe DH AH\nnet N EH T\npatrol P AH T R OW L\n");
+  const std::string flags = "speech-model --corpus " + corpus + " --phrases " + phrases + " --values " + values +
+                            " --dict " + dict + " --samples-per-line 1 --no-british-variants";
+  const std::string corrections = write("fix.tsv",
+                                        "1\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\t"
+                                        "( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )\tsaid, not grabbed\n");
+  RunResult r = run(flags + " --corrections " + corrections + " -o " + path("lm"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(corrections + ": applied 1 corrections to " + corpus), std::string::npos) << r.err;
+  std::string lm = nlbtc::read_file(path("lm.lm"));
+  EXPECT_NE(lm.find("\tsay hello\t"), std::string::npos) << lm;
+  EXPECT_EQ(lm.find("net"), std::string::npos) << lm;
+
+  r = run(flags + " --corrections '' -o " + path("lm"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  lm = nlbtc::read_file(path("lm.lm"));
+  EXPECT_NE(lm.find("\tsay the\t"), std::string::npos) << lm;
+  EXPECT_EQ(lm.find("hello"), std::string::npos) << lm;
+
+  const std::string stale = write("stale.tsv",
+                                  "1\t( seq ( find ( val lambda ( $0 ( s0 ) ) ) ) )\t"
+                                  "( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )\tsaid\n");
+  r = run(flags + " --corrections " + stale + " -o " + path("stale"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(stale + ":1:1: error: published LF of line 1 does not match: file has \"( seq ( grab ( val "
+                       "lambda ( $0 ( s0 ) ) ) ) )\"\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("stale.lm")));
+}

@@ -201,13 +201,20 @@ Schema shipped_schema() {
   return schema ? *schema : Schema{};
 }
 
+// A corpus as the caller reads it (nlbtc speech-model: read_corpus, then the corrections).
+Corpus corpus_of(const std::string& name, const std::string& text) {
+  DiagnosticList diagnostics;
+  Corpus corpus = read_corpus(SourceFile(name, text), diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << render_all(diagnostics);
+  return corpus;
+}
+
 SpeechModelSources tiny_sources() {
   SpeechModelSources sources;
-  sources.corpora.emplace_back("corpus.tsv",
-                               "# comment\n"
-                               "move s0 feet in the x direction\t( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )\n"
-                               "say s0 then find s1\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( find ( val lambda ( $1 ( s1 ) ) ) ) )\n"
-                               "run r0 3 times\t( seq ( repeat 3 ( run r0 ) ) )\n");
+  sources.corpora.push_back(corpus_of("corpus.tsv",
+                                      "move s0 feet in the x direction\t( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )\n"
+                                      "say s0 then find s1\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) ( find ( val lambda ( $1 ( s1 ) ) ) ) )\n"
+                                      "run r0 3 times\t( seq ( repeat 3 ( run r0 ) ) )\n"));
   sources.phrases = SourceFile("phrases.txt", "# comment\n$VERB the $OBJECT\n");
   sources.values = SourceFile("values.txt",
                               "MESSAGE: hello there\nOBJECT: red box\nROUTINE: patrol\nVERB: grab | clean\n");
@@ -238,10 +245,10 @@ TEST(TrainingText, PlaceholdersFilledByTheirPortsKind) {
 
 TEST(TrainingText, AnObjectPlaceholderIsSaidWithAnArticleUnlessAWordLeadsIt) {
   SpeechModelSources sources = tiny_sources();
-  sources.corpora = {SourceFile("corpus.tsv",
-                                "grab s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
-                                "grab item s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
-                                "say s0\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )\n")};
+  sources.corpora = {corpus_of("corpus.tsv",
+                               "grab s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
+                               "grab item s0\t( seq ( grab ( val lambda ( $0 ( s0 ) ) ) ) )\n"
+                               "say s0\t( seq ( say ( words lambda ( $0 ( s0 ) ) ) ) )\n")};
   sources.phrases = SourceFile("phrases.txt", "");
   sources.samples_per_corpus_line = 1;
   auto lines_of = [&] {
@@ -262,7 +269,7 @@ TEST(TrainingText, Deterministic) {
 
 TEST(TrainingText, CorpusUtterancesWithUnknownWordsAreLeftOut) {
   SpeechModelSources sources = tiny_sources();
-  sources.corpora.emplace_back("typos.tsv", "mvoe the box\t( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )\n");
+  sources.corpora.push_back(corpus_of("typos.tsv", "mvoe the box\t( seq ( move ( x lambda ( $0 ( s0 ) ) ) ) )\n"));
   sources.dictionaries.emplace_back("d.dict", "move M UW V\n");
   const SpeechModel model = build_speech_model(sources, shipped_schema());
   EXPECT_EQ(model.dropped_utterances, 4u);  // every corpus line has a word d.dict lacks
