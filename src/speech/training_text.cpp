@@ -52,6 +52,21 @@ bool is_index_token(std::string_view w, char prefix) {
 // A value class is a list of alternatives, each a list of words and $CLASS references.
 using Alternatives = std::vector<std::vector<std::string>>;
 
+// A value's weight, written last ("go *4": drawn four times as often as a value without one), taken off `words`;
+// `column` is where its '*' stands.
+std::size_t take_weight(std::vector<std::string>& words, const SourceFile& values, int line, int column) {
+  if (words.empty() || words.back()[0] != '*') return 1;
+  const std::string& mark = words.back();
+  std::size_t weight = 0;
+  const bool digits = mark.size() > 1 && mark.size() <= 4 &&
+                      std::all_of(mark.begin() + 1, mark.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  if (digits) weight = std::stoul(mark.substr(1));
+  if (weight < 1 || weight > 100)
+    throw SpeechModelError(located(values, line, column, "expected a weight *N with N from 1 to 100, found '" + mark + "'"));
+  words.pop_back();
+  return weight;
+}
+
 class Filler {
  public:
   Filler(const SourceFile& values, std::uint64_t seed) : rng_(seed) {
@@ -71,10 +86,13 @@ class Filler {
       std::size_t at = 0;
       while (at <= rest.size()) {
         const std::size_t bar = std::min(rest.find('|', at), rest.size());
-        std::vector<std::string> words = split_words(std::string_view(rest).substr(at, bar - at));
-        if (words.empty())
-          throw SpeechModelError(located(values, number, static_cast<int>(colon + 2 + at), "empty value in class " + name));
-        alternatives.push_back(std::move(words));
+        const std::string_view value = std::string_view(rest).substr(at, bar - at);
+        std::vector<std::string> words = split_words(value);
+        const int column = static_cast<int>(colon + 2 + at);
+        const std::size_t weight = take_weight(words, values, number, column + static_cast<int>(value.rfind('*')));
+        if (words.empty()) throw SpeechModelError(located(values, number, column, "empty value in class " + name));
+        // Drawn uniformly from the list, so a value of weight N is listed N times.
+        alternatives.insert(alternatives.end(), weight, words);
         at = bar + 1;
       }
     }

@@ -137,10 +137,11 @@ TEST_F(ServerTranscribe, LowConfidenceIs422WithTheWordsHeard) {
   options.min_confidence = 1.0;
   strict.recognizer = std::make_shared<const speech::Recognizer>(speech::Recognizer::load(options));
   RunningServer s({}, strict);
-  const Answer a = transcribe(s, said("go forward five meters"));
+  // Heard word for word, 91% sure (stop 26's LM hears "go forward five meters", used until then, 100% sure).
+  const Answer a = transcribe(s, said("go forward two meters"));
   EXPECT_EQ(a.status, 422) << a.raw;
   EXPECT_EQ(a.body["hearing"], "low_confidence");
-  EXPECT_EQ(a.body["heard"], "go forward five meters");  // shown to the user, who may use it anyway
+  EXPECT_EQ(a.body["heard"], "go forward two meters");  // shown to the user, who may use it anyway
   EXPECT_EQ(a.body["error"].get<std::string>().substr(0, 35), "not sure what was said (confidence ") << a.raw;
   EXPECT_TRUE(a.body["error"].get<std::string>().ends_with("%, below 100%); say it again")) << a.raw;
 }

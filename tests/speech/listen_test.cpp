@@ -118,13 +118,15 @@ TEST_F(Listen, ABritishVoiceIsHeardThroughTheBritishPronunciations) {
 }
 
 // espeak-ng's default voice is a formant synthesizer: no noise at all between its harmonics, unlike any
-// recording the acoustic model was trained on. Heard as it is, this command was "go grab three feet" (a tree
-// grabbing an object named "3 feet"); with the noise floor listen adds (with_noise_floor) it is heard right.
+// recording the acoustic model was trained on. Heard as it is, this command is "do loop two meters", 66% sure
+// (a tree moving 2 m in z); with the noise floor listen adds (with_noise_floor) it is heard right. (Until stop
+// 26 the recording was "go back three feet", heard "go grab three feet"; the LM that weighs "go" and "back"
+// as operators use them hears that one right without the floor.)
 TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
-  const std::string wav = say("go back three feet", "en-us", 155);
-  expect_heard(wav, "go back three feet", "( seq ( move ( back lambda ( $0 ( 3 ft ) ) ) ) )\n");
+  const std::string wav = say("move left two meters", "en-us", 155);
+  expect_heard(wav, "move left two meters", "( seq ( move ( left lambda ( $0 ( 2 m ) ) ) ) )\n");
   const RunResult without = listen(wav + " --noise-floor 0 --emit lf");
-  EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: go back three feet") << without.err;
+  EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: move left two meters") << without.err;
 }
 
 // A female formant voice (en-us+f3): its formants sit higher than those of the acoustic model's speakers, and

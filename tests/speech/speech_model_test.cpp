@@ -307,6 +307,38 @@ TEST(TrainingText, MalformedValuesAndPhrasesAreLocatedErrors) {
   sources = tiny_sources();
   sources.values = SourceFile("values.txt", "OBJECT: box\nROUTINE: patrol\n");
   EXPECT_THROW((void)speech_training_text(sources, schema), SpeechModelError);  // MESSAGE missing
+  for (const char* weight : {"*0", "*x", "*101", "*"}) {
+    sources = tiny_sources();
+    sources.values = SourceFile("values.txt", "MESSAGE: hi\nVERB: grab | clean " + std::string(weight) + "\n");
+    try {
+      (void)speech_training_text(sources, schema);
+      ADD_FAILURE() << "no error for " << weight;
+    } catch (const SpeechModelError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "values.txt:2:20: error: expected a weight *N with N from 1 to 100, found '" + std::string(weight) + "'");
+    }
+  }
+}
+
+// The operators' common words are drawn more often than their rarer synonyms ("go *4 | strafe"): "go" was 1 of 13
+// motion verbs, and the LM held "roll left" 20 times likelier than "go left" (bench/speech/README.md).
+TEST(TrainingText, AWeightedValueIsDrawnAsIfListedThatManyTimes) {
+  const Schema schema = shipped_schema();
+  SpeechModelSources weighted = tiny_sources();
+  weighted.values = SourceFile("values.txt", "MESSAGE: hello there\nOBJECT: red box\nROUTINE: patrol\nVERB: grab *3 | clean\n");
+  weighted.samples_per_phrase = 400;
+  SpeechModelSources listed = weighted;
+  listed.values = SourceFile("values.txt", "MESSAGE: hello there\nOBJECT: red box\nROUTINE: patrol\nVERB: grab | grab | grab | clean\n");
+  const std::vector<WeightedSentence> text = speech_training_text(weighted, schema);
+  const std::vector<WeightedSentence> expected = speech_training_text(listed, schema);
+  ASSERT_EQ(text.size(), expected.size());
+  std::size_t grabs = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    EXPECT_EQ(joined(text[i]), joined(expected[i]));
+    grabs += joined(text[i]) == "grab the red box";
+  }
+  EXPECT_GT(grabs, 250u);  // about 300 of the 400 fillings of "$VERB the $OBJECT"
+  EXPECT_LT(grabs, 350u);
 }
 
 TEST(SpeechModelPaths, BesideTheModel) {
