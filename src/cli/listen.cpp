@@ -205,12 +205,12 @@ int run_speech_model(const SpeechModelCommand& command) {
   try {
     for (std::size_t i = 0; i < command.corpora.size(); ++i) {
       const SourceFile corpus(command.corpora[i], read_file(command.corpora[i]));
-      const bool corrected = i == 0 && !command.corrections.empty();
-      const std::optional<SourceFile> corrections =
-          corrected ? std::optional<SourceFile>(SourceFile(command.corrections, read_file(command.corrections)))
-                    : std::nullopt;
-      sources.corpora.push_back(eval::read_corrected_corpus(corpus, corrections ? &*corrections : nullptr,
-                                                            corpus_diagnostics, corrected ? &corrections_applied : nullptr));
+      if (i == 0 && !command.corrections.empty()) {
+        const SourceFile corrections(command.corrections, read_file(command.corrections));
+        sources.corpora.push_back(eval::read_corrected_corpus(corpus, &corrections, corpus_diagnostics, &corrections_applied));
+      } else {
+        sources.corpora.push_back(eval::read_corrected_corpus(corpus, nullptr, corpus_diagnostics));
+      }
     }
     sources.phrases = SourceFile(command.phrases, read_file(command.phrases));
     sources.values = SourceFile(command.values, read_file(command.values));

@@ -52,11 +52,13 @@ bool is_index_token(std::string_view w, char prefix) {
 // A value class is a list of alternatives, each a list of words and $CLASS references.
 using Alternatives = std::vector<std::vector<std::string>>;
 
-// A value's weight, written last ("go *4": drawn four times as often as a value without one), taken off `words`;
-// `column` is where its '*' stands.
-std::size_t take_weight(std::vector<std::string>& words, const SourceFile& values, int line, int column) {
+// A value's weight, written last ("go *4": drawn four times as often as a value without one), taken off `words`
+// (the words of `value`, which starts at `column` of `line`).
+std::size_t take_weight(std::vector<std::string>& words, std::string_view value, const SourceFile& values, int line,
+                        int column) {
   if (words.empty() || words.back()[0] != '*') return 1;
   const std::string& mark = words.back();
+  column += static_cast<int>(value.rfind('*'));
   std::size_t weight = 0;
   const bool digits = mark.size() > 1 && mark.size() <= 4 &&
                       std::all_of(mark.begin() + 1, mark.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
@@ -89,7 +91,7 @@ class Filler {
         const std::string_view value = std::string_view(rest).substr(at, bar - at);
         std::vector<std::string> words = split_words(value);
         const int column = static_cast<int>(colon + 2 + at);
-        const std::size_t weight = take_weight(words, values, number, column + static_cast<int>(value.rfind('*')));
+        const std::size_t weight = take_weight(words, value, values, number, column);
         if (words.empty()) throw SpeechModelError(located(values, number, column, "empty value in class " + name));
         // Drawn uniformly from the list, so a value of weight N is listed N times.
         alternatives.insert(alternatives.end(), weight, words);
