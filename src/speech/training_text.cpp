@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "nlbtc/speech_model.hpp"
@@ -274,11 +275,10 @@ SpeechModel build_speech_model(const SpeechModelSources& sources, const Schema& 
       speech_training_text(sources, schema, &dictionary, &model.dropped_utterances);
   model.sentences = text.size();
   model.arpa = witten_bell_arpa(text, sources.order);
-  std::map<std::string, int> vocabulary;
-  for (const WeightedSentence& s : text)
-    for (const std::string& w : s.words) vocabulary[w] = 1;
+  std::set<std::string> vocabulary;
+  for (const WeightedSentence& s : text) vocabulary.insert(s.words.begin(), s.words.end());
   model.vocabulary_size = vocabulary.size();
-  for (const auto& [word, unused] : vocabulary) {
+  for (const std::string& word : vocabulary) {
     std::vector<std::string> pronunciations;
     if (const std::vector<std::string>* known = dictionary.find(word)) {
       pronunciations = *known;
