@@ -110,6 +110,9 @@ struct TrainOptions {
   // nothing); the average, not the last weights, is what a dev set scores and
   // what is kept. Its span is about 1 / (1 - decay) batches. 0: off.
   double average_decay = 0.0;
+  // Label smoothing: the loss's target puts this share of its mass evenly on
+  // every output token and the rest on the right one. 0: plain cross-entropy.
+  double label_smoothing = 0.0;
   std::uint64_t seed = 1;
   int threads = 2;                    // data-parallel workers per batch
   int eval_every = 1;                 // epochs between dev evaluations (with a dev set)

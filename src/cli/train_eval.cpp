@@ -353,6 +353,10 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
                   "Keep an exponential moving average of the weights with this decay, updated after every batch; "
                   "the average is what a dev set scores and what is saved (0: off; recorded in the model)")
       ->capture_default_str();
+  sub->add_option("--label-smoothing", c.label_smoothing,
+                  "Train towards a target that puts this share of its mass evenly on every output token and the "
+                  "rest on the right one (0: plain cross-entropy; recorded in the model)")
+      ->capture_default_str();
   sub->add_option("--recombine", c.recombine,
                   "Data recombination for a corpus of s-expression forms with anonymized entities: add this many "
                   "new pairs per training pair, each an example with an entity replaced by a whole phrase of its "
@@ -498,6 +502,7 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.unk_rate = c.unk_rate;
   o.unk_max_count = c.unk_max_count;
   o.average_decay = c.average_decay;
+  o.label_smoothing = c.label_smoothing;
   o.seed = c.seed;
   o.threads = c.threads;
   o.eval_every = c.eval_every;
@@ -549,6 +554,7 @@ int run_train(const TrainCommand& c) {
     if (o.ensemble > 1) std::cerr << ", an ensemble of " << o.ensemble;
     if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
     if (o.average_decay > 0) std::cerr << ", weights averaged (decay " << o.average_decay << ")";
+    if (o.label_smoothing > 0) std::cerr << ", label smoothing " << o.label_smoothing;
     std::cerr << "\n";
   }
   const auto start = std::chrono::steady_clock::now();

@@ -42,6 +42,7 @@ struct TrainCommand {
   double unk_rate = 0;      // source-word dropout to <unk> (issue 14)
   int unk_max_count = 1;
   double average_decay = 0;  // Polyak averaging of the weights (issue 14); 0: off
+  double label_smoothing = 0;  // share of the loss's target spread evenly over the output tokens; 0: off
   // Recombined pairs per training pair (data recombination, issue 14): +31 of 600 on GeoQuery's 5-fold CV,
   // ahead in every fold (README); the robot corpus gets none (its forms are robot LFs). 0: off.
   double recombine = 1;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "packed_matrix.hpp"
@@ -613,7 +614,10 @@ void combine_backward(const ConstMatMap<T>& ws, const ConstMatMap<T>& wc, const 
 
 // logits = w h + b; loss = sum over columns with weight(j) > 0 of
 // -weight(j) * log softmax(logits)[target(j)]. Returns the loss; d_h gets its
-// gradient, g_w / g_b accumulate.
+// gradient, g_w / g_b accumulate. With label smoothing e > 0 the target is
+// (1 - e) on target(j) plus e spread evenly over the whole vocabulary, so the
+// column's loss is -weight(j) * ((1 - e) log p(target) + e * mean log p)
+// (Szegedy et al. 2016): a model is never rewarded for being certain.
 template <class T>
 struct OutputCache {
   Mat<T> probs;  // V x n
@@ -663,7 +667,8 @@ template <class T>
 T softmax_xent_forward_backward(const ConstMatMap<T>& w, const ConstMatMap<T>& bias, const Mat<T>& h,
                                 Eigen::Index n, const std::vector<int>& targets, const std::vector<T>& weight,
                                 OutputCache<T>& c, MatMap<T>& g_w, MatMap<T>& g_b, Mat<T>& d_h,
-                                CopyLoss<T>* copy = nullptr) {
+                                std::type_identity_t<CopyLoss<T>>* copy = nullptr,
+                                std::type_identity_t<T> label_smoothing = 0) {
   reserve(c.probs, w.rows(), n);
   if (copy) {
     reserve(copy->d_gate_logit, 1, n);
@@ -682,12 +687,23 @@ T softmax_xent_forward_backward(const ConstMatMap<T>& w, const ConstMatMap<T>& b
       continue;
     }
     const T best = p.col(j).maxCoeff();
+    const T logit_sum = label_smoothing > 0 ? p.col(j).sum() : T(0);
     p.col(j).array() = (p.col(j).array() - best).exp();
     const T sum = p.col(j).sum();
     p.col(j) /= sum;
     const int y = targets[static_cast<std::size_t>(j)];
     if (copy) {
       copy_mixture_column(*copy, j, y, wj, p, loss);
+      continue;
+    }
+    if (label_smoothing > 0) {
+      const T vocabulary = static_cast<T>(p.rows());
+      const T mean_log_p = logit_sum / vocabulary - best - std::log(sum);
+      loss -= wj * ((T(1) - label_smoothing) * std::log(std::max(p(y, j), std::numeric_limits<T>::min())) +
+                    label_smoothing * mean_log_p);
+      p.col(j) *= wj;  // w * (p - target distribution)
+      p(y, j) -= wj * (T(1) - label_smoothing);
+      p.col(j).array() -= wj * label_smoothing / vocabulary;
       continue;
     }
     loss -= wj * std::log(std::max(p(y, j), std::numeric_limits<T>::min()));

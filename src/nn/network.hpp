@@ -191,6 +191,7 @@ struct Batch {
   std::vector<int> tgt_out;  // tgt_steps * size
   Mat<T> tgt_mask;           // tgt_steps x size
   std::vector<T> tgt_weight; // per column: mask * loss scale
+  T label_smoothing = 0;     // the loss's target puts this much of its mass evenly on every token
   // With copy: src_steps * size, the target id each source token copies to (-1: none).
   std::vector<int> src_copy;
 };
@@ -463,7 +464,7 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
     d_copy_attention = &ws.d_copy_attention;
   } else {
     loss = softmax_xent_forward_backward(w.out_w, w.out_b, output_input, ny, batch.tgt_out, batch.tgt_weight,
-                                         ws.output, g.out_w, g.out_b, ws.d_combined);
+                                         ws.output, g.out_w, g.out_b, ws.d_combined, nullptr, batch.label_smoothing);
   }
 
   // Backward.

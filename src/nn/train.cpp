@@ -197,6 +197,9 @@ void validate(const TrainOptions& o) {
   require(o.unk_rate >= 0 && o.unk_rate < 1, "--unk-rate must be in [0, 1)");
   require(o.unk_max_count >= 1, "--unk-max-count must be >= 1");
   require(o.average_decay >= 0 && o.average_decay < 1, "--average-decay must be in [0, 1)");
+  require(o.label_smoothing >= 0 && o.label_smoothing < 1, "--label-smoothing must be in [0, 1)");
+  // The copy mixture's loss has no smoothed form here; refusing beats silently ignoring the flag.
+  require(o.label_smoothing == 0 || !o.model.copy, "--label-smoothing cannot be combined with --copy");
 }
 
 }  // namespace
@@ -232,7 +235,10 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& originals, const st
   detail::FloatBuffer grad(n_params), mean_square(n_params, 0.0f);
 
   const int threads = options.threads;
-  for (Worker& w : workers) w.grad.assign(n_params, 0.0f);
+  for (Worker& w : workers) {
+    w.grad.assign(n_params, 0.0f);
+    w.batch.label_smoothing = static_cast<float>(options.label_smoothing);
+  }
   // Copy only: the target id of every source word (-1: none).
   std::vector<int> copy_of_source;
   if (shapes.copy)
@@ -515,6 +521,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
     meta += "unk_rate=" + std::to_string(options.unk_rate) + "\nunk_max_count=" +
             std::to_string(options.unk_max_count) + "\n";
   if (options.average_decay > 0) meta += "average_decay=" + std::to_string(options.average_decay) + "\n";
+  if (options.label_smoothing > 0) meta += "label_smoothing=" + std::to_string(options.label_smoothing) + "\n";
   meta += "lr=" + std::to_string(options.learning_rate) + "\n";
   if (members > 1) meta += "ensemble=" + std::to_string(members) + "\n";
   if (held_out > 0) meta += "auto_dev=" + std::to_string(options.auto_dev) + "\n";

@@ -475,9 +475,9 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   EXPECT_EQ(bad.err, "nlbtc: error: --budget: expected seconds (600, 90s), minutes (10m) or hours (1h), found '10x'\n");
 }
 
-// Source-word dropout to <unk> and averaging of the weights (issue 14): recorded in the model only when on; bad
-// values are usage errors and write nothing.
-TEST_F(Cli, TrainRecordsTheUnknownWordRateAndTheAverageDecayAndRefusesBadValues) {
+// Source-word dropout to <unk>, averaging of the weights and label smoothing (issue 14): recorded in the model only
+// when on; bad values are usage errors and write nothing.
+TEST_F(Cli, TrainRecordsTheUnknownWordRateTheAverageDecayAndLabelSmoothingAndRefusesBadValues) {
   const std::string train = write("geo.tsv",
                                   "what is the capital of s0\t( capital:c s0 )\n"
                                   "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
@@ -489,6 +489,10 @@ TEST_F(Cli, TrainRecordsTheUnknownWordRateAndTheAverageDecayAndRefusesBadValues)
   const RunResult averaged = run(base + " --out " + path("a.nlbtc") + " --average-decay 0.998");
   ASSERT_EQ(averaged.exit_code, 0) << averaged.err;
   EXPECT_NE(nlbtc::read_file(path("a.nlbtc")).find("\naverage_decay=0.998000\n"), std::string::npos);
+  EXPECT_EQ(nlbtc::read_file(path("a.nlbtc")).find("label_smoothing"), std::string::npos);
+  const RunResult smoothed = run(base + " --out " + path("s.nlbtc") + " --label-smoothing 0.1");
+  ASSERT_EQ(smoothed.exit_code, 0) << smoothed.err;
+  EXPECT_NE(nlbtc::read_file(path("s.nlbtc")).find("\nlabel_smoothing=0.100000\n"), std::string::npos);
 
   const std::pair<std::string, std::string> bad[] = {
       {"--unk-rate 1", "--unk-rate must be in [0, 1)"},
@@ -496,6 +500,8 @@ TEST_F(Cli, TrainRecordsTheUnknownWordRateAndTheAverageDecayAndRefusesBadValues)
       {"--unk-max-count 0", "--unk-max-count must be >= 1"},
       {"--average-decay 1", "--average-decay must be in [0, 1)"},
       {"--average-decay=-0.5", "--average-decay must be in [0, 1)"},
+      {"--label-smoothing 1", "--label-smoothing must be in [0, 1)"},
+      {"--label-smoothing 0.1 --copy", "--label-smoothing cannot be combined with --copy"},
   };
   for (const auto& [flags, message] : bad) {
     const RunResult r = run(base + " --out " + path("bad.nlbtc") + " " + flags);

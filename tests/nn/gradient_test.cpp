@@ -308,28 +308,44 @@ TEST(GradientCheck, AttentionalHiddenLayer) {
   expect_gradient("combine context", c.data(), c.size(), as_vector(dc, n), loss);
 }
 
-TEST(GradientCheck, OutputSoftmaxCrossEntropy) {
+// The output layer's loss is checked against its definition, the cross-entropy
+// against (1 - e) on the target plus e spread over the vocabulary (e = 0:
+// plain cross-entropy), and its gradients against that loss.
+void check_output_softmax(double smoothing) {
   Rng rng;
   const Eigen::Index V = 6, H = 4, n = 5;
   M w = rng.matrix(V, H), b = rng.matrix(V, 1), h = rng.matrix(H, n, 1.0);
   const std::vector<int> targets = {0, 5, 2, 2, 4};
   const std::vector<double> weight = {0.5, 0.5, 0.0, 0.5, 0.5};  // column 2 is padding
   auto cmap = [](const M& m) { return ConstMatMap<double>(m.data(), m.rows(), m.cols()); };
-  auto loss = [&] {
-    OutputCache<double> cache;
-    M gw = M::Zero(V, H), gb = M::Zero(V, 1), dh;
-    MatMap<double> mw(gw.data(), V, H), mb(gb.data(), V, 1);
-    return softmax_xent_forward_backward(cmap(w), cmap(b), h, n, targets, weight, cache, mw, mb, dh);
-  };
   OutputCache<double> cache;
   M gw = M::Zero(V, H), gb = M::Zero(V, 1), dh;
-  MatMap<double> mw(gw.data(), V, H), mb(gb.data(), V, 1);
-  softmax_xent_forward_backward(cmap(w), cmap(b), h, n, targets, weight, cache, mw, mb, dh);
-  expect_gradient("output w", w.data(), w.size(), as_vector(gw, H), loss);
-  expect_gradient("output b", b.data(), b.size(), as_vector(gb, 1), loss);
-  expect_gradient("output input", h.data(), h.size(), as_vector(dh, n), loss);
-  EXPECT_EQ(dh.col(2).norm(), 0.0);
+  auto run = [&] {
+    gw.setZero();
+    gb.setZero();
+    MatMap<double> mw(gw.data(), V, H), mb(gb.data(), V, 1);
+    return softmax_xent_forward_backward(cmap(w), cmap(b), h, n, targets, weight, cache, mw, mb, dh, nullptr,
+                                         smoothing);
+  };
+  double expected = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::VectorXd logits = w * h.col(j) + b.col(0);
+    const Eigen::VectorXd log_p = logits.array() - std::log(logits.array().exp().sum());
+    for (Eigen::Index k = 0; k < V; ++k) {
+      const double target = (k == targets[static_cast<std::size_t>(j)] ? 1 - smoothing : 0.0) + smoothing / V;
+      expected -= weight[static_cast<std::size_t>(j)] * target * log_p(k);
+    }
+  }
+  EXPECT_NEAR(run(), expected, 1e-12);
+  const M grad_w = gw, grad_b = gb, grad_h = dh;
+  expect_gradient("output w", w.data(), w.size(), as_vector(grad_w, H), run);
+  expect_gradient("output b", b.data(), b.size(), as_vector(grad_b, 1), run);
+  expect_gradient("output input", h.data(), h.size(), as_vector(grad_h, n), run);
+  EXPECT_EQ(grad_h.col(2).norm(), 0.0);
 }
+
+TEST(GradientCheck, OutputSoftmaxCrossEntropy) { check_output_softmax(0.0); }
+TEST(GradientCheck, OutputSoftmaxCrossEntropyWithLabelSmoothing) { check_output_softmax(0.1); }
 
 // The copy mechanism's gate: its logit is linear in the decoder state, the
 // context and the input token's embedding.
@@ -408,7 +424,7 @@ TEST(GradientCheck, CopyMixedDistribution) {
 
 // The whole model on a tiny padded batch, dropout masks fixed.
 void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1, Cell cell = Cell::gru,
-                       bool input_feeding = false, bool copy = false) {
+                       bool input_feeding = false, bool copy = false, double label_smoothing = 0) {
   Rng rng;
   const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell, input_feeding, copy};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
@@ -424,6 +440,7 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
   batch.tgt_mask = M::Ones(4, 2);
   batch.tgt_mask(3, 1) = 0;
   batch.tgt_weight = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.0};
+  batch.label_smoothing = label_smoothing;
   // Source 4 copies to target 5, source 5 to target 7: item 1's first target
   // (7) and item 0's second (5) can be copied, the others only generated.
   if (copy) batch.src_copy = {5, -1, 7, 7, -1, -1};
@@ -454,7 +471,8 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
   };
   const std::string what = std::string(bidirectional ? "bidirectional" : "unidirectional") + " model, " +
                            std::to_string(layers) + " layers" + (cell == Cell::lstm ? ", LSTM" : ", GRU") +
-                           (input_feeding ? ", input feeding" : "") + (copy ? ", copy" : "");
+                           (input_feeding ? ", input feeding" : "") + (copy ? ", copy" : "") +
+                           (label_smoothing > 0 ? ", label smoothing" : "");
   expect_gradient(what.c_str(), params.data(), params.size(), grad, loss);
 }
 
@@ -485,6 +503,11 @@ TEST(GradientCheck, WholeModelInputFeedingGruUnidirectionalTwoLayers) {
   check_whole_model(false, false, 2, Cell::gru, true);
 }
 TEST(GradientCheck, WholeModelInputFeedingLstmThreeLayers) { check_whole_model(true, false, 3, Cell::lstm, true); }
+// Label smoothing reaches every parameter through the output layer's gradient.
+TEST(GradientCheck, WholeModelLstmLabelSmoothing) { check_whole_model(true, true, 1, Cell::lstm, false, false, 0.1); }
+TEST(GradientCheck, WholeModelGruTwoLayersLabelSmoothing) {
+  check_whole_model(true, false, 2, Cell::gru, false, false, 0.2);
+}
 
 // The copy mechanism: the gate's and the mixture's paths through the whole
 // model (attention, decoder state, context, target embeddings), with every

@@ -1200,6 +1200,39 @@ TEST(Averaging, DecaysOutsideZeroToOneAreRefused) {
   }
 }
 
+// ---------------------------------------------------------------- label smoothing
+
+TEST(LabelSmoothing, ChangesTrainingIsRecordedAndDeterministic) {
+  TrainOptions o = tiny_options();
+  ASSERT_EQ(o.label_smoothing, 0.0);  // off by default
+  o.label_smoothing = 0.1;
+  const Model smoothed = train(kTiny, {}, o);
+  EXPECT_FALSE(std::ranges::equal(smoothed.parameters(), tiny_model().parameters()));
+  EXPECT_NE(smoothed.metadata().find("\nlabel_smoothing=0.100000\n"), std::string::npos) << smoothed.metadata();
+  EXPECT_EQ(tiny_model().metadata().find("label_smoothing"), std::string::npos);
+  EXPECT_EQ(train(kTiny, {}, o).to_bytes(), smoothed.to_bytes());  // deterministic
+}
+
+TEST(LabelSmoothing, OutOfRangeOrWithCopyIsRefused) {
+  auto message = [](double smoothing, bool copy) -> std::string {
+    TrainOptions o = tiny_options();
+    o.epochs = 1;
+    o.label_smoothing = smoothing;
+    o.model.copy = copy;
+    try {
+      train(kTiny, {}, o);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(trained)";
+  };
+  EXPECT_EQ(message(1.0, false), "--label-smoothing must be in [0, 1)");
+  EXPECT_EQ(message(-0.1, false), "--label-smoothing must be in [0, 1)");
+  EXPECT_EQ(message(0.1, true), "--label-smoothing cannot be combined with --copy");
+  EXPECT_EQ(message(0.0, true), "(trained)");
+  EXPECT_EQ(message(0.5, false), "(trained)");
+}
+
 // Augmentation: pairs of a pool drawn afresh every epoch.
 TEST(Augmentation, AWholePoolTrainsAsThePairsAppendedToTheTrainingSet) {
   const std::span<const TrainingPair> first(kTiny.data(), 6), rest(kTiny.data() + 6, kTiny.size() - 6);
