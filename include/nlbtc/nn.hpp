@@ -194,6 +194,11 @@ struct DecodeOptions {
   static constexpr int kMinimumAutomaticLength = 100;
   static constexpr int kMaximumAutomaticLength = 1000;
   int length_limit(std::size_t source_tokens) const;
+  // Beam search ranks complete hypotheses by log_prob / tokens^length_normalization
+  // (tokens: those scored, </s> included), in [0, 1]. 0 ranks by probability
+  // itself; 1 by the mean per token, which favours long forms (README: on
+  // GeoQuery's cross-validation 0 was ahead of 1, on the robot sets level).
+  double length_normalization = 0;
   std::shared_ptr<const Constraint> constraint;  // null: unconstrained
 };
 
@@ -258,7 +263,7 @@ std::vector<TrainingPair> recombine(std::span<const TrainingPair> pairs, std::si
 struct Hypothesis {
   std::vector<int> tokens;  // output ids, without </s>
   double log_prob = 0;      // sum of token log-probabilities, </s> included when complete
-  double score = 0;         // log_prob / number of scored tokens (length-normalized)
+  double score = 0;         // log_prob / scored tokens^DecodeOptions::length_normalization
   bool complete = false;    // false: cut off at max_length
 };
 

@@ -417,6 +417,11 @@ void add_eval_command(CLI::App& app, EvalCommand& c) {
   sub->add_option("--max-length", c.max_length, "Longest decoded output (0: 10 per source token, 100 to 1000)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--length-normalization", c.length_normalization,
+                  "Rank beam hypotheses by log-probability / tokens^A (0: by probability; 1: by the mean per "
+                  "token)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--errors", c.errors, "List every miss: utterance, gold, prediction");
   sub->add_option("--predictions", c.predictions, "Write one predicted LF per input line, in order");
   sub->add_option("--ensemble-with", c.ensemble_with,
@@ -608,6 +613,7 @@ int run_eval(const EvalCommand& c) {
   nn::DecodeOptions options;
   options.beam_size = c.decoding.beam;
   options.max_length = c.max_length;
+  options.length_normalization = c.length_normalization;
   // The constraint: the model's own output grammar when it has one; else the robot grammar and schema, but
   // only for a corpus in that language (no form of another corpus fits it, so it could only score 0).
   bool robot_constraint = false;

@@ -67,6 +67,7 @@ struct EvalCommand {
   std::string corrections;  // applied to the input
   cli::DecodingFlags decoding;
   int max_length = 0;  // 0: automatic
+  double length_normalization = 0;  // beam ranking: log-probability / tokens^this
   bool errors = false;
   std::string predictions;  // one predicted LF per input line
   std::vector<std::string> ensemble_with;  // more models averaged with --model at decode time

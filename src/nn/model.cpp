@@ -219,6 +219,14 @@ std::string Model::translate(std::string_view source, const DecodeOptions& optio
 
 // ---------------------------------------------------------------- decoding
 
+namespace {
+
+double normalized_score(double log_prob, std::size_t tokens, double exponent) {
+  return exponent == 0 ? log_prob : log_prob / std::pow(static_cast<double>(tokens), exponent);
+}
+
+}  // namespace
+
 int DecodeOptions::length_limit(std::size_t source_tokens) const {
   if (max_length > 0) return max_length;
   const std::size_t proportional = std::min<std::size_t>(source_tokens, kMaximumAutomaticLength) * kTokensPerSourceToken;
@@ -557,6 +565,8 @@ class MemberDecoder {
 }  // namespace
 
 std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens, const DecodeOptions& options) const {
+  if (!(options.length_normalization >= 0 && options.length_normalization <= 1))
+    throw std::invalid_argument("length normalization must be in [0, 1]");
   const Impl& m = *impl_;
   const detail::Shapes s = m.shapes();
   const int K = std::max(1, options.beam_size);
@@ -654,7 +664,7 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
         Hypothesis h;
         h.tokens = prefix;
         h.log_prob = cand.log_prob;
-        h.score = cand.log_prob / static_cast<double>(prefix.size() + 1);
+        h.score = normalized_score(cand.log_prob, prefix.size() + 1, options.length_normalization);
         h.complete = true;
         finished.push_back(std::move(h));
         continue;
@@ -682,9 +692,10 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     std::swap(alive_constraint, extended_constraint);
     std::swap(alive_log_prob, extended_log_prob);
     live = extended_count;
-    // Stop once K hypotheses are complete and no live one scores (so far,
-    // length-normalized) better than the K-th of them: a short wrong
-    // completion must not end the search while a better long one is alive.
+    // Stop once K hypotheses are complete and no live one scores (so far)
+    // better than the K-th of them: a short wrong completion must not end the
+    // search while a better long one is alive. Unnormalized, exact: a log-
+    // probability only falls as a hypothesis grows.
     if (K == 1 && !finished.empty()) break;  // greedy: the first completion is the answer
     if (static_cast<int>(finished.size()) >= K) {
       finished_scores.clear();
@@ -694,7 +705,8 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       const double kth = finished_scores[static_cast<std::size_t>(K - 1)];
       bool promising = false;
       for (std::size_t k = 0; k < static_cast<std::size_t>(live); ++k)
-        promising = promising || alive_log_prob[k] / static_cast<double>(alive[k].size() + 1) > kth;
+        promising = promising ||
+                    normalized_score(alive_log_prob[k], alive[k].size() + 1, options.length_normalization) > kth;
       if (!promising) break;
     }
   }
@@ -704,7 +716,8 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
       Hypothesis h;
       h.tokens = alive[k];
       h.log_prob = alive_log_prob[k];
-      h.score = alive_log_prob[k] / static_cast<double>(std::max<std::size_t>(1, alive[k].size()));
+      h.score = normalized_score(alive_log_prob[k], std::max<std::size_t>(1, alive[k].size()),
+                                 options.length_normalization);
       finished.push_back(std::move(h));
     }
   }

@@ -224,7 +224,7 @@ void expect_forced_decoding_matches_training_loss(const Model& model) {
   detail::Workspace<float> ws;
   const float loss = detail::forward_backward(impl.weights(), impl.shapes(), b, {}, ws, g);
   EXPECT_NEAR(best[0].log_prob, -loss, 1e-4 * std::max(1.0f, loss));
-  EXPECT_NEAR(best[0].score, best[0].log_prob / static_cast<double>(gold.size() + 1), 1e-12);
+  EXPECT_EQ(best[0].score, best[0].log_prob);  // ranked by probability itself by default
 }
 
 TEST(Decoding, ForcedDecodingMatchesTrainingLoss) { expect_forced_decoding_matches_training_loss(tiny_model()); }
@@ -331,6 +331,30 @@ TEST(Decoding, AutomaticLengthLimitGrowsWithTheSource) {
   EXPECT_FALSE(cut[0].complete);
   EXPECT_EQ(cut[0].tokens.size(), 230u);
   EXPECT_EQ(model.decode(tokenize("say s0"), endless).at(0).tokens.size(), 100u);
+}
+
+// Beam hypotheses are ranked by log_prob / tokens^A: A = 0 by probability, A = 1 by the mean per token.
+TEST(Decoding, LengthNormalizationSetsTheRanking) {
+  const Model& model = tiny_model();
+  DecodeOptions d;
+  d.beam_size = 5;
+  d.n_best = 5;
+  for (const double exponent : {0.0, 0.5, 1.0}) {
+    d.length_normalization = exponent;
+    const std::vector<Hypothesis> n_best = model.decode(tokenize("say s0 then roll s1 degrees"), d);
+    ASSERT_EQ(n_best.size(), 5u) << exponent;
+    for (std::size_t i = 0; i < n_best.size(); ++i) {
+      const double tokens = static_cast<double>(n_best[i].tokens.size() + 1);
+      EXPECT_NEAR(n_best[i].score, n_best[i].log_prob / std::pow(tokens, exponent), 1e-12) << exponent;
+      if (i > 0) {
+        EXPECT_GE(n_best[i - 1].score, n_best[i].score) << exponent;
+      }
+    }
+  }
+  for (const double bad : {-0.5, 1.5}) {
+    d.length_normalization = bad;
+    EXPECT_THROW(model.decode(tokenize("say s0"), d), std::invalid_argument) << bad;
+  }
 }
 
 TEST(Decoding, NBestIsSortedAndRespectsTheConstraint) {

@@ -103,7 +103,8 @@ TEST(ShippedModel, EveryKernelAndArchitectureDecodesTheSameBits) {
   const std::uint64_t portable = decode_all("portable");
   EXPECT_EQ(decode_all("avx2"), portable);    // where the CPU lacks a kernel, the best one it has
   EXPECT_EQ(decode_all("avx512"), portable);
-  EXPECT_EQ(portable, 0xf15f807baa2d67c3ULL);  // model/robot.nlbtc as retrained on the final issue-10 text stage
+  // model/robot.nlbtc as retrained on the final issue-10 text stage, ranked by probability (length normalization 0)
+  EXPECT_EQ(portable, 0xbdf7cb56e6ba230bULL);
 }
 
 }  // namespace
