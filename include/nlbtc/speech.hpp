@@ -128,6 +128,11 @@ struct RecognizerOptions {
   double vtln_below = 2;
   bool vtln_keep_surer = false;
   bool vtln_decode_down = false;  // also decode again when a warp under 1 fits best (else those only vote "plain")
+  // Scale down each of a recording's cepstra c1..c12 whose spread about its mean is wider than the acoustic
+  // model's (the variance its Gaussians describe) to the model's: a voice whose spectrum is more peaked than
+  // the model's speakers' is heard on the model's scale. Chosen on the tuning set, checked on voices never used
+  // for a choice (bench/speech/README.md). Off: the cepstra as PocketSphinx makes them.
+  bool narrow_cepstral_spread = true;
   // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;
 };

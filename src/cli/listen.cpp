@@ -43,6 +43,8 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
                      "decode again with a vocal-tract-length warp when the first pass is less sure than this (0: never)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  listen->add_flag("!--no-spread-narrowing", l.narrow_cepstral_spread,
+                   "hear the cepstra as PocketSphinx makes them, without narrowing a spread wider than the acoustic model's");
   listen->add_flag("--vtln", l.vtln,
                    "decode again at the vocal-tract-length warp that best fits the words first heard (voices higher than the model's)");
   listen->add_option("--decoder-setting", l.decoder_settings,
@@ -135,6 +137,7 @@ int run_listen(const ListenCommand& command) {
   options.min_confidence = command.min_confidence;
   options.noise_floor_db = command.noise_floor_db;
   options.rewarp_below = command.rewarp_below;
+  options.narrow_cepstral_spread = command.narrow_cepstral_spread;
   if (command.vtln) options.vtln_warps.assign(std::begin(speech::kVtlnWarps), std::end(speech::kVtlnWarps));
   options.language_model = command.language_model;
   options.dictionary = command.dictionary;

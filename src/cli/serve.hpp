@@ -23,6 +23,7 @@ struct ServeCommand {
   double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   bool vtln = false;      // RecognizerOptions::vtln_warps = kVtlnWarps (as nlbtc listen --vtln)
+  bool narrow_cepstral_spread = speech::RecognizerOptions{}.narrow_cepstral_spread;
   int alternatives = 10;  // N-best hypotheses the compiler chooses among (as nlbtc listen)
   std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;
 };

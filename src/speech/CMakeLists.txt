@@ -17,7 +17,7 @@ else()
 endif()
 if(POCKETSPHINX_FOUND)
   message(STATUS "PocketSphinx ${POCKETSPHINX_pocketsphinx_VERSION}: nlbtc listen recognizes speech")
-  add_library(nlbtc_speech wav.cpp speech.cpp recognizer.cpp)
+  add_library(nlbtc_speech wav.cpp speech.cpp recognizer.cpp cepstral_spread.cpp)
   # Debian 12's sphinxbase.pc names /usr/include/sphinxbase, which the package does not ship (its headers are
   # under the multiarch directory), and CMake refuses an imported target with a missing path: keep the ones
   # that exist.
@@ -31,7 +31,7 @@ if(POCKETSPHINX_FOUND)
   target_link_libraries(nlbtc_speech PRIVATE ${POCKETSPHINX_LINK_LIBRARIES})
 else()
   message(STATUS "PocketSphinx not found: nlbtc listen will say it was built without speech recognition")
-  add_library(nlbtc_speech wav.cpp speech.cpp no_recognizer.cpp)
+  add_library(nlbtc_speech wav.cpp speech.cpp no_recognizer.cpp cepstral_spread.cpp)
 endif()
 set(NLBTC_HAVE_POCKETSPHINX "${POCKETSPHINX_FOUND}" CACHE INTERNAL "whether PocketSphinx was found (tests/speech)")
 target_include_directories(nlbtc_speech PUBLIC ${PROJECT_SOURCE_DIR}/include)

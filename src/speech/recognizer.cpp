@@ -13,11 +13,13 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
 #include "nlbtc/speech.hpp"
 #include "nlbtc/speech_model.hpp"
+#include "cepstral_spread.hpp"
 #include "silence.hpp"
 
 namespace nlbtc::speech {
@@ -32,6 +34,8 @@ struct Recognizer::Decoder {
   // The same for RecognizerOptions::vtln_warps (null for 1: the decoder's own front end), in order.
   std::vector<fe_t*> vtln;
   std::string lm_search;  // the name of the decoder's n-gram search, to return to after an alignment
+  // The acoustic model's cepstral spread, to which a recording's wider one is narrowed (RecognizerOptions).
+  std::optional<CepstralSpread> spread;
   ~Decoder() {
     for (fe_t* fe : warped) fe_free(fe);
     for (fe_t* fe : vtln)
@@ -314,13 +318,16 @@ Cepstra cepstra(fe_t* fe, const Audio& audio) {
 }
 
 // Runs the decoder's current search over a whole recording, its cepstra made by `fe` (null: the decoder's own
-// front end). A new stream for every recording: the decoder's noise estimate (and its frame count) would
-// otherwise carry over from the previous call, and what a server hears would depend on what it heard before.
-void search_whole(ps_decoder_t* ps, fe_t* fe, const Audio& audio) {
+// front end) and, with a `spread`, narrowed to it. A new stream for every recording: the decoder's noise
+// estimate (and its frame count) would otherwise carry over from the previous call, and what a server hears
+// would depend on what it heard before.
+void search_whole(ps_decoder_t* ps, fe_t* fe, const CepstralSpread* spread, const Audio& audio) {
   if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0) throw SpeechError("PocketSphinx failed to start decoding");
   int searched = 0;
-  if (fe) {
-    Cepstra features = cepstra(fe, audio);
+  if (fe || spread) {
+    Cepstra features = cepstra(fe ? fe : ps_get_fe(ps), audio);
+    static_assert(std::is_same_v<mfcc_t, float>, "a floating-point PocketSphinx build");
+    if (spread) narrow_spread(features.frames, *spread);
     searched = ps_process_cep(ps, features.frames.data(), static_cast<int>(features.frames.size()), FALSE, TRUE);
   } else {
     searched = ps_process_raw(ps, audio.samples.data(), audio.samples.size(), FALSE, TRUE);
@@ -328,10 +335,11 @@ void search_whole(ps_decoder_t* ps, fe_t* fe, const Audio& audio) {
   if (searched < 0 || ps_end_utt(ps) < 0) throw SpeechError("PocketSphinx failed while decoding the audio");
 }
 
-// One decoding pass over a whole recording, its cepstra made by `fe` (null: the decoder's own front end):
-// the distinct hypotheses, best first, with their confidences.
-std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const Audio& audio, int alternatives) {
-  search_whole(ps, fe, audio);
+// One decoding pass over a whole recording, its cepstra made by `fe` (null: the decoder's own front end) and
+// narrowed to `spread` (null: as made): the distinct hypotheses, best first, with their confidences.
+std::vector<Hypothesis> decode(ps_decoder_t* ps, fe_t* fe, const CepstralSpread* spread, const Audio& audio,
+                               int alternatives) {
+  search_whole(ps, fe, spread, audio);
   std::int32_t score = 0;
   const char* best_words = ps_get_hyp(ps, &score);
   if (!best_words || !*best_words) return {};
@@ -395,8 +403,8 @@ bool set_alignment(ps_decoder_t* ps, const std::string& words) {
 // sentence, in the decoder's log base, over the frames. Nothing when the search did not reach the sentence's
 // end within the beams. PocketSphinx's PTM model scores every frame against its best Gaussian of that frame,
 // so this compares how well the sentence's sounds fit each warp's features, not the features' likelihood.
-std::optional<double> alignment_score(ps_decoder_t* ps, const std::string& lm_search, fe_t* fe, const Audio& audio,
-                                      const std::string& words) {
+std::optional<double> alignment_score(ps_decoder_t* ps, const std::string& lm_search, fe_t* fe,
+                                      const CepstralSpread* spread, const Audio& audio, const std::string& words) {
   if (ps_set_search(ps, kAlignSearch) < 0) return std::nullopt;
   // The n-gram search is the decoder's again however this ends (search_whole throws on a decoder failure).
   struct Restore {
@@ -404,7 +412,7 @@ std::optional<double> alignment_score(ps_decoder_t* ps, const std::string& lm_se
     const std::string& name;
     ~Restore() { ps_set_search(ps, name.c_str()); }
   } restore{ps, lm_search};
-  search_whole(ps, fe, audio);
+  search_whole(ps, fe, spread, audio);
   std::int32_t path = 0;
   const char* heard = ps_get_hyp(ps, &path);
   // A search that ran out of beam before the sentence's end gives its best partial path: no alignment.
@@ -456,6 +464,7 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
     // Off (rewarp_below 0, the default): no front end is built that no pass would use.
     if (options.rewarp_below > 0) decoder->warped.push_back(warped_front_end(decoder->ps, warp));
   }
+  if (options.narrow_cepstral_spread) decoder->spread = acoustic_model_spread(options.acoustic_model);
   if (!options.vtln_warps.empty()) {
     // ps_init names the search of -lm "_default" (PS_DEFAULT_SEARCH, a private header's). Looked up by that
     // name: ps_get_search iterates a hash table and leaks the iterator (24 bytes a decoder; LeakSanitizer).
@@ -484,7 +493,8 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   const std::lock_guard lock(decoder_->mutex);
   const double started = thread_cpu_seconds();
   const Audio floored = with_noise_floor(audio, options_.noise_floor_db);
-  out.alternatives = decode(decoder_->ps, nullptr, floored, options_.alternatives);
+  const CepstralSpread* spread = decoder_->spread ? &*decoder_->spread : nullptr;
+  out.alternatives = decode(decoder_->ps, nullptr, spread, floored, options_.alternatives);
   // A voice far from the acoustic model's speakers leaves the plain pass unsure; then the warped front ends
   // get their turn, in order, until one pass is sure enough, and the pass whose best hypothesis is surest is
   // kept (the earlier one on a tie). Audio in which the plain pass heard no word (noise, music) is not given a
@@ -492,7 +502,7 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   const auto sureness = [](const std::vector<Hypothesis>& h) { return h.empty() ? -1.0 : h.front().confidence; };
   for (std::size_t i = 0; i < decoder_->warped.size(); ++i) {
     if (out.alternatives.empty() || sureness(out.alternatives) >= options_.rewarp_below) break;
-    std::vector<Hypothesis> warped = decode(decoder_->ps, decoder_->warped[i], floored, options_.alternatives);
+    std::vector<Hypothesis> warped = decode(decoder_->ps, decoder_->warped[i], spread, floored, options_.alternatives);
     if (sureness(warped) > sureness(out.alternatives)) {
       out.alternatives = std::move(warped);
       out.warp = options_.warps[i];
@@ -507,8 +517,8 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
     std::optional<std::size_t> best;
     std::optional<double> best_score;
     for (std::size_t i = 0; i < decoder_->vtln.size(); ++i) {
-      const std::optional<double> score =
-          alignment_score(decoder_->ps, decoder_->lm_search, decoder_->vtln[i], floored, out.alternatives.front().words);
+      const std::optional<double> score = alignment_score(decoder_->ps, decoder_->lm_search, decoder_->vtln[i], spread,
+                                                          floored, out.alternatives.front().words);
       out.alignment_scores.emplace_back(options_.vtln_warps[i], score.value_or(-1e30));
       if (score && (!best_score || *score > *best_score)) {
         best = i;
@@ -519,7 +529,7 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
     // synthesizers'): warping it down lost trees on the tuning set (312 right against the plain pass's 317,
     // bench/speech/README.md), so unless vtln_decode_down it is heard as the plain pass heard it.
     if (best && options_.vtln_warps[*best] != out.warp && (options_.vtln_warps[*best] > 1 || options_.vtln_decode_down)) {
-      std::vector<Hypothesis> warped = decode(decoder_->ps, decoder_->vtln[*best], floored, options_.alternatives);
+      std::vector<Hypothesis> warped = decode(decoder_->ps, decoder_->vtln[*best], spread, floored, options_.alternatives);
       if (!warped.empty() && (!options_.vtln_keep_surer || sureness(warped) > sureness(out.alternatives))) {
         out.alternatives = std::move(warped);
         out.warp = options_.vtln_warps[*best];

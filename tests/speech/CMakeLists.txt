@@ -5,6 +5,9 @@ nlbtc_add_test(speech_model_test SOURCES speech_model_test.cpp LIBS nlbtc_speech
 nlbtc_add_test(wav_test SOURCES wav_test.cpp LIBS nlbtc_speech)
 target_compile_definitions(wav_test PRIVATE NLBTC_EXPECT_POCKETSPHINX=$<BOOL:${NLBTC_HAVE_POCKETSPHINX}>)
 nlbtc_add_test(speech_command_test SOURCES speech_command_test.cpp LIBS nlbtc_speech_command)
+nlbtc_add_test(cepstral_spread_test SOURCES cepstral_spread_test.cpp LIBS nlbtc_speech)
+target_include_directories(cepstral_spread_test PRIVATE ${PROJECT_SOURCE_DIR}/src/speech)
+target_compile_definitions(cepstral_spread_test PRIVATE NLBTC_EXPECT_POCKETSPHINX=$<BOOL:${NLBTC_HAVE_POCKETSPHINX}>)
 
 set(cmudict /usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict)
 if(EXISTS ${cmudict})

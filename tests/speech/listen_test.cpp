@@ -118,15 +118,29 @@ TEST_F(Listen, ABritishVoiceIsHeardThroughTheBritishPronunciations) {
 }
 
 // espeak-ng's default voice is a formant synthesizer: no noise at all between its harmonics, unlike any
-// recording the acoustic model was trained on. Heard as it is, this command is "do loop two meters", 66% sure
-// (a tree moving 2 m in z); with the noise floor listen adds (with_noise_floor) it is heard right. (Until stop
-// 26 the recording was "go back three feet", heard "go grab three feet"; the LM that weighs "go" and "back"
-// as operators use them hears that one right without the floor.)
+// recording the acoustic model was trained on. Heard as it is (no noise floor, the cepstra as PocketSphinx makes
+// them), this command is "do loop two meters", 66% sure (a tree moving 2 m in z); with the noise floor listen
+// adds (with_noise_floor) it is heard right. (Until stop 26 the recording was "go back three feet", heard "go
+// grab three feet"; the LM that weighs "go" and "back" as operators use them hears that one right without the
+// floor.) Since stop 27 the narrowed cepstral spread (below) hears it right without the floor too.
 TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
   const std::string wav = say("move left two meters", "en-us", 155);
   expect_heard(wav, "move left two meters", "( seq ( move ( left lambda ( $0 ( 2 m ) ) ) ) )\n");
-  const RunResult without = listen(wav + " --noise-floor 0 --emit lf");
-  EXPECT_NE(without.err.substr(0, without.err.find("  (")), "heard: move left two meters") << without.err;
+  const RunResult floored = listen(wav + " --no-spread-narrowing --emit lf");
+  EXPECT_EQ(floored.err.substr(0, floored.err.find("  (")), "heard: move left two meters") << floored.err;
+  const RunResult neither = listen(wav + " --noise-floor 0 --no-spread-narrowing --emit lf");
+  EXPECT_NE(neither.err.substr(0, neither.err.find("  (")), "heard: move left two meters") << neither.err;
+}
+
+// espeak-ng's Scottish voice spreads its cepstra c3-c12 about twice as wide as the acoustic model's Gaussians
+// do. As PocketSphinx makes them, this command is "go deeper like forty five degrees" (a dive, refused only
+// because degrees do not fit a depth); with the spread narrowed to the model's (the default) it is heard right.
+TEST_F(Listen, AWideSpreadVoiceIsHeardRightThroughTheNarrowedSpread) {
+  const std::string wav = say("rotate right forty five degrees", "en-gb-scotland", 160);
+  expect_heard(wav, "rotate right forty five degrees", "( seq ( move ( turn_right lambda ( $0 ( 45 deg ) ) ) ) )\n");
+  const RunResult as_made = listen(wav + " --no-spread-narrowing --emit lf");
+  EXPECT_NE(as_made.err.substr(0, as_made.err.find("  (")), "heard: rotate right forty five degrees") << as_made.err;
+  EXPECT_EQ(as_made.out, "");
 }
 
 // A female formant voice (en-us+f3): its formants sit higher than those of the acoustic model's speakers, and
