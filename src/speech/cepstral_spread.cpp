@@ -123,13 +123,24 @@ CepstralSpread acoustic_model_spread(const std::string& model_directory) {
 
 void narrow_spread(std::span<float* const> frames, const CepstralSpread& target) {
   if (frames.size() < 2) return;
-  const auto n = static_cast<double>(frames.size());
+  // The spread is the speech's: the quietest 30% of frames by c0 (the energy) are left out of it, so that how
+  // long a speaker waited before or after speaking does not change how the words are heard.
+  std::vector<float> energies;
+  for (const float* frame : frames) energies.push_back(frame[0]);
+  std::vector<float> sorted = energies;
+  const auto quiet = static_cast<std::ptrdiff_t>(sorted.size() * 3 / 10);
+  std::nth_element(sorted.begin(), sorted.begin() + quiet, sorted.end());
+  const float floor = sorted[static_cast<std::size_t>(quiet)];
+  std::vector<const float*> speech;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    if (energies[f] >= floor) speech.push_back(frames[f]);
+  const auto n = static_cast<double>(speech.size());
   for (std::size_t c = 1; c <= CepstralSpread::kCoefficients; ++c) {
     double mean = 0;
-    for (const float* frame : frames) mean += frame[c];
+    for (const float* frame : speech) mean += frame[c];
     mean /= n;
     double variance = 0;
-    for (const float* frame : frames) variance += (frame[c] - mean) * (frame[c] - mean);
+    for (const float* frame : speech) variance += (frame[c] - mean) * (frame[c] - mean);
     variance /= n;
     if (!(variance > target.variance[c - 1])) continue;
     const double scale = std::sqrt(target.variance[c - 1] / variance);

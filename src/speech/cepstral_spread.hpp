@@ -34,9 +34,10 @@ struct CepstralSpread {
 CepstralSpread acoustic_model_spread(const std::string& model_directory);
 
 // Scales every frame's c1..c12 (frames[f][1..12]; each frame holds at least 13
-// values) about the recording's mean so that each coefficient whose variance
-// over the frames is above target's gets target's. The others, and fewer than
-// two frames, are left alone.
+// values) about the speech's mean so that each coefficient whose variance over
+// the speech is above target's gets target's. The speech is every frame but the
+// quietest 30% by c0 (frames[f][0]). The other coefficients, c0, and fewer than
+// two frames are left alone.
 void narrow_spread(std::span<float* const> frames, const CepstralSpread& target);
 
 }  // namespace nlbtc::speech

@@ -125,14 +125,16 @@ TEST_F(CepstralSpreadFiles, BadFilesAreErrorsNamingTheFileAndTheFault) {
   EXPECT_EQ(error(), variances + ": a variance is negative or not a number");
 }
 
-// Frames with c0 .. c12 in a row each; c_k of frame f follows a pattern of its own.
+// Frames with c0 .. c12 in a row each, all equally loud (c0 = 5): c_k of frame f follows a pattern of its own.
 std::vector<std::vector<float>> frames_of(std::size_t count) {
   std::vector<std::vector<float>> frames(count, std::vector<float>(39, 0.0f));
-  for (std::size_t f = 0; f < count; ++f)
-    for (std::size_t c = 0; c < 13; ++c)
+  for (std::size_t f = 0; f < count; ++f) {
+    frames[f][0] = 5.0f;
+    for (std::size_t c = 1; c < 13; ++c)
       frames[f][c] = static_cast<float>(std::sin(0.7 * static_cast<double>(f) + static_cast<double>(c)) *
                                             static_cast<double>(c + 1) +
                                         static_cast<double>(c));
+  }
   return frames;
 }
 
@@ -169,6 +171,27 @@ TEST(NarrowSpread, NarrowsOnlyCoefficientsSpreadWiderThanTheTargetAboutTheirOwnM
     for (std::size_t c = 2; c <= 12; c += 2) EXPECT_EQ(frames[f][c], before[f][c]);
     for (std::size_t k = 13; k < 39; ++k) EXPECT_EQ(frames[f][k], before[f][k]);
   }
+}
+
+// Pauses and the silence around a command (the quietest 30% of frames by c0) do not count in its spread: the
+// speech is narrowed the same with or without them.
+TEST(NarrowSpread, TheQuietestFramesDoNotCountInTheSpread) {
+  std::vector<std::vector<float>> speech = frames_of(140);
+  std::vector<std::vector<float>> with_silence = speech;
+  for (std::size_t f = 0; f < 60; ++f) {  // 30% of the 200
+    std::vector<float> quiet(39, 0.0f);
+    quiet[0] = -10.0f;
+    for (std::size_t c = 1; c < 13; ++c) quiet[c] = static_cast<float>(40.0 * std::cos(static_cast<double>(f * c)));
+    with_silence.push_back(quiet);
+  }
+  CepstralSpread target;
+  target.variance.fill(0.5);
+  narrow_spread(pointers(speech), target);
+  narrow_spread(pointers(with_silence), target);
+  for (std::size_t f = 0; f < speech.size(); ++f)
+    for (std::size_t c = 0; c < 13; ++c) EXPECT_NEAR(with_silence[f][c], speech[f][c], 1e-4) << f << ", c" << c;
+  // And the speech alone has the target spread.
+  EXPECT_NEAR(moment(speech, 1, true), 0.5, 1e-4);
 }
 
 TEST(NarrowSpread, LeavesConstantCoefficientsAndSingleFramesAlone) {

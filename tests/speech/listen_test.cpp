@@ -157,8 +157,11 @@ TEST_F(Listen, AFemaleVoiceIsHeardRightThroughAWarpedPass) {
     EXPECT_EQ(warped.err.substr(0, warped.err.find("  (")), "heard: dive three meters") << flag << ": " << warped.err;
     EXPECT_EQ(warped.out, "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n") << flag;
   }
-  const RunResult plain = listen(wav + " --emit lf");
+  // Since stop 27 the narrowed cepstral spread hears it right in the plain pass too; as PocketSphinx makes the
+  // cepstra, the plain pass does not.
+  const RunResult plain = listen(wav + " --no-spread-narrowing --emit lf");
   EXPECT_NE(plain.err.substr(0, plain.err.find("  (")), "heard: dive three meters") << plain.err;
+  expect_heard(wav, "dive three meters", "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n");
 }
 
 TEST_F(Listen, OtherRatesAreResampled) {
