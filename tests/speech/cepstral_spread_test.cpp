@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/scratch_dir.hpp"
 #include "nlbtc/speech.hpp"
 
 namespace nlbtc::speech {
@@ -52,20 +53,13 @@ std::string gaussian_file(double (*value)(std::size_t, std::size_t, std::size_t,
   return s;
 }
 
-class CepstralSpreadFiles : public ::testing::Test {
+// Each test a folder of its own: ctest runs them side by side.
+class CepstralSpreadFiles : public nlbtc::test::ScratchDirTest {
  protected:
-  std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "nlbtc_cepstral_spread";
-  void SetUp() override {
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir); }
-  void write(const std::string& name, const std::string& bytes) {
-    std::ofstream(dir / name, std::ios::binary) << bytes;
-  }
+  CepstralSpreadFiles() : ScratchDirTest("cepstral-spread") {}
   std::string error() {
     try {
-      acoustic_model_spread(dir.string());
+      acoustic_model_spread(dir().string());
     } catch (const SpeechError& e) {
       return e.what();
     }
@@ -94,14 +88,14 @@ TEST_F(CepstralSpreadFiles, IsTheVarianceOfAllFirstStreamGaussiansMixedInEitherB
   for (const bool big_endian : {false, true}) {
     write("means", gaussian_file(mean_of, big_endian));
     write("variances", gaussian_file(variance_of, big_endian));
-    const CepstralSpread spread = acoustic_model_spread(dir.string());
+    const CepstralSpread spread = acoustic_model_spread(dir().string());
     const std::array<double, 12> expected = expected_spread();
     for (std::size_t c = 0; c < 12; ++c) EXPECT_NEAR(spread.variance[c], expected[c], 1e-9 * expected[c]) << c + 1;
   }
 }
 
 TEST_F(CepstralSpreadFiles, BadFilesAreErrorsNamingTheFileAndTheFault) {
-  const std::string means = (dir / "means").string(), variances = (dir / "variances").string();
+  const std::string means = path("means"), variances = path("variances");
   EXPECT_EQ(error(), means + ": cannot open the acoustic model's Gaussians (no such file)");
   const std::string good = gaussian_file(mean_of);
   write("means", good.substr(0, good.size() - 40));
