@@ -316,6 +316,8 @@ class Model {
 // Deterministic for given data, options (seed) and thread count.
 Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
             const TrainOptions& options, const ProgressFn& progress = {});
+// Why train() would refuse these options (its std::invalid_argument's message), or nullopt.
+std::optional<std::string> refusal(const TrainOptions& options);
 
 // Greedy exact match of `model` on `pairs`, in [0, 1] (0 for an empty set).
 double exact_match(const Model& model, std::span<const TrainingPair> pairs, int max_length = 0);

@@ -802,6 +802,12 @@ int run_tune(const TuneCommand& c) {
     const double final_estimate =
         base_seconds * full_ratio * (best ? relative_cost(tried[*best], base) : 1.0) * c.max_ensemble;
     const double estimate = base_seconds * relative_cost(o, base);
+    // A trial the trainer refuses with these base settings (--copy with --label-smoothing) is skipped; the base
+    // settings themselves were checked before any trial.
+    if (const std::optional<std::string> why = nn::refusal(o); t > 0 && why) {
+      rows.push_back({trials[t].settings, std::nullopt, 0, "not tried: " + *why});
+      continue;
+    }
     if (t > 0 && elapsed() + estimate + final_estimate > *budget) {
       rows.push_back({trials[t].settings, std::nullopt, 0, "not tried: over budget"});
       continue;

@@ -694,8 +694,9 @@ std::vector<Hypothesis> Model::decode(std::span<const std::string> source_tokens
     live = extended_count;
     // Stop once K hypotheses are complete and no live one scores (so far)
     // better than the K-th of them: a short wrong completion must not end the
-    // search while a better long one is alive. Unnormalized, exact: a log-
-    // probability only falls as a hypothesis grows.
+    // search while a better long one is alive. Exact when ranking by
+    // probability (length_normalization 0): a log-probability only falls as a
+    // hypothesis grows; a heuristic when ranking by a per-token mean.
     if (K == 1 && !finished.empty()) break;  // greedy: the first completion is the answer
     if (static_cast<int>(finished.size()) >= K) {
       finished_scores.clear();

@@ -419,6 +419,15 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& originals, const st
 
 }  // namespace
 
+std::optional<std::string> refusal(const TrainOptions& options) {
+  try {
+    validate(options);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return std::nullopt;
+}
+
 Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPair> dev_set,
             const TrainOptions& options, const ProgressFn& progress) {
   validate(options);

@@ -468,6 +468,17 @@ TEST_F(Cli, TuneTriesSettingsOnADevSplitAndWritesTheBestModelAndATable) {
   EXPECT_NE(short_table.find("1\t(base settings)\t-\t-\tnot tried: over budget; final model: all 24 examples\n"),
             std::string::npos)
       << short_table;
+
+  // Base settings a trial's change makes the trainer refuse: that trial is skipped, saying why.
+  const RunResult smoothed = run("tune --train " + train + " --out " + path("s.nlbtc") + " --table " + path("s.tsv") +
+                                 " --budget 1h --max-ensemble 1 --epochs 1 --hidden 8 --embedding 8 --threads 1" +
+                                 " --label-smoothing 0.1 --quiet");
+  ASSERT_EQ(smoothed.exit_code, 0) << smoothed.err;
+  const std::string smoothed_table = nlbtc::read_file(path("s.tsv"));
+  EXPECT_NE(smoothed_table.find("10\t--copy\t-\t-\tnot tried: --label-smoothing cannot be combined with --copy\n"),
+            std::string::npos)
+      << smoothed_table;
+  EXPECT_NE(nlbtc::read_file(path("s.nlbtc")).find("\nlabel_smoothing=0.100000\n"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(path("h.nlbtc")));
 
   const RunResult bad = run("tune --train " + train + " --out " + path("x.nlbtc") + " --budget 10x");
