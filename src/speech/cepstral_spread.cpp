@@ -127,13 +127,12 @@ void narrow_spread(std::span<float* const> frames, const CepstralSpread& target)
   // long a speaker waited before or after speaking does not change how the words are heard.
   std::vector<float> energies;
   for (const float* frame : frames) energies.push_back(frame[0]);
-  std::vector<float> sorted = energies;
-  const auto quiet = static_cast<std::ptrdiff_t>(sorted.size() * 3 / 10);
-  std::nth_element(sorted.begin(), sorted.begin() + quiet, sorted.end());
-  const float floor = sorted[static_cast<std::size_t>(quiet)];
+  const auto quiet = static_cast<std::ptrdiff_t>(energies.size() * 3 / 10);
+  std::nth_element(energies.begin(), energies.begin() + quiet, energies.end());
+  const float floor = energies[static_cast<std::size_t>(quiet)];
   std::vector<const float*> speech;
-  for (std::size_t f = 0; f < frames.size(); ++f)
-    if (energies[f] >= floor) speech.push_back(frames[f]);
+  for (const float* frame : frames)
+    if (frame[0] >= floor) speech.push_back(frame);
   const auto n = static_cast<double>(speech.size());
   for (std::size_t c = 1; c <= CepstralSpread::kCoefficients; ++c) {
     double mean = 0;
