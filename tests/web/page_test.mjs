@@ -146,6 +146,10 @@ try {
   await page.goto(url, { waitUntil: "load" });
   await page.waitForSelector("body[data-ready='1']");
   const readyMs = Date.now() - started;
+  // Chromium records the paint entry after the frame reaches the screen, which on a loaded machine can come after
+  // the page's own ready mark: wait for it (10 s) rather than read it once.
+  await page.waitForFunction(() => performance.getEntriesByName("first-contentful-paint").length > 0, { timeout: 10000 })
+    .catch(() => {});
   const paint = await page.evaluate(() => {
     const fcp = performance.getEntriesByName("first-contentful-paint")[0];
     return { fcp: fcp ? fcp.startTime : null, dom: performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd };
