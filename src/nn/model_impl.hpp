@@ -42,8 +42,7 @@ struct Model::Impl {
   int member_count() const { return 1 + static_cast<int>(more_members.size()); }
 
   detail::Shapes shapes() const {
-    return detail::Shapes{source.size(), target.size(), hyper.embedding, hyper.hidden, hyper.bidirectional,
-                          hyper.layers, hyper.cell, hyper.input_feeding, hyper.copy};
+    return detail::shapes_of(hyper, source.size(), target.size());
   }
   detail::WeightViews<float> weights() const {
     return detail::bind_views<float, detail::ConstMatMap<float>>(params.data(), shapes());

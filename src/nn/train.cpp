@@ -224,9 +224,7 @@ TrainedNetwork train_network(const std::vector<EncodedPair>& originals, const st
                              std::vector<Worker>& workers, const ProgressFn& progress) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-  const detail::Shapes shapes{source.size(), target.size(), options.model.embedding, options.model.hidden,
-                              options.model.bidirectional, options.model.layers, options.model.cell,
-                              options.model.input_feeding, options.model.copy};
+  const detail::Shapes shapes = detail::shapes_of(options.model, source.size(), target.size());
   const std::size_t n_params = detail::parameter_count(shapes);
   std::mt19937_64 rng(options.seed);
   detail::FloatBuffer params(n_params);
@@ -526,6 +524,7 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   if (options.model.cell == Cell::lstm) meta += "cell=lstm\n";  // a GRU's metadata stays as it was
   if (options.model.input_feeding) meta += "input_feeding=1\n";
   if (options.model.copy) meta += "copy=1\n";
+  if (options.model.general_attention) meta += "attention=general\n";
   if (options.unk_rate > 0)  // without unknown-word dropout the metadata stays as it was
     meta += "unk_rate=" + std::to_string(options.unk_rate) + "\nunk_max_count=" +
             std::to_string(options.unk_max_count) + "\n";
