@@ -78,9 +78,6 @@ struct Hyperparameters {
   // tokens equal to the source words, so a word the output repeats from the
   // input can be copied rather than generated.
   bool copy = false;
-  // Luong et al.'s "general" attention score, dec^T W enc with a learned W (the paper's and the default: the
-  // dot product dec^T enc).
-  bool general_attention = false;
 };
 
 struct TrainingPair {

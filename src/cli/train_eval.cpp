@@ -326,11 +326,6 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
       ->check(CLI::IsMember({"gru", "lstm"}));
   sub->add_flag("--input-feeding", c.input_feeding,
                 "Feed the previous attentional vector to the decoder with its input (recorded in the model)");
-  sub->add_option("--attention", c.attention,
-                  "Attention score: dot (dec . enc, the paper's) or general (dec . W enc, W learned; recorded in the "
-                  "model)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"dot", "general"}));
   sub->add_flag("--copy,!--no-copy", c.copy,
                 "Copy mechanism: a gate mixes the output softmax with the attention on source words that are "
                 "also output tokens (recorded in the model)");
@@ -498,7 +493,6 @@ nn::TrainOptions train_options(const TrainCommand& c) {
   o.model.cell = c.cell == "lstm" ? nn::Cell::lstm : nn::Cell::gru;
   o.model.input_feeding = c.input_feeding;
   o.model.copy = c.copy;
-  o.model.general_attention = c.attention == "general";
   o.epochs = c.epochs;
   o.batch_size = c.batch;
   o.learning_rate = c.lr;

@@ -28,7 +28,6 @@ struct TrainCommand {
   // Hyperparameters default stays gru, the cell of the shipped model and of older files.
   std::string cell = "lstm";     // gru or lstm
   bool input_feeding = false;
-  std::string attention = "dot";
   bool copy = false;             // the copy mechanism (issue 14)
   int batch = 20;
   double lr = 0.01;

@@ -189,8 +189,7 @@ Model Model::ensemble(std::vector<Model> members) {
     Impl& m = *members[k].impl_;
     const Hyperparameters &a = first.hyper, &b = m.hyper;
     if (a.embedding != b.embedding || a.hidden != b.hidden || a.bidirectional != b.bidirectional ||
-        a.layers != b.layers || a.cell != b.cell || a.input_feeding != b.input_feeding || a.copy != b.copy ||
-        a.general_attention != b.general_attention)
+        a.layers != b.layers || a.cell != b.cell || a.input_feeding != b.input_feeding || a.copy != b.copy)
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other hyperparameters");
     if (m.source.tokens() != first.source.tokens() || m.target.tokens() != first.target.tokens())
       throw std::invalid_argument("ensemble member " + std::to_string(k + 1) + " has other vocabularies");
@@ -401,12 +400,7 @@ class MemberDecoder {
     Mat<float> wc_enc_product(H, Tx);
     m.combine_wc.multiply(enc, Tx, wc_enc_product);
     wc_enc_ = detail::PackedMatrix(wc_enc_product);
-    if (s_.general_attention) {  // scores (W^T enc)^T top = enc^T (W top): the keys once per utterance
-      const Mat<float> keys = w_.attention_w.transpose() * enc;
-      enc_t_ = detail::PackedMatrix(keys.transpose());
-    } else {
-      enc_t_ = detail::PackedMatrix(enc.transpose());
-    }
+    enc_t_ = detail::PackedMatrix(enc.transpose());
     if (s_.copy) {
       // The gate's context term wc * (enc a) = (wc * enc) a, as for the combination.
       copy_context_gate_.resize(1, Tx);

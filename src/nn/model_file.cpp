@@ -39,11 +39,9 @@ constexpr std::uint32_t kSingleModelVersion = 1;
 constexpr std::uint32_t kMaxMembers = 64;
 constexpr std::size_t kPreambleSize = 6 + 4 + 8;
 constexpr std::uint32_t kMaxDimension = 1u << 20;
-constexpr std::uint32_t kBidirectionalFlag = 1u, kLstmFlag = 1u << 1, kInputFeedingFlag = 1u << 2, kCopyFlag = 1u << 3,
-                        kGeneralAttentionFlag = 1u << 4;
+constexpr std::uint32_t kBidirectionalFlag = 1u, kLstmFlag = 1u << 1, kInputFeedingFlag = 1u << 2, kCopyFlag = 1u << 3;
 constexpr std::uint32_t kLayerShift = 8, kLayerMask = 0xFFu << kLayerShift;
-constexpr std::uint32_t kKnownFlags =
-    kBidirectionalFlag | kLstmFlag | kInputFeedingFlag | kCopyFlag | kGeneralAttentionFlag | kLayerMask;
+constexpr std::uint32_t kKnownFlags = kBidirectionalFlag | kLstmFlag | kInputFeedingFlag | kCopyFlag | kLayerMask;
 
 class Writer {
  public:
@@ -194,7 +192,6 @@ std::string serialize_model(const Model::Impl& impl) {
   w.u32(static_cast<std::uint32_t>(impl.hyper.hidden));
   w.u32((impl.hyper.bidirectional ? kBidirectionalFlag : 0u) | (impl.hyper.cell == Cell::lstm ? kLstmFlag : 0u) |
         (impl.hyper.input_feeding ? kInputFeedingFlag : 0u) | (impl.hyper.copy ? kCopyFlag : 0u) |
-        (impl.hyper.general_attention ? kGeneralAttentionFlag : 0u) |
         (static_cast<std::uint32_t>(impl.hyper.layers - 1) << kLayerShift));
   w.text(impl.metadata);
   write_vocabulary(w, impl.source);
@@ -258,7 +255,6 @@ Model::Impl deserialize_model(std::string_view bytes, const std::string& name) {
   hyper.cell = (flags & kLstmFlag) != 0 ? Cell::lstm : Cell::gru;
   hyper.input_feeding = (flags & kInputFeedingFlag) != 0;
   hyper.copy = (flags & kCopyFlag) != 0;
-  hyper.general_attention = (flags & kGeneralAttentionFlag) != 0;
   hyper.layers = static_cast<int>(layers);
   if (hyper.bidirectional && hidden % 2 != 0) r.fail("bidirectional model with odd hidden size");
   std::string metadata = r.text("metadata");

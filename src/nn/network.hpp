@@ -42,9 +42,6 @@ struct Shapes {
   Cell cell = Cell::gru;
   bool input_feeding = false;  // decoder layer 0 also reads the previous attentional vector
   bool copy = false;           // the output mixes the softmax with copying through attention
-  // Luong et al.'s "general" score dec^T W enc instead of the dot product dec^T enc: a learned bilinear form,
-  // so attention can match a decoder state with encoder states that are not simply aligned with it.
-  bool general_attention = false;
   int gates() const { return cell == Cell::lstm ? 4 : 3; }  // gate blocks per recurrent weight matrix
   int encoder_hidden() const { return bidirectional ? hidden / 2 : hidden; }
   int encoder_output() const { return bidirectional ? 2 * encoder_hidden() : encoder_hidden(); }
@@ -53,7 +50,7 @@ struct Shapes {
 // The tensor shapes of a model with these hyperparameters and vocabulary sizes.
 inline Shapes shapes_of(const Hyperparameters& h, int src_vocab, int tgt_vocab) {
   return Shapes{src_vocab, tgt_vocab, h.embedding, h.hidden, h.bidirectional, h.layers, h.cell, h.input_feeding,
-                h.copy, h.general_attention};
+                h.copy};
 }
 
 struct TensorShape {
@@ -101,8 +98,6 @@ inline std::vector<TensorShape> parameter_shapes(const Shapes& s) {
   if (s.input_feeding) t.push_back({"dec.wf", gd, h});
   // The copy gate's weights on the decoder state, context and input embedding, and its bias: last.
   if (s.copy) t.insert(t.end(), {{"copy.ws", 1, h}, {"copy.wc", 1, h}, {"copy.we", 1, e}, {"copy.b", 1, 1}});
-  // General attention's W (query = W * decoder state): after the copy gate.
-  if (s.general_attention) t.push_back({"attention.w", h, h});
   return t;
 }
 
@@ -128,7 +123,6 @@ struct Views {
   MapType dec_feed{nullptr, 0, 0};  // with input feeding only
   // The copy gate (with copy only): weights on the state, context and input embedding; bias.
   MapType copy_ws{nullptr, 0, 0}, copy_wc{nullptr, 0, 0}, copy_we{nullptr, 0, 0}, copy_b{nullptr, 0, 0};
-  MapType attention_w{nullptr, 0, 0};  // with general attention only
 };
 
 template <class T, class MapType, class Ptr>
@@ -164,7 +158,6 @@ Views<T, MapType> bind_views(Ptr data, const Shapes& s) {
   if (s.copy) {
     for (MapType* m : {&v.copy_ws, &v.copy_wc, &v.copy_we, &v.copy_b}) single(*m);
   }
-  if (s.general_attention) single(v.attention_w);
   return v;
 }
 
@@ -230,7 +223,6 @@ struct Workspace {
   std::vector<Mat<T>> enc_layer_out, dec_layer_h0, dec_layer_c0, d_enc_layer, d_dec_layer;
   Mat<T> d_x_fwd, d_x_bwd;
   Mat<T> copy_gate, d_copy_gate, d_copy_attention;  // copy only
-  Mat<T> query, d_query;                             // general attention only: W * decoder top state
 };
 
 // One recurrent layer's recurrence and its backward pass, for either cell.
@@ -424,12 +416,7 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
       recur(s.cell, dec, batch.tgt_mask, dec_h0(l), dec_c0(l), Ty, B, false, dec_c(l));
     }
     const Mat<T>& dec_top = dec_c(L - 1).out;
-    if (s.general_attention) {
-      reserve(ws.query, H, ny);
-      ws.query.leftCols(ny).noalias() = w.attention_w * dec_top.leftCols(ny);
-    }
-    attention_forward(ws.enc_out, batch.src_mask, Tx, s.general_attention ? ws.query : dec_top, Ty, B, ws.attention,
-                      ws.context);
+    attention_forward(ws.enc_out, batch.src_mask, Tx, dec_top, Ty, B, ws.attention, ws.context);
     combine_forward(w.combine_ws, w.combine_wc, w.combine_b, dec_top, ws.context, ny, ws.combined);
     if (dropped) {
       reserve(ws.combined_dropped, H, ny);
@@ -448,7 +435,6 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
     }
     reserve(ws.combined, H, ny);
     if (dropped) reserve(ws.combined_dropped, H, ny);
-    if (s.general_attention) reserve(ws.query, H, ny);
     const Mat<T>& fed = dropped ? ws.combined_dropped : ws.combined;
     const Mat<T>& dec_top = dec_c(L - 1).out;
     for (Eigen::Index t = 0; t < Ty; ++t) {
@@ -462,9 +448,7 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
         xp.colwise() += dec.bx.col(0);
         recur_step(s.cell, dec, batch.tgt_mask, dec_h0(l), dec_c0(l), t, dec_c(l));
       }
-      if (s.general_attention) ws.query.middleCols(col, B).noalias() = w.attention_w * dec_top.middleCols(col, B);
-      attention_step_forward(ws.enc_out, batch.src_mask, Tx, s.general_attention ? ws.query : dec_top, t, Ty, B,
-                             ws.attention, ws.context);
+      attention_step_forward(ws.enc_out, batch.src_mask, Tx, dec_top, t, Ty, B, ws.attention, ws.context);
       combine_forward_columns(w.combine_ws, w.combine_wc, w.combine_b, dec_top, ws.context, col, B, ws.combined);
       if (dropped)
         ws.combined_dropped.middleCols(col, B) =
@@ -499,10 +483,6 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
     reserve(ws.d_dec_out, H, ny);
     reserve(ws.d_context, H, ny);
     ws.d_dec_out.leftCols(ny).setZero();
-    if (s.general_attention) {
-      reserve(ws.d_query, H, ny);
-      ws.d_query.leftCols(ny).setZero();
-    }
     for (int l = 0; l < L; ++l) {
       backward_begin<T>(s.cell, dec_w(l), nullptr, dec_c(l));
       if (l < L - 1) reserve(ws.d_dec_layer[layer(l)], H, ny);
@@ -515,14 +495,8 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
       combine_backward_columns(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, col, B, ws.d_combined,
                                g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
       if (s.copy) copy_gate_backward_inputs(w.copy_ws, w.copy_wc, ws.d_copy_gate, col, B, ws.d_dec_out, ws.d_context);
-      if (s.general_attention) {
-        attention_step_backward(ws.enc_out, Tx, ws.query, t, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_query,
-                                d_copy_attention);
-        ws.d_dec_out.middleCols(col, B).noalias() += w.attention_w.transpose() * ws.d_query.middleCols(col, B);
-      } else {
-        attention_step_backward(ws.enc_out, Tx, dec_top, t, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out,
-                                d_copy_attention);
-      }
+      attention_step_backward(ws.enc_out, Tx, dec_top, t, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out,
+                              d_copy_attention);
       for (int l = L - 1; l >= 0; --l) {
         const RecurrentWeights<T> dec = dec_w(l);
         backward_step(s.cell, dec, batch.tgt_mask, l == L - 1 ? ws.d_dec_out : ws.d_dec_layer[layer(l)], t, dec_c(l));
@@ -531,7 +505,6 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
               dec.wx.transpose() * dec_c(l).d_xproj.middleCols(col, B);
       }
     }
-    if (s.general_attention) g.attention_w.noalias() += ws.d_query.leftCols(ny) * dec_top.leftCols(ny).transpose();
     const Mat<T>& fed = dropped ? ws.combined_dropped : ws.combined;
     if (Ty > 1) g.dec_feed.noalias() += ws.dec.d_xproj.middleCols(B, ny - B) * fed.leftCols(ny - B).transpose();
     for (int l = L - 1; l >= 0; --l) {
@@ -551,17 +524,8 @@ T forward_backward(const WeightViews<T>& w, const Shapes& s, const Batch<T>& bat
     combine_backward(w.combine_ws, w.combine_wc, dec_top, ws.context, ws.combined, ny, ws.d_combined,
                      g.combine_ws, g.combine_wc, g.combine_b, ws.d_dec_out, ws.d_context);
     if (s.copy) copy_gate_backward_inputs(w.copy_ws, w.copy_wc, ws.d_copy_gate, 0, ny, ws.d_dec_out, ws.d_context);
-    if (s.general_attention) {
-      reserve(ws.d_query, H, ny);
-      ws.d_query.leftCols(ny).setZero();
-      attention_backward(ws.enc_out, Tx, ws.query, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_query,
-                         d_copy_attention);
-      ws.d_dec_out.leftCols(ny).noalias() += w.attention_w.transpose() * ws.d_query.leftCols(ny);
-      g.attention_w.noalias() += ws.d_query.leftCols(ny) * dec_top.leftCols(ny).transpose();
-    } else {
-      attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out,
-                         d_copy_attention);
-    }
+    attention_backward(ws.enc_out, Tx, dec_top, Ty, B, ws.d_context, ws.attention, ws.d_enc_out, ws.d_dec_out,
+                       d_copy_attention);
     const Mat<T>* d_dec = &ws.d_dec_out;
     for (int l = L - 1; l >= 0; --l) {
       const RecurrentWeights<T> dec = dec_w(l);

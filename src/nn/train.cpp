@@ -524,7 +524,6 @@ Model train(std::span<const TrainingPair> train_set, std::span<const TrainingPai
   if (options.model.cell == Cell::lstm) meta += "cell=lstm\n";  // a GRU's metadata stays as it was
   if (options.model.input_feeding) meta += "input_feeding=1\n";
   if (options.model.copy) meta += "copy=1\n";
-  if (options.model.general_attention) meta += "attention=general\n";
   if (options.unk_rate > 0)  // without unknown-word dropout the metadata stays as it was
     meta += "unk_rate=" + std::to_string(options.unk_rate) + "\nunk_max_count=" +
             std::to_string(options.unk_max_count) + "\n";

@@ -522,28 +522,6 @@ TEST_F(Cli, TrainRecordsTheUnknownWordRateTheAverageDecayAndLabelSmoothingAndRef
   }
 }
 
-// --attention general is recorded in the metadata (and the file's flags), evaluates like any model, and a
-// score it does not know is a usage error that writes nothing.
-TEST_F(Cli, TrainRecordsGeneralAttentionAndRefusesAnUnknownScore) {
-  const std::string train = write("geo.tsv",
-                                  "what is the capital of s0\t( capital:c s0 )\n"
-                                  "which rivers run through s0\t( lambda $0 e ( and ( river:t $0 ) ( loc:t $0 s0 ) ) )\n");
-  const std::string base = "train --train " + train + " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --quiet";
-  const RunResult trained = run(base + " --out " + path("g.nlbtc") + " --attention general");
-  ASSERT_EQ(trained.exit_code, 0) << trained.err;
-  EXPECT_NE(nlbtc::read_file(path("g.nlbtc")).find("\nattention=general\n"), std::string::npos);
-  const RunResult evaluated = run("eval --model " + path("g.nlbtc") + " " + train);
-  EXPECT_EQ(evaluated.exit_code, 0) << evaluated.err;
-  EXPECT_NE(evaluated.out.find("exact match: "), std::string::npos) << evaluated.out;
-  const RunResult dot = run(base + " --out " + path("d.nlbtc") + " --attention dot");
-  ASSERT_EQ(dot.exit_code, 0) << dot.err;
-  EXPECT_EQ(nlbtc::read_file(path("d.nlbtc")).find("attention="), std::string::npos);
-  const RunResult bad = run(base + " --out " + path("bad.nlbtc") + " --attention bilinear");
-  EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("--attention: bilinear not in {dot,general}"), std::string::npos) << bad.err;
-  EXPECT_FALSE(std::filesystem::exists(path("bad.nlbtc")));
-}
-
 TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   std::string corpus;
   for (int i = 0; i < 10; ++i) {

@@ -424,10 +424,9 @@ TEST(GradientCheck, CopyMixedDistribution) {
 
 // The whole model on a tiny padded batch, dropout masks fixed.
 void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 1, Cell cell = Cell::gru,
-                       bool input_feeding = false, bool copy = false, double label_smoothing = 0,
-                       bool general_attention = false) {
+                       bool input_feeding = false, bool copy = false, double label_smoothing = 0) {
   Rng rng;
-  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell, input_feeding, copy, general_attention};
+  const Shapes shapes{7, 8, 3, 4, bidirectional, layers, cell, input_feeding, copy};
   std::vector<double> params = rng.vector(parameter_count(shapes), 0.4);
   Batch<double> batch;
   batch.size = 2;
@@ -473,8 +472,7 @@ void check_whole_model(bool bidirectional, bool embedding_dropout, int layers = 
   const std::string what = std::string(bidirectional ? "bidirectional" : "unidirectional") + " model, " +
                            std::to_string(layers) + " layers" + (cell == Cell::lstm ? ", LSTM" : ", GRU") +
                            (input_feeding ? ", input feeding" : "") + (copy ? ", copy" : "") +
-                           (label_smoothing > 0 ? ", label smoothing" : "") +
-                           (general_attention ? ", general attention" : "");
+                           (label_smoothing > 0 ? ", label smoothing" : "");
   expect_gradient(what.c_str(), params.data(), params.size(), grad, loss);
 }
 
@@ -522,21 +520,6 @@ TEST(GradientCheck, WholeModelCopyGruUnidirectionalTwoLayers) {
 TEST(GradientCheck, WholeModelCopyInputFeedingLstm) { check_whole_model(true, false, 1, Cell::lstm, true, true); }
 TEST(GradientCheck, WholeModelCopyInputFeedingGruTwoLayersEmbeddingDropout) {
   check_whole_model(true, true, 2, Cell::gru, true, true);
-}
-
-// General attention: W's gradient and the query's path back into the decoder's top layer, whole-sequence
-// (without input feeding) and step by step (with it), and under the copy mechanism, which reads the weights.
-TEST(GradientCheck, WholeModelGeneralAttentionLstm) {
-  check_whole_model(true, false, 1, Cell::lstm, false, false, 0, true);
-}
-TEST(GradientCheck, WholeModelGeneralAttentionGruTwoLayersEmbeddingDropout) {
-  check_whole_model(true, true, 2, Cell::gru, false, false, 0, true);
-}
-TEST(GradientCheck, WholeModelGeneralAttentionInputFeedingLstmTwoLayers) {
-  check_whole_model(true, false, 2, Cell::lstm, true, false, 0, true);
-}
-TEST(GradientCheck, WholeModelGeneralAttentionCopyInputFeedingGru) {
-  check_whole_model(false, false, 1, Cell::gru, true, true, 0, true);
 }
 
 }  // namespace

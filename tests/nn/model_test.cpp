@@ -528,8 +528,8 @@ TEST(ModelFile, LayerCountInTheFlagsWord) {
   std::string nine_layers = tiny_model().to_bytes();
   put_u32(nine_layers, 26, 0x801u);
   EXPECT_EQ(message_of_loading(with_valid_checksum(nine_layers)).rfind("model/robot.nlbtc: corrupt model: ", 0), 0u);
-  EXPECT_EQ(message_with_flags(tiny_model().to_bytes(), 0x21u),
-            "model/robot.nlbtc: corrupt model: unknown model flags 0x20 (written by a newer nlbtc?) (at byte 30)");
+  EXPECT_EQ(message_with_flags(tiny_model().to_bytes(), 0x11u),
+            "model/robot.nlbtc: corrupt model: unknown model flags 0x10 (written by a newer nlbtc?) (at byte 30)");
 
   TrainOptions o = tiny_options();
   o.model.layers = Hyperparameters::kMaxLayers + 1;
@@ -1222,57 +1222,6 @@ TEST(Averaging, DecaysOutsideZeroToOneAreRefused) {
     o.average_decay = bad;
     EXPECT_THROW(train(kTiny, {}, o), std::invalid_argument) << bad;
   }
-}
-
-// ---------------------------------------------------------------- general attention
-
-const Model& tiny_general_attention() {
-  static const Model model = train_tiny([](TrainOptions& o) { o.model.general_attention = true; });
-  return model;
-}
-
-TEST(GeneralAttention, LearnsTheTinyCorpusGreedyAndBeam) {
-  const Model& model = tiny_general_attention();
-  EXPECT_TRUE(model.hyperparameters().general_attention);
-  EXPECT_NE(model.metadata().find("attention=general\n"), std::string::npos) << model.metadata();
-  expect_tiny_corpus_learned_greedy_and_beam(model);
-}
-
-// The decoder scores its keys W^T enc against the state as the trainer scores enc against the query W dec:
-// GRU and LSTM, input feeding, two layers, and the copy mechanism, which reads the attention weights.
-TEST(GeneralAttention, ForcedDecodingMatchesTrainingLoss) {
-  expect_forced_decoding_matches_training_loss(tiny_general_attention());
-  TrainOptions o = tiny_options();
-  o.model.general_attention = true;
-  o.model.cell = Cell::lstm;
-  o.epochs = 5;
-  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
-  o.model.input_feeding = true;
-  o.model.layers = 2;
-  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
-  o.model.cell = Cell::gru;
-  o.model.layers = 1;
-  o.model.copy = true;
-  expect_forced_decoding_matches_training_loss(train(kTiny, {}, o));
-}
-
-// Bit 4 of the flags word; one more tensor (attention.w) after all the others, so dot-attention files are
-// unchanged.
-TEST(GeneralAttention, FileRoundTripKeepsTheFlagAndThePredictions) {
-  const Model& model = tiny_general_attention();
-  const std::string bytes = model.to_bytes();
-  EXPECT_EQ(flags_of(bytes), 0x11u);
-  const Model loaded = Model::from_bytes(bytes, "general");
-  EXPECT_TRUE(loaded.hyperparameters().general_attention);
-  EXPECT_EQ(loaded.to_bytes(), bytes);
-  expect_same_decodes(model, loaded, 1);
-  expect_same_decodes(model, loaded, 5);
-  const std::string without = message_with_flags(bytes, 0x1u);
-  EXPECT_EQ(without.rfind("model/robot.nlbtc: corrupt model: expected 19 tensors, found 20", 0), 0u) << without;
-  std::vector<Model> mixed;
-  mixed.push_back(Model::from_bytes(tiny_model().to_bytes(), "dot"));
-  mixed.push_back(Model::from_bytes(bytes, "general"));
-  EXPECT_THROW(Model::ensemble(std::move(mixed)), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------- label smoothing
