@@ -3,7 +3,7 @@
 // of recognition / audio duration, one thread) and peak memory.
 //
 //   speech_bench --lm model/robot.lm --dict model/robot.dic --list LIST [--setting -lw=8] [--noise-floor DB] [--out HEARD.tsv]
-//                [--spread-narrowing 0|1]
+//                [--spread-narrowing 0|1] [--silence-around SECONDS]
 //                [--alternatives N [--alternatives-out ALL.tsv]] [--warps 1.1,1.2|none] [--rewarp-below 0.5]
 //   speech_bench --spoken-form < typed.txt      what a person says for each typed line (spoken_form)
 //   speech_bench --spoken-form-with-pauses      the same with "," where a speaker pauses (commas, semicolons)
@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     else if (flag == "--min-confidence") options.min_confidence = std::stod(value);
     else if (flag == "--noise-floor") options.noise_floor_db = std::stod(value);
     else if (flag == "--spread-narrowing") options.narrow_cepstral_spread = value == "1";  // 0: the cepstra as made
+    else if (flag == "--silence-around") options.silence_around_seconds = std::stod(value);  // 0: as recorded
     else if (flag == "--alternatives") options.alternatives = std::stoi(value);
     else if (flag == "--alternatives-out") all_path = value;
     else if (flag == "--warps") {  // 1.1,1.2 or none: the warped passes tried when unsure (RecognizerOptions::warps)

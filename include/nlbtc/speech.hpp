@@ -55,6 +55,17 @@ std::string encode_wav(const Audio& audio);
 // `audio` unchanged.
 Audio with_noise_floor(const Audio& audio, double below_db);
 
+// `audio` with digital silence added at either end that has less than `seconds`
+// of quiet (10 ms frames 40 dB or more under its loudest), up to `seconds`. A
+// recording cut right at the first and last word (espeak-ng's own output, a
+// push-to-talk released on the last syllable) leaves the decoder no silence to
+// start and end in, and its cepstral means are then those of speech alone: on
+// 480 recordings of four voices, 40 fewer right trees and 12 more wrong ones
+// than the same recordings with 0.3 s around them (bench/speech/README.md).
+// Topped up, not added: more silence where there is enough already changed
+// which trees came out wrong. seconds <= 0: `audio` unchanged.
+Audio with_silence_around(const Audio& audio, double seconds);
+
 // Why nothing is compiled from some audio.
 enum class Hearing {
   Command,        // words heard with enough confidence
@@ -133,6 +144,10 @@ struct RecognizerOptions {
   // the model's speakers' is heard on the model's scale. Chosen on the tuning set, checked on voices never used
   // for a choice (bench/speech/README.md). Off: the cepstra as PocketSphinx makes them.
   bool narrow_cepstral_spread = true;
+  // The quiet a recording gets at least at either end (with_silence_around), before the noise floor, which
+  // then fills what was added with its noise: a recording with less is heard a second time so (unless the
+  // first hearing held no word) and that hearing kept. 0: the recording as it is, heard once.
+  double silence_around_seconds = 0.3;
   // PocketSphinx settings on top of nlbtc's (wider beams, "-lw" 9: recognizer.cpp), for tuning ({"-lw", "8"}).
   std::vector<std::pair<std::string, std::string>> decoder_settings;
 };

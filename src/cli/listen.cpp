@@ -43,6 +43,10 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
                      "decode again with a vocal-tract-length warp when the first pass is less sure than this (0: never)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  listen->add_option("--silence-around", l.silence_around_seconds,
+                     "quiet (seconds) a recording gets at least at either end, silence added where it has less (0: as recorded)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 5.0));
   listen->add_flag("!--no-spread-narrowing", l.narrow_cepstral_spread,
                    "hear the cepstra as PocketSphinx makes them, without narrowing a spread wider than the acoustic model's");
   listen->add_flag("--vtln", l.vtln,
@@ -138,6 +142,7 @@ int run_listen(const ListenCommand& command) {
   options.noise_floor_db = command.noise_floor_db;
   options.rewarp_below = command.rewarp_below;
   options.narrow_cepstral_spread = command.narrow_cepstral_spread;
+  options.silence_around_seconds = command.silence_around_seconds;
   if (command.vtln) options.vtln_warps.assign(std::begin(speech::kVtlnWarps), std::end(speech::kVtlnWarps));
   options.language_model = command.language_model;
   options.dictionary = command.dictionary;

@@ -31,6 +31,7 @@ struct ListenCommand {
   double rewarp_below = speech::RecognizerOptions{}.rewarp_below;
   bool vtln = false;  // RecognizerOptions::vtln_warps = kVtlnWarps
   bool narrow_cepstral_spread = speech::RecognizerOptions{}.narrow_cepstral_spread;
+  double silence_around_seconds = speech::RecognizerOptions{}.silence_around_seconds;
   int alternatives = 10;  // N-best hypotheses judged by the compiler
   std::vector<std::string> decoder_settings;  // NAME=VALUE
   bool heard_only = false;  // print the transcript, compile nothing

@@ -25,6 +25,10 @@ void add_speech_options(CLI::App& serve, ServeCommand& command) {
   serve.add_option("--noise-floor", command.noise_floor_db, "white noise up to a floor this many dB under the recording's level, as a real room has (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 60.0));
+  serve.add_option("--silence-around", command.silence_around_seconds,
+                   "quiet (seconds) a recording gets at least at either end, silence added where it has less (0: as recorded)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 5.0));
   serve.add_flag("!--no-spread-narrowing", command.narrow_cepstral_spread,
                  "hear the cepstra as PocketSphinx makes them, without narrowing their spread (as nlbtc listen)");
   serve.add_flag("--vtln", command.vtln,
@@ -50,6 +54,7 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
   options.noise_floor_db = command.noise_floor_db;
   options.alternatives = command.alternatives;
   options.narrow_cepstral_spread = command.narrow_cepstral_spread;
+  options.silence_around_seconds = command.silence_around_seconds;
   if (command.vtln) options.vtln_warps.assign(std::begin(speech::kVtlnWarps), std::end(speech::kVtlnWarps));
   speech::SpeechModelPaths paths{command.speech_lm, command.speech_dict};
   if (!compiler.model_path().empty()) paths = speech::speech_model_paths(paths, compiler.model_path());

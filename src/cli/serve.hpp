@@ -24,6 +24,7 @@ struct ServeCommand {
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   bool vtln = false;      // RecognizerOptions::vtln_warps = kVtlnWarps (as nlbtc listen --vtln)
   bool narrow_cepstral_spread = speech::RecognizerOptions{}.narrow_cepstral_spread;
+  double silence_around_seconds = speech::RecognizerOptions{}.silence_around_seconds;
   int alternatives = 10;  // N-best hypotheses the compiler chooses among (as nlbtc listen)
   std::size_t max_audio_bytes = ServerOptions{}.max_audio_bytes;
 };

@@ -36,6 +36,33 @@ std::optional<std::string> silence_problem(const Audio& audio) {
   return std::nullopt;
 }
 
+Audio with_silence_around(const Audio& audio, double seconds) {
+  if (seconds <= 0) return audio;
+  constexpr std::size_t kFrame = kSampleRate / 100;
+  const std::vector<double> levels = frame_levels(audio, kFrame);
+  const double loudest = levels.empty() ? 0 : *std::max_element(levels.begin(), levels.end());
+  const double quiet = loudest * std::pow(10.0, -40.0 / 20);
+  const auto is_quiet = [&](double level) { return level <= quiet; };
+  const auto quiet_frames_first = static_cast<std::size_t>(
+      std::find_if_not(levels.begin(), levels.end(), is_quiet) - levels.begin());
+  const auto quiet_frames_last = static_cast<std::size_t>(
+      std::find_if_not(levels.rbegin(), levels.rend(), is_quiet) - levels.rbegin());
+  const auto wanted = static_cast<std::size_t>(std::lround(seconds * kSampleRate));
+  const auto missing = [&](std::size_t quiet_frames) {
+    const std::size_t have = quiet_frames * kFrame;
+    return have >= wanted ? std::size_t{0} : wanted - have;
+  };
+  const std::size_t before = missing(quiet_frames_first), after = missing(quiet_frames_last);
+  if (before == 0 && after == 0) return audio;
+  Audio out;
+  out.source_rate = audio.source_rate;
+  out.samples.reserve(audio.samples.size() + before + after);
+  out.samples.assign(before, 0);
+  out.samples.insert(out.samples.end(), audio.samples.begin(), audio.samples.end());
+  out.samples.resize(out.samples.size() + after, 0);
+  return out;
+}
+
 Audio with_noise_floor(const Audio& audio, double below_db) {
   if (below_db <= 0 || audio.samples.empty()) return audio;
   double total = 0;

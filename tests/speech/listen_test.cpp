@@ -22,12 +22,15 @@ class Listen : public nlbtc::test::ScratchDirTest {
  protected:
   Listen() : ScratchDirTest("listen") {}
 
-  // `words` said by espeak-ng `voice` at `speed` words per minute, as a 16 kHz mono 16-bit WAV. sox -R: its
-  // dither is random otherwise, and that noise alone moves a confidence by several points.
-  std::string say(const std::string& words, const std::string& voice, int speed, int rate = 16000) const {
+  // `words` said by espeak-ng `voice` at `speed` words per minute, as a 16 kHz mono 16-bit WAV with 0.3 s of
+  // silence around it, as a recording has (`padded` false: cut at the first and last sound, as espeak-ng writes
+  // it). sox -R: its dither is random otherwise, and that noise alone moves a confidence by several points.
+  std::string say(const std::string& words, const std::string& voice, int speed, int rate = 16000,
+                  bool padded = true) const {
     const std::string raw = path("raw.wav"), wav = path(voice + "-" + std::to_string(speed) + ".wav");
     shell(std::string(ESPEAK_NG) + " -v " + voice + " -s " + std::to_string(speed) + " -w " + raw + " '" + words + "'");
-    shell(std::string(SOX) + " -R -q " + raw + " -r " + std::to_string(rate) + " -c 1 -b 16 " + wav + " pad 0.3 0.3");
+    shell(std::string(SOX) + " -R -q " + raw + " -r " + std::to_string(rate) + " -c 1 -b 16 " + wav +
+          (padded ? " pad 0.3 0.3" : ""));
     return wav;
   }
 
@@ -130,6 +133,16 @@ TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
   EXPECT_EQ(floored.err.substr(0, floored.err.find("  (")), "heard: move left two meters") << floored.err;
   const RunResult neither = listen(wav + " --noise-floor 0 --no-spread-narrowing --emit lf");
   EXPECT_NE(neither.err.substr(0, neither.err.find("  (")), "heard: move left two meters") << neither.err;
+}
+
+// espeak-ng writes a command with almost no silence before its first word or after its last. As it is, this
+// one is heard "go left a meter", 100% sure: a tree moving 1 m instead of 2. With the quiet at either end
+// topped up to 0.3 s (the default, with_silence_around) it is heard right.
+TEST_F(Listen, ATightlyCutRecordingIsHeardRightThroughTheSilenceAddedAroundIt) {
+  const std::string wav = say("go left two meters", "en-us+klatt", 210, 16000, false);
+  expect_heard(wav, "go left two meters", "( seq ( move ( left lambda ( $0 ( 2 m ) ) ) ) )\n");
+  const RunResult as_cut = listen(wav + " --silence-around 0 --emit lf");
+  EXPECT_NE(as_cut.err.substr(0, as_cut.err.find("  (")), "heard: go left two meters") << as_cut.err;
 }
 
 // espeak-ng's Scottish voice spreads its cepstra c3-c12 about twice as wide as the acoustic model's Gaussians

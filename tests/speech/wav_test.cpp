@@ -1,6 +1,7 @@
 // WAV decoding: what nlbtc listen accepts, resamples, and refuses (and how it says so).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -183,6 +184,30 @@ TEST(NoiseFloor, LoudSamplesClipInsteadOfWrappingAround) {
   }
   EXPECT_GT(clipped_high, 3000);  // about half of the 8,000 got noise pushing them further out
   EXPECT_GT(clipped_low, 3000);
+}
+
+// Frames 40 dB or more under the loudest count as quiet; each end gets what it lacks of the wanted quiet.
+TEST(SilenceAround, TopsUpTheQuietAtEachEndToTheWantedLength) {
+  const Audio recorded = tone_after_silence(10000);  // 0.5 s of silence, then 1 s of tone, nothing after it
+  const Audio padded = with_silence_around(recorded, 0.3);
+  ASSERT_EQ(padded.samples.size(), recorded.samples.size() + 4800);  // 0.3 s after; enough before already
+  EXPECT_TRUE(std::equal(recorded.samples.begin(), recorded.samples.end(), padded.samples.begin()));
+  EXPECT_TRUE(std::all_of(padded.samples.end() - 4800, padded.samples.end(), [](std::int16_t s) { return s == 0; }));
+
+  const Audio longer = with_silence_around(recorded, 0.6);  // 0.1 s more before, 0.6 s after
+  ASSERT_EQ(longer.samples.size(), recorded.samples.size() + 1600 + 9600);
+  EXPECT_TRUE(std::all_of(longer.samples.begin(), longer.samples.begin() + 1600, [](std::int16_t s) { return s == 0; }));
+  EXPECT_TRUE(std::equal(recorded.samples.begin(), recorded.samples.end(), longer.samples.begin() + 1600));
+
+  // A hiss 46 dB under the tone is quiet; one 20 dB under it is not, so that end gets its 0.3 s.
+  Audio hissed = recorded;
+  for (int i = 0; i < 8000; ++i) hissed.samples[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(i % 2 ? 50 : -50);
+  EXPECT_EQ(with_silence_around(hissed, 0.3).samples.size(), recorded.samples.size() + 4800);
+  for (int i = 0; i < 8000; ++i) hissed.samples[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(i % 2 ? 707 : -707);
+  EXPECT_EQ(with_silence_around(hissed, 0.3).samples.size(), recorded.samples.size() + 2 * 4800);
+
+  EXPECT_EQ(with_silence_around(recorded, 0).samples, recorded.samples);
+  EXPECT_EQ(with_silence_around(padded, 0.3).samples, padded.samples);  // enough at both ends: unchanged
 }
 
 TEST(Recognizer, AvailableExactlyWhenBuiltWithPocketSphinx) {
