@@ -498,10 +498,12 @@ Transcript Recognizer::transcribe(const Audio& audio) const {
   // A recording cut at its first and last sound is heard again with quiet added around it
   // (with_silence_around), and that hearing kept. Not when the recording as it is held no word: noise and
   // music that fill a recording are words to a decoder given silence to start and end in ("four", 100% sure).
-  if (Audio padded = with_silence_around(audio, options_.silence_around_seconds);
-      !out.alternatives.empty() && padded.samples.size() != audio.samples.size()) {
-    floored = with_noise_floor(padded, options_.noise_floor_db);
-    out.alternatives = decode(decoder_->ps, nullptr, spread, floored, options_.alternatives);
+  if (!out.alternatives.empty()) {
+    if (Audio padded = with_silence_around(audio, options_.silence_around_seconds);
+        padded.samples.size() != audio.samples.size()) {  // something was added
+      floored = with_noise_floor(padded, options_.noise_floor_db);
+      out.alternatives = decode(decoder_->ps, nullptr, spread, floored, options_.alternatives);
+    }
   }
   // A voice far from the acoustic model's speakers leaves the plain pass unsure; then the warped front ends
   // get their turn, in order, until one pass is sure enough, and the pass whose best hypothesis is surest is
