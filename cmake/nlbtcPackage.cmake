@@ -57,8 +57,9 @@ install(EXPORT nlbtcTargets NAMESPACE nlbtc:: DESTINATION ${NLBTC_INSTALL_CMAKED
 # What the libraries and the executable read at run time.
 install(FILES data/schema/robot.xml DESTINATION ${NLBTC_INSTALL_DATADIR}/schema)
 install(FILES model/robot.nlbtc DESTINATION ${NLBTC_INSTALL_DATADIR}/model)
-# The speech model beside it (nlbtc listen, nlbtc speech-model).
-install(FILES model/robot.lm model/robot.dic DESTINATION ${NLBTC_INSTALL_DATADIR}/model)
+# The speech model beside it (nlbtc listen, nlbtc speech-model), and the acoustic
+# model's means adapted to the robot's commands (bench/speech/adapt.sh).
+install(FILES model/robot.lm model/robot.dic model/robot.means DESTINATION ${NLBTC_INSTALL_DATADIR}/model)
 
 configure_package_config_file(cmake/nlbtcConfig.cmake.in "${PROJECT_BINARY_DIR}/nlbtcConfig.cmake"
   INSTALL_DESTINATION ${NLBTC_INSTALL_CMAKEDIR})

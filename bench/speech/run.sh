@@ -61,7 +61,10 @@ done < <(paste "$out/said.txt" "$out/spoken.tsv")
 echo "== recognition (speech_bench)"
 # As `nlbtc listen` does: the N best hypotheses judged by the compiler (nlbtc::speech::choose_command).
 # shellcheck disable=SC2086  # NLBTC_BENCH_ARGS is a list of flags
-"$bench" --lm model/robot.lm --dict model/robot.dic --list "$out/list.tsv" --out "$out/heard.tsv" ${NLBTC_BENCH_ARGS:-} \
+# The adapted means beside the model, as listen takes them (NLBTC_BENCH_ARGS="--acoustic-means none": without).
+means=none
+[ -f model/robot.means ] && means=model/robot.means
+"$bench" --lm model/robot.lm --dict model/robot.dic --acoustic-means "$means" --list "$out/list.tsv" --out "$out/heard.tsv" ${NLBTC_BENCH_ARGS:-} \
   ${NLBTC_BENCH_MIN_CONFIDENCE:+--min-confidence "$NLBTC_BENCH_MIN_CONFIDENCE"} --alternatives "${NLBTC_BENCH_ALTERNATIVES:-10}" --alternatives-out "$out/alternatives.tsv" \
   2> "$out/misheard.txt" | tee "$out/recognition.txt"
 

@@ -78,6 +78,20 @@ const char* hearing_name(nlbtc::speech::Hearing h) {
   return "?";
 }
 
+// NAME.wav's cepstra as the decoder sees them, as DIR/NAME.mfc: Sphinx's feature file (a 32-bit count of the
+// floats, then the floats, 13 a frame, in this machine's byte order; sphinxtrain's bw reads either order).
+void write_cepstra(const nlbtc::speech::Recognizer& recognizer, const std::string& bytes, const std::string& wav,
+                   const std::string& dir) {
+  std::string name = wav.substr(wav.find_last_of('/') + 1);
+  name = name.substr(0, name.rfind('.'));
+  const auto frames = recognizer.cepstra(nlbtc::speech::decode_wav(bytes, wav));
+  std::ofstream out(dir + "/" + name + ".mfc", std::ios::binary);
+  const auto count = static_cast<std::int32_t>(frames.size() * nlbtc::speech::Recognizer::kCepstra);
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  for (const auto& frame : frames) out.write(reinterpret_cast<const char*>(frame.data()), sizeof frame);
+  if (!out) throw std::runtime_error(dir + "/" + name + ".mfc: cannot write");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,11 +108,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   nlbtc::speech::RecognizerOptions options;
-  std::string list_path, out_path, all_path, warp_path;
+  std::string list_path, out_path, all_path, warp_path, cepstra_dir;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--lm") options.language_model = value;
     else if (flag == "--dict") options.dictionary = value;
+    else if (flag == "--hmm") options.acoustic_model = value;  // another acoustic model directory
+    else if (flag == "--acoustic-means") options.acoustic_means = value == "none" ? "" : value;  // as listen's (model/robot.means)
+    else if (flag == "--cepstra-out") cepstra_dir = value;  // DIR/NAME.mfc for each NAME.wav (adapt.sh)
     else if (flag == "--list") list_path = value;
     else if (flag == "--out") out_path = value;
     else if (flag == "--min-confidence") options.min_confidence = std::stod(value);
@@ -156,6 +173,7 @@ int main(int argc, char** argv) {
     std::ifstream in(wav, std::ios::binary);
     std::stringstream bytes;
     bytes << in.rdbuf();
+    if (!cepstra_dir.empty()) write_cepstra(recognizer, bytes.str(), wav, cepstra_dir);
     const nlbtc::speech::Transcript recognized = recognizer.transcribe_wav(bytes.str(), wav);
     nlbtc::speech::Transcript heard = recognized;
     if (warps_out) {

@@ -10,6 +10,7 @@
 // either way.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -115,6 +116,9 @@ inline constexpr double kVtlnWarps[] = {0.88, 0.94, 1.0, 1.06, 1.12, 1.18, 1.24}
 
 struct RecognizerOptions {
   std::string acoustic_model;  // empty: PocketSphinx's en-us model (Debian: pocketsphinx-en-us)
+  // Gaussian means in place of the acoustic model's own (PocketSphinx -mean): model/robot.means, the en-us
+  // means MAP-adapted to the robot's commands (bench/speech/adapt.sh; bench/speech/README.md). Empty: its own.
+  std::string acoustic_means;
   std::string language_model;  // ARPA file (nlbtc speech-model); required
   std::string dictionary;      // its pronunciations; required
   double min_confidence = 0.3; // below it a transcript is Hearing::LowConfidence (chosen with -ascale 14: recognizer.cpp)
@@ -166,6 +170,11 @@ class Recognizer {
   // decode_wav, then transcribe: the one call a server needs (throws AudioError).
   Transcript transcribe_wav(std::string_view bytes, std::string_view name) const;
   const RecognizerOptions& options() const { return options_; }
+  // The static cepstra c0..c12 of each 10 ms frame as the decoder is given them (silence topped up, the noise
+  // floor, the spread narrowed; before mean normalization): what adapting the acoustic model to recordings
+  // must see (bench/speech/adapt.sh, speech_bench --cepstra-out).
+  static constexpr std::size_t kCepstra = 13;
+  std::vector<std::array<float, kCepstra>> cepstra(const Audio& audio) const;
 
  private:
   struct Decoder;

@@ -122,14 +122,17 @@ std::vector<WeightedSentence> speech_training_text(const SpeechModelSources& sou
                                                    std::size_t* dropped = nullptr);
 SpeechModel build_speech_model(const SpeechModelSources& sources, const Schema& schema);
 
-// The files of a speech model beside a model file: robot.nlbtc -> robot.lm / robot.dic.
+// The files of a speech model beside a model file: robot.nlbtc -> robot.lm / robot.dic / robot.means.
 struct SpeechModelPaths {
   std::string language_model;
   std::string dictionary;
+  std::string acoustic_means;  // RecognizerOptions::acoustic_means; empty: the acoustic model's own
 };
 SpeechModelPaths speech_model_paths(const std::string& model_path);
 // `given` with each empty path taken from speech_model_paths(model_path): what
-// --speech-lm / --speech-dict the user left out comes from beside the model.
+// --speech-lm / --speech-dict / --acoustic-means the user left out comes from
+// beside the model. The means are optional: taken from beside the model only
+// where that file exists, and "none" means the acoustic model's own (empty).
 SpeechModelPaths speech_model_paths(SpeechModelPaths given, const std::string& model_path);
 
 }  // namespace nlbtc::speech

@@ -33,6 +33,9 @@ void add_speech_commands(CLI::App& app, SpeechCommands& commands) {
   listen->add_option("--speech-lm", l.language_model, "speech language model (default: beside the model, robot.lm)");
   listen->add_option("--speech-dict", l.dictionary, "pronunciations (default: beside the model, robot.dic)");
   listen->add_option("--acoustic-model", l.acoustic_model, "PocketSphinx acoustic model directory (default: en-us)");
+  listen->add_option("--acoustic-means", l.acoustic_means,
+                     "Gaussian means in place of the acoustic model's (default: beside the model, robot.means, where it "
+                     "exists; 'none': the model's own)");
   listen->add_option("--min-confidence", l.min_confidence, "below this confidence (0-1) nothing is compiled")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
@@ -154,14 +157,17 @@ int run_listen(const ListenCommand& command) {
     }
     options.decoder_settings.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
   }
-  if (options.language_model.empty() || options.dictionary.empty()) {
+  options.acoustic_means = command.acoustic_means;
+  if (options.language_model.empty() || options.dictionary.empty() || options.acoustic_means.empty()) {
     const std::optional<std::string> model = default_model_path(command.decoding.model);
     if (!model) return kExitUsage;
-    const speech::SpeechModelPaths paths =
-        speech::speech_model_paths({options.language_model, options.dictionary}, *model);
+    const speech::SpeechModelPaths paths = speech::speech_model_paths(
+        {options.language_model, options.dictionary, options.acoustic_means}, *model);
     options.language_model = paths.language_model;
     options.dictionary = paths.dictionary;
+    options.acoustic_means = paths.acoustic_means;
   }
+  if (options.acoustic_means == "none") options.acoustic_means.clear();
   options.alternatives = command.alternatives;
   std::optional<speech::Recognizer> recognizer;
   try {
@@ -262,7 +268,7 @@ int run_speech_model(const SpeechModelCommand& command) {
   }
   const speech::SpeechModelPaths paths = command.output.empty()
                                              ? speech::speech_model_paths(stem)
-                                             : speech::SpeechModelPaths{stem + ".lm", stem + ".dic"};
+                                             : speech::SpeechModelPaths{stem + ".lm", stem + ".dic", stem + ".means"};
   speech::SpeechModel model;
   try {
     model = speech::build_speech_model(sources, *schema);

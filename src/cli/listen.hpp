@@ -26,6 +26,7 @@ struct ListenCommand {
   std::string language_model;  // empty: beside the model (robot.lm)
   std::string dictionary;      // empty: beside the model (robot.dic)
   std::string acoustic_model;  // empty: PocketSphinx's en-us
+  std::string acoustic_means;  // empty: beside the model (robot.means) where it exists; "none": the model's own
   double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   double rewarp_below = speech::RecognizerOptions{}.rewarp_below;

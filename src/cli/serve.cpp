@@ -19,6 +19,9 @@ void add_speech_options(CLI::App& serve, ServeCommand& command) {
   serve.add_flag("!--no-speech", command.speech, "no speech input (the page hides its microphone button)");
   serve.add_option("--speech-lm", command.speech_lm, "speech language model (default: beside the model, robot.lm)");
   serve.add_option("--speech-dict", command.speech_dict, "pronunciations (default: beside the model, robot.dic)");
+  serve.add_option("--acoustic-means", command.acoustic_means,
+                   "Gaussian means in place of the acoustic model's (default: beside the model, robot.means, where it "
+                   "exists; 'none': the model's own)");
   serve.add_option("--min-confidence", command.min_confidence, "below this confidence (0-1) nothing heard is used")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
@@ -56,10 +59,11 @@ SpeechInput load_speech(const ServeCommand& command, const Compiler& compiler) {
   options.narrow_cepstral_spread = command.narrow_cepstral_spread;
   options.silence_around_seconds = command.silence_around_seconds;
   if (command.vtln) options.vtln_warps.assign(std::begin(speech::kVtlnWarps), std::end(speech::kVtlnWarps));
-  speech::SpeechModelPaths paths{command.speech_lm, command.speech_dict};
+  speech::SpeechModelPaths paths{command.speech_lm, command.speech_dict, command.acoustic_means};
   if (!compiler.model_path().empty()) paths = speech::speech_model_paths(paths, compiler.model_path());
   options.language_model = paths.language_model;
   options.dictionary = paths.dictionary;
+  options.acoustic_means = paths.acoustic_means == "none" ? "" : paths.acoustic_means;
   try {
     speech.recognizer = std::make_shared<const speech::Recognizer>(speech::Recognizer::load(options));
   } catch (const speech::SpeechError& e) {

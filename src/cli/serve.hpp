@@ -19,7 +19,7 @@ struct ServeCommand {
   int workers = 0;
   // POST /api/transcribe (src/server/transcribe.cpp): the recognizer's files beside the model unless named.
   bool speech = true;
-  std::string speech_lm, speech_dict;
+  std::string speech_lm, speech_dict, acoustic_means;  // empty: beside the model (robot.means: where it exists)
   double min_confidence = speech::RecognizerOptions{}.min_confidence;
   double noise_floor_db = speech::RecognizerOptions{}.noise_floor_db;
   bool vtln = false;      // RecognizerOptions::vtln_warps = kVtlnWarps (as nlbtc listen --vtln)

@@ -83,10 +83,25 @@ GaussianFile read_gaussians(const std::string& path) {
   return g;
 }
 
+std::string shape_of(const GaussianFile& g) {
+  std::string streams;
+  for (const std::size_t n : g.stream_lengths) streams += (streams.empty() ? "" : "+") + std::to_string(n);
+  return std::to_string(g.codebooks) + " codebooks of " + std::to_string(g.densities) + " Gaussians over " + streams +
+         " coefficients";
+}
+
 }  // namespace
 
-CepstralSpread acoustic_model_spread(const std::string& model_directory) {
-  const std::string means_path = model_directory + "/means", variances_path = model_directory + "/variances";
+void require_means_of_model(const std::string& means_path, const std::string& model_directory) {
+  const GaussianFile given = read_gaussians(means_path);
+  const GaussianFile own = read_gaussians(model_directory + "/means");
+  if (given.codebooks != own.codebooks || given.densities != own.densities || given.stream_lengths != own.stream_lengths)
+    throw SpeechError(means_path + ": " + shape_of(given) + ", where the acoustic model " + model_directory + " has " +
+                      shape_of(own));
+}
+
+CepstralSpread acoustic_model_spread(const std::string& model_directory, const std::string& means_path) {
+  const std::string variances_path = model_directory + "/variances";
   const GaussianFile means = read_gaussians(means_path);
   const GaussianFile variances = read_gaussians(variances_path);
   if (means.codebooks != variances.codebooks || means.densities != variances.densities ||

@@ -27,11 +27,17 @@ struct CepstralSpread {
   std::array<double, kCoefficients> variance{};
 };
 
-// Reads it from an acoustic model directory's `means` and `variances` (the
-// Sphinx-3 binary Gaussian format). Throws SpeechError naming the file and what
-// is wrong with it (missing, truncated, not that format, fewer than 13
+// Reads it from an acoustic model directory's `variances` and `means_path` (the
+// directory's own `means`, or adapted ones: RecognizerOptions::acoustic_means),
+// in the Sphinx-3 binary Gaussian format. Throws SpeechError naming the file and
+// what is wrong with it (missing, truncated, not that format, fewer than 13
 // coefficients in the first stream, the two files disagreeing in shape).
-CepstralSpread acoustic_model_spread(const std::string& model_directory);
+CepstralSpread acoustic_model_spread(const std::string& model_directory, const std::string& means_path);
+
+// Throws SpeechError unless `means_path` is a Sphinx-3 Gaussian file of the
+// shape of the model directory's own `means` (codebooks, streams, densities):
+// PocketSphinx would read a misshapen one without a word.
+void require_means_of_model(const std::string& means_path, const std::string& model_directory);
 
 // Scales every frame's c1..c12 (frames[f][1..12]; each frame holds at least 13
 // values) about the speech's mean so that each coefficient whose variance over

@@ -14,5 +14,8 @@ Recognizer Recognizer::load(const RecognizerOptions&) {
 }
 
 Transcript Recognizer::transcribe(const Audio&) const { throw SpeechError("no recognizer in this build"); }
+std::vector<std::array<float, Recognizer::kCepstra>> Recognizer::cepstra(const Audio&) const {
+  throw SpeechError("no recognizer in this build");
+}
 
 }  // namespace nlbtc::speech

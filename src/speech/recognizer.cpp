@@ -296,7 +296,7 @@ struct Cepstra {
   std::vector<mfcc_t*> frames;
 };
 
-Cepstra cepstra(fe_t* fe, const Audio& audio) {
+Cepstra cepstra_of(fe_t* fe, const Audio& audio) {
   Cepstra out;
   size_t samples = audio.samples.size();
   int32 count = 0;
@@ -325,7 +325,7 @@ void search_whole(ps_decoder_t* ps, fe_t* fe, const CepstralSpread* spread, cons
   if (ps_start_stream(ps) < 0 || ps_start_utt(ps) < 0) throw SpeechError("PocketSphinx failed to start decoding");
   int searched = 0;
   if (fe || spread) {
-    Cepstra features = cepstra(fe ? fe : ps_get_fe(ps), audio);
+    Cepstra features = cepstra_of(fe ? fe : ps_get_fe(ps), audio);
     static_assert(std::is_same_v<mfcc_t, float>, "a floating-point PocketSphinx build");
     if (spread) narrow_spread(features.frames, *spread);
     searched = ps_process_cep(ps, features.frames.data(), static_cast<int>(features.frames.size()), FALSE, TRUE);
@@ -438,9 +438,17 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
   require_file(options.acoustic_model + "/mdef", "acoustic model", "Debian: apt-get install pocketsphinx-en-us");
   require_file(options.language_model, "speech language model", "make it with `nlbtc speech-model`");
   require_file(options.dictionary, "pronunciation dictionary", "make it with `nlbtc speech-model`");
+  if (!options.acoustic_means.empty()) {
+    require_file(options.acoustic_means, "adapted acoustic means", "make them with bench/speech/adapt.sh");
+    require_means_of_model(options.acoustic_means, options.acoustic_model);
+  }
   err_set_logfp(nullptr);  // PocketSphinx logs every setting it reads; our errors say what matters
   std::vector<std::string> args = {"nlbtc",  "-hmm",   options.acoustic_model, "-lm",      options.language_model,
                                    "-dict",  options.dictionary, "-logfn", "/dev/null"};
+  if (!options.acoustic_means.empty()) {
+    args.push_back("-mean");
+    args.push_back(options.acoustic_means);
+  }
   for (const auto& [name, value] : kDecoderSettings) {
     args.push_back(name);
     args.push_back(value);
@@ -464,7 +472,9 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
     // Off (rewarp_below 0, the default): no front end is built that no pass would use.
     if (options.rewarp_below > 0) decoder->warped.push_back(warped_front_end(decoder->ps, warp));
   }
-  if (options.narrow_cepstral_spread) decoder->spread = acoustic_model_spread(options.acoustic_model);
+  if (options.narrow_cepstral_spread) decoder->spread = acoustic_model_spread(
+        options.acoustic_model,
+        options.acoustic_means.empty() ? options.acoustic_model + "/means" : options.acoustic_means);
   if (!options.vtln_warps.empty()) {
     // ps_init names the search of -lm "_default" (PS_DEFAULT_SEARCH, a private header's). Looked up by that
     // name: ps_get_search iterates a hash table and leaks the iterator (24 bytes a decoder; LeakSanitizer).
@@ -480,6 +490,20 @@ Recognizer Recognizer::load(const RecognizerOptions& given) {
     }
   }
   return Recognizer(std::move(decoder), std::move(options));
+}
+
+std::vector<std::array<float, Recognizer::kCepstra>> Recognizer::cepstra(const Audio& audio) const {
+  const Audio heard = with_noise_floor(with_silence_around(audio, options_.silence_around_seconds), options_.noise_floor_db);
+  const std::lock_guard lock(decoder_->mutex);
+  fe_t* fe = ps_get_fe(decoder_->ps);
+  if (fe_get_output_size(fe) != static_cast<int>(kCepstra))
+    throw SpeechError("the acoustic model's front end makes " + std::to_string(fe_get_output_size(fe)) +
+                      " cepstra a frame, not " + std::to_string(kCepstra));
+  Cepstra features = cepstra_of(fe, heard);
+  if (decoder_->spread) narrow_spread(features.frames, *decoder_->spread);
+  std::vector<std::array<float, kCepstra>> out(features.frames.size());
+  for (std::size_t f = 0; f < out.size(); ++f) std::copy_n(features.frames[f], kCepstra, out[f].begin());
+  return out;
 }
 
 Transcript Recognizer::transcribe(const Audio& audio) const {

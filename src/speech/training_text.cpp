@@ -4,6 +4,7 @@
 // whose output differs between standard libraries) keeps it deterministic.
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -303,13 +304,18 @@ SpeechModelPaths speech_model_paths(const std::string& model_path) {
   const std::size_t slash = stem.find_last_of('/');
   const std::size_t dot = stem.find_last_of('.');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) stem.erase(dot);
-  return {stem + ".lm", stem + ".dic"};
+  return {stem + ".lm", stem + ".dic", stem + ".means"};
 }
 
 SpeechModelPaths speech_model_paths(SpeechModelPaths given, const std::string& model_path) {
   const SpeechModelPaths beside = speech_model_paths(model_path);
   if (given.language_model.empty()) given.language_model = beside.language_model;
   if (given.dictionary.empty()) given.dictionary = beside.dictionary;
+  std::error_code ec;
+  if (given.acoustic_means == "none")
+    given.acoustic_means.clear();
+  else if (given.acoustic_means.empty() && std::filesystem::exists(beside.acoustic_means, ec))
+    given.acoustic_means = beside.acoustic_means;
   return given;
 }
 

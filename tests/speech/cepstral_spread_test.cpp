@@ -59,7 +59,7 @@ class CepstralSpreadFiles : public nlbtc::test::ScratchDirTest {
   CepstralSpreadFiles() : ScratchDirTest("cepstral-spread") {}
   std::string error() {
     try {
-      acoustic_model_spread(dir().string());
+      acoustic_model_spread(dir().string(), path("means"));
     } catch (const SpeechError& e) {
       return e.what();
     }
@@ -88,7 +88,7 @@ TEST_F(CepstralSpreadFiles, IsTheVarianceOfAllFirstStreamGaussiansMixedInEitherB
   for (const bool big_endian : {false, true}) {
     write("means", gaussian_file(mean_of, big_endian));
     write("variances", gaussian_file(variance_of, big_endian));
-    const CepstralSpread spread = acoustic_model_spread(dir().string());
+    const CepstralSpread spread = acoustic_model_spread(dir().string(), path("means"));
     const std::array<double, 12> expected = expected_spread();
     for (std::size_t c = 0; c < 12; ++c) EXPECT_NEAR(spread.variance[c], expected[c], 1e-9 * expected[c]) << c + 1;
   }
@@ -117,6 +117,24 @@ TEST_F(CepstralSpreadFiles, BadFilesAreErrorsNamingTheFileAndTheFault) {
   EXPECT_EQ(error(), variances + ": its shape is not that of " + means);
   write("variances", gaussian_file([](std::size_t, std::size_t, std::size_t d, std::size_t) { return d == 1 ? -1.0 : 1.0; }));
   EXPECT_EQ(error(), variances + ": a variance is negative or not a number");
+}
+
+// Adapted means (RecognizerOptions::acoustic_means) must be the model's shape: PocketSphinx would read others.
+TEST_F(CepstralSpreadFiles, AdaptedMeansOfAnotherShapeAreAnErrorSayingBothShapes) {
+  write("means", gaussian_file(mean_of));
+  write("adapted", gaussian_file(variance_of));
+  EXPECT_NO_THROW(require_means_of_model(path("adapted"), dir().string()));
+  write("adapted", gaussian_file(mean_of, true, {13, 12}));
+  try {
+    require_means_of_model(path("adapted"), dir().string());
+    ADD_FAILURE() << "a misshapen means file was taken";
+  } catch (const SpeechError& e) {
+    EXPECT_EQ(std::string(e.what()), path("adapted") + ": 2 codebooks of 3 Gaussians over 13+12 coefficients, where "
+                                     "the acoustic model " + dir().string() + " has 2 codebooks of 3 Gaussians over "
+                                     "13+13 coefficients");
+  }
+  write("adapted", "s3\nversion 1.0\n");
+  EXPECT_THROW(require_means_of_model(path("adapted"), dir().string()), SpeechError);
 }
 
 // Frames with c0 .. c12 in a row each, all equally loud (c0 = 5): c_k of frame f follows a pattern of its own.
@@ -204,7 +222,7 @@ TEST(NarrowSpread, LeavesConstantCoefficientsAndSingleFramesAlone) {
 #if NLBTC_EXPECT_POCKETSPHINX
 // The model nlbtc listen hears with: readable, and every coefficient spread (PocketSphinx's en-us model).
 TEST(CepstralSpread, TheInstalledAcousticModelHasASpreadForEveryCoefficient) {
-  const CepstralSpread spread = acoustic_model_spread(default_acoustic_model());
+  const CepstralSpread spread = acoustic_model_spread(default_acoustic_model(), default_acoustic_model() + "/means");
   for (std::size_t c = 0; c < 12; ++c) {
     EXPECT_TRUE(std::isfinite(spread.variance[c])) << c + 1;
     EXPECT_GT(spread.variance[c], 0.0) << c + 1;

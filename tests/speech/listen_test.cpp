@@ -34,6 +34,11 @@ class Listen : public nlbtc::test::ScratchDirTest {
     return wav;
   }
 
+  // The mechanisms below (noise floor, narrowed spread, British variants, warps) are shown on the acoustic
+  // model as PocketSphinx ships it: the adapted means (model/robot.means, the default) hear these recordings
+  // right with each mechanism off too.
+  static constexpr const char* kUnadapted = " --acoustic-means none";
+
   RunResult listen(const std::string& args) const {
     return capture(std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc listen " + args + " </dev/null");
   }
@@ -46,8 +51,9 @@ class Listen : public nlbtc::test::ScratchDirTest {
     return stem + ".dic";
   }
 
-  void expect_heard(const std::string& wav, const std::string& words, const std::string& lf) const {
-    const RunResult r = listen(wav + " --emit lf");
+  void expect_heard(const std::string& wav, const std::string& words, const std::string& lf,
+                    const std::string& flags = "") const {
+    const RunResult r = listen(wav + flags + " --emit lf");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.substr(0, r.err.find("  (")), "heard: " + words) << r.err;
     EXPECT_EQ(r.out, lf);
@@ -116,7 +122,8 @@ TEST_F(Listen, EveryPronunciationOfAWordCountsForIt) {
 TEST_F(Listen, ABritishVoiceIsHeardThroughTheBritishPronunciations) {
   const std::string wav = say("make a half turn", "en-gb-x-rp", 155);
   expect_heard(wav, "make a half turn", "( seq ( move ( yaw lambda ( $0 ( 180 deg ) ) ) ) )\n");
-  const RunResult us_only = listen(wav + " --speech-dict " + us_only_dictionary() + " --emit lf");
+  expect_heard(wav, "make a half turn", "( seq ( move ( yaw lambda ( $0 ( 180 deg ) ) ) ) )\n", kUnadapted);
+  const RunResult us_only = listen(wav + kUnadapted + " --speech-dict " + us_only_dictionary() + " --emit lf");
   EXPECT_NE(us_only.err.substr(0, us_only.err.find("  (")), "heard: make a half turn") << us_only.err;
 }
 
@@ -129,9 +136,9 @@ TEST_F(Listen, ABritishVoiceIsHeardThroughTheBritishPronunciations) {
 TEST_F(Listen, AFormantVoiceIsHeardRightThroughTheNoiseFloor) {
   const std::string wav = say("move left two meters", "en-us", 155);
   expect_heard(wav, "move left two meters", "( seq ( move ( left lambda ( $0 ( 2 m ) ) ) ) )\n");
-  const RunResult floored = listen(wav + " --no-spread-narrowing --emit lf");
+  const RunResult floored = listen(wav + kUnadapted + " --no-spread-narrowing --emit lf");
   EXPECT_EQ(floored.err.substr(0, floored.err.find("  (")), "heard: move left two meters") << floored.err;
-  const RunResult neither = listen(wav + " --noise-floor 0 --no-spread-narrowing --emit lf");
+  const RunResult neither = listen(wav + kUnadapted + " --noise-floor 0 --no-spread-narrowing --emit lf");
   EXPECT_NE(neither.err.substr(0, neither.err.find("  (")), "heard: move left two meters") << neither.err;
 }
 
@@ -145,13 +152,35 @@ TEST_F(Listen, ATightlyCutRecordingIsHeardRightThroughTheSilenceAddedAroundIt) {
   EXPECT_NE(as_cut.err.substr(0, as_cut.err.find("  (")), "heard: go left two meters") << as_cut.err;
 }
 
+// The acoustic model's means adapted to the robot's commands (model/robot.means, bench/speech/adapt.sh; from
+// voices and commands other than these): New York English at 210 wpm says "dive ten feet", heard right but
+// only 16% sure with PocketSphinx's own means (refused), and 97% sure with the adapted ones. A means file
+// named but missing is an error naming it.
+TEST_F(Listen, TheAdaptedAcousticMeansHearAVoiceTheModelAloneIsUnsureOf) {
+  const std::string wav = say("dive ten feet", "en-us-nyc", 210);
+  expect_heard(wav, "dive ten feet", "( seq ( move ( down lambda ( $0 ( 10 ft ) ) ) ) )\n");
+  const RunResult own = listen(wav + kUnadapted + " --emit lf");
+  EXPECT_EQ(own.exit_code, 1) << own.err;
+  EXPECT_EQ(own.out, "");
+  expect_heard(wav, "dive ten feet", "( seq ( move ( down lambda ( $0 ( 10 ft ) ) ) ) )\n",
+               " --acoustic-means " NLBTC_SOURCE_DIR "/model/robot.means");
+  const RunResult missing = listen(wav + " --acoustic-means " + path("missing.means"));
+  EXPECT_EQ(missing.exit_code, 2);  // a usage error, as a missing LM is
+  EXPECT_EQ(missing.out, "");
+  EXPECT_EQ(missing.err, "nlbtc: error: " + path("missing.means") +
+                             ": cannot open the adapted acoustic means (no such file; make them with "
+                             "bench/speech/adapt.sh)\n");
+}
+
 // espeak-ng's Scottish voice spreads its cepstra c3-c12 about twice as wide as the acoustic model's Gaussians
 // do. As PocketSphinx makes them, this command is "go deeper like forty five degrees" (a dive, refused only
 // because degrees do not fit a depth); with the spread narrowed to the model's (the default) it is heard right.
 TEST_F(Listen, AWideSpreadVoiceIsHeardRightThroughTheNarrowedSpread) {
   const std::string wav = say("rotate right forty five degrees", "en-gb-scotland", 160);
   expect_heard(wav, "rotate right forty five degrees", "( seq ( move ( turn_right lambda ( $0 ( 45 deg ) ) ) ) )\n");
-  const RunResult as_made = listen(wav + " --no-spread-narrowing --emit lf");
+  expect_heard(wav, "rotate right forty five degrees", "( seq ( move ( turn_right lambda ( $0 ( 45 deg ) ) ) ) )\n",
+               kUnadapted);
+  const RunResult as_made = listen(wav + kUnadapted + " --no-spread-narrowing --emit lf");
   EXPECT_NE(as_made.err.substr(0, as_made.err.find("  (")), "heard: rotate right forty five degrees") << as_made.err;
   EXPECT_EQ(as_made.out, "");
 }
@@ -165,14 +194,14 @@ TEST_F(Listen, AWideSpreadVoiceIsHeardRightThroughTheNarrowedSpread) {
 TEST_F(Listen, AFemaleVoiceIsHeardRightThroughAWarpedPass) {
   const std::string wav = say("dive three meters", "en-us+f3", 160);
   for (const std::string flag : {"--rewarp-below 0.5", "--vtln"}) {
-    const RunResult warped = listen(wav + " " + flag + " --emit lf");
+    const RunResult warped = listen(wav + kUnadapted + " " + flag + " --emit lf");
     EXPECT_EQ(warped.exit_code, 0) << flag << ": " << warped.err;
     EXPECT_EQ(warped.err.substr(0, warped.err.find("  (")), "heard: dive three meters") << flag << ": " << warped.err;
     EXPECT_EQ(warped.out, "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n") << flag;
   }
   // Since stop 27 the narrowed cepstral spread hears it right in the plain pass too; as PocketSphinx makes the
   // cepstra, the plain pass does not.
-  const RunResult plain = listen(wav + " --no-spread-narrowing --emit lf");
+  const RunResult plain = listen(wav + kUnadapted + " --no-spread-narrowing --emit lf");
   EXPECT_NE(plain.err.substr(0, plain.err.find("  (")), "heard: dive three meters") << plain.err;
   expect_heard(wav, "dive three meters", "( seq ( move ( down lambda ( $0 ( 3 m ) ) ) ) )\n");
 }

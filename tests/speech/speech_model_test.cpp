@@ -345,13 +345,23 @@ TEST(SpeechModelPaths, BesideTheModel) {
   EXPECT_EQ(speech_model_paths("model/robot.nlbtc").language_model, "model/robot.lm");
   EXPECT_EQ(speech_model_paths("model/robot.nlbtc").dictionary, "model/robot.dic");
   EXPECT_EQ(speech_model_paths("/a.b/robot").language_model, "/a.b/robot.lm");
+  EXPECT_EQ(speech_model_paths("model/robot.nlbtc").acoustic_means, "model/robot.means");
+}
+
+// The adapted means are optional: taken from beside the model where they exist, and "none" turns them off.
+TEST(SpeechModelPaths, TheAdaptedMeansComeFromBesideTheModelOnlyWhereTheyExist) {
+  const std::string shipped = std::string(NLBTC_SOURCE_DIR) + "/model/robot.nlbtc";
+  EXPECT_EQ(speech_model_paths({"", "", ""}, shipped).acoustic_means, std::string(NLBTC_SOURCE_DIR) + "/model/robot.means");
+  EXPECT_EQ(speech_model_paths({"", "", "none"}, shipped).acoustic_means, "");
+  EXPECT_EQ(speech_model_paths({"", "", "mine.means"}, shipped).acoustic_means, "mine.means");
+  EXPECT_EQ(speech_model_paths({"", "", ""}, "/nonexistent/robot.nlbtc").acoustic_means, "");
 }
 
 TEST(SpeechModelPaths, OnlyWhatWasNotGivenComesFromBesideTheModel) {
-  const SpeechModelPaths lm_given = speech_model_paths({"my.lm", ""}, "model/robot.nlbtc");
+  const SpeechModelPaths lm_given = speech_model_paths({"my.lm", "", ""}, "model/robot.nlbtc");
   EXPECT_EQ(lm_given.language_model, "my.lm");
   EXPECT_EQ(lm_given.dictionary, "model/robot.dic");
-  const SpeechModelPaths dict_given = speech_model_paths({"", "my.dic"}, "model/robot.nlbtc");
+  const SpeechModelPaths dict_given = speech_model_paths({"", "my.dic", ""}, "model/robot.nlbtc");
   EXPECT_EQ(dict_given.language_model, "model/robot.lm");
   EXPECT_EQ(dict_given.dictionary, "my.dic");
 }
