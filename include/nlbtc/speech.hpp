@@ -121,7 +121,7 @@ struct RecognizerOptions {
   std::string acoustic_means;
   std::string language_model;  // ARPA file (nlbtc speech-model); required
   std::string dictionary;      // its pronunciations; required
-  double min_confidence = 0.3; // below it a transcript is Hearing::LowConfidence (chosen with -ascale 14: recognizer.cpp)
+  double min_confidence = 0.4; // below it a transcript is Hearing::LowConfidence (-ascale 14: recognizer.cpp; 0.4 with the adapted means: bench/speech)
   double noise_floor_db = 28;  // with_noise_floor before decoding; 0: off (chosen on espeak-ng voices: bench/speech)
   int alternatives = 1;        // how many distinct hypotheses (N-best) a Transcript lists, 1..64
   // Vocal-tract-length warps (frequencies divided by the factor before the mel filters; 0.5..2), each a pass of

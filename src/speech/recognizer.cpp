@@ -69,7 +69,8 @@ constexpr int kPauseFrames = 18;
 // domain LM, which knows what the robot can be told. Costs about 30% more CPU (real-time factor ~0.1).
 // The acoustic scale of the lattice posteriors (-ascale, default 20) shapes the confidences alone: at 14, with
 // min_confidence 0.3, a tuning set of 560 recordings in eight voices gave 16 more right trees for as many
-// wrong ones as 20 with 0.2 (bench/speech/README.md).
+// wrong ones as 20 with 0.2 (bench/speech/README.md); the adapted means (stop 29) made every voice surer, of
+// wrong trees too, and the threshold 0.4.
 const std::vector<std::pair<std::string, std::string>> kDecoderSettings = {
     {"-beam", "1e-70"}, {"-wbeam", "1e-50"}, {"-pbeam", "1e-70"}, {"-lw", "9"}, {"-ascale", "14"}};
 
