@@ -158,6 +158,8 @@ int run_listen(const ListenCommand& command) {
     options.decoder_settings.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
   }
   options.acoustic_means = command.acoustic_means;
+  // robot.means adapts en-us: another acoustic model hears with its own means unless told otherwise.
+  if (!command.acoustic_model.empty() && options.acoustic_means.empty()) options.acoustic_means = "none";
   if (options.language_model.empty() || options.dictionary.empty() || options.acoustic_means.empty()) {
     const std::optional<std::string> model = default_model_path(command.decoding.model);
     if (!model) return kExitUsage;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "nlbtc/io.hpp"
+#include "nlbtc/speech.hpp"
 #include "../support/scratch_dir.hpp"
 
 namespace {
@@ -154,8 +155,8 @@ TEST_F(Listen, ATightlyCutRecordingIsHeardRightThroughTheSilenceAddedAroundIt) {
 
 // The acoustic model's means adapted to the robot's commands (model/robot.means, bench/speech/adapt.sh; from
 // voices and commands other than these): New York English at 210 wpm says "dive ten feet", heard right but
-// only 16% sure with PocketSphinx's own means (refused), and 97% sure with the adapted ones. A means file
-// named but missing is an error naming it.
+// only 16% sure with PocketSphinx's own means (refused), and 97% sure with the adapted ones. Another acoustic
+// model is heard with its own means; a means file named but missing is an error naming it.
 TEST_F(Listen, TheAdaptedAcousticMeansHearAVoiceTheModelAloneIsUnsureOf) {
   const std::string wav = say("dive ten feet", "en-us-nyc", 210);
   expect_heard(wav, "dive ten feet", "( seq ( move ( down lambda ( $0 ( 10 ft ) ) ) ) )\n");
@@ -164,6 +165,10 @@ TEST_F(Listen, TheAdaptedAcousticMeansHearAVoiceTheModelAloneIsUnsureOf) {
   EXPECT_EQ(own.out, "");
   expect_heard(wav, "dive ten feet", "( seq ( move ( down lambda ( $0 ( 10 ft ) ) ) ) )\n",
                " --acoustic-means " NLBTC_SOURCE_DIR "/model/robot.means");
+  // The means beside the model adapt en-us: another acoustic model (here en-us named) hears with its own.
+  const RunResult other_model = listen(wav + " --acoustic-model " + nlbtc::speech::default_acoustic_model() + " --emit lf");
+  EXPECT_EQ(other_model.exit_code, 1) << other_model.err;
+  EXPECT_EQ(other_model.err.substr(0, other_model.err.find('\n')), own.err.substr(0, own.err.find('\n')));
   const RunResult missing = listen(wav + " --acoustic-means " + path("missing.means"));
   EXPECT_EQ(missing.exit_code, 2);  // a usage error, as a missing LM is
   EXPECT_EQ(missing.out, "");
