@@ -162,6 +162,7 @@ TEST_F(Listen, TheAdaptedAcousticMeansHearAVoiceTheModelAloneIsUnsureOf) {
   expect_heard(wav, "dive ten feet", "( seq ( move ( down lambda ( $0 ( 10 ft ) ) ) ) )\n");
   const RunResult own = listen(wav + kUnadapted + " --emit lf");
   EXPECT_EQ(own.exit_code, 1) << own.err;
+  EXPECT_EQ(own.err.substr(0, own.err.find("  (")), "heard (unsure): dive ten feet") << own.err;
   EXPECT_EQ(own.out, "");
   expect_heard(wav, "dive ten feet", "( seq ( move ( down lambda ( $0 ( 10 ft ) ) ) ) )\n",
                " --acoustic-means " NLBTC_SOURCE_DIR "/model/robot.means");
