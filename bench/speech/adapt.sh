@@ -4,7 +4,7 @@
 # front end (silence topped up, noise floor, narrowed spread), and writes the adapted means (model/robot.means
 # by default; `nlbtc listen` and `nlbtc serve` use the file beside the model where it exists).
 #
-# Usage: bench/speech/adapt.sh BUILD_DIR WORK_DIR [OUT_MEANS]
+# Usage: bench/speech/adapt.sh BUILD_DIR WORK_DIR [OUT_MEANS]   (paths from where it is run)
 #
 # By default the adaptation set is synthesized: data/eval/operator_commands_2.tsv (none of the commands that
 # bench/speech/run.sh measures on) in 16 espeak-ng and flite voices at one speed each (ADAPT_GROUPS), none of
@@ -15,15 +15,19 @@
 # sox (to synthesize), python3. Environment: ADAPT_TAU (the prior's weight in frames, default 500: chosen on
 # voices held out and on recorded human speech, bench/speech/README.md), ADAPT_GROUPS ("VOICES:SPEED;..." ), ADAPT_LISTS.
 set -euo pipefail
-build=$1
-work=$2
-out_means=${3:-model/robot.means}
+absolute() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
+build=$(absolute "$1")
+work=$(absolute "$2")
+out_means=$(absolute "${3:-$(dirname "$0")/../../model/robot.means}")
 tau=${ADAPT_TAU:-500}
 groups=${ADAPT_GROUPS:-"en-us+klatt2 en-us en-us+f3 en-gb-x-rp:140;en-us+klatt4 en-us+m3 en-us+f5 flite:slt:175;en-gb en-gb-scotland en-us+m1 en-us+f4:150;en-us+m5 en-us+klatt3 en-us+f1 en-us+m4:190"}
 sphinxtrain=${SPHINXTRAIN_DIR:-/usr/lib/sphinxtrain}
 model=${ADAPT_ACOUSTIC_MODEL:-/usr/share/pocketsphinx/model/en-us/en-us}
 bench=$build/bench/speech/speech_bench
 here=$(cd "$(dirname "$0")" && pwd)
+given_lists=()
+for list in ${ADAPT_LISTS:-}; do given_lists+=("$(absolute "$list")"); done
+cd "$here/../.."  # the repository: data/, model/ (as run.sh)
 for tool in "$sphinxtrain/bw" "$sphinxtrain/map_adapt" "$(command -v pocketsphinx_mdef_convert || echo pocketsphinx_mdef_convert)"; do
   [ -x "$tool" ] || { echo "adapt.sh: $tool is missing (Debian: apt-get install sphinxtrain pocketsphinx)" >&2; exit 2; }
 done
@@ -33,8 +37,8 @@ mkdir -p "$work"
 # 1. The recordings, and their words.
 lists=()
 pids=()
-if [ -n "${ADAPT_LISTS:-}" ]; then
-  read -r -a lists <<< "$ADAPT_LISTS"
+if [ ${#given_lists[@]} -gt 0 ]; then
+  lists=("${given_lists[@]}")
 else
   n=0
   IFS=';' read -r -a group_list <<< "$groups"
