@@ -113,7 +113,6 @@ int main(int argc, char** argv) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--lm") options.language_model = value;
     else if (flag == "--dict") options.dictionary = value;
-    else if (flag == "--hmm") options.acoustic_model = value;  // another acoustic model directory
     else if (flag == "--acoustic-means") options.acoustic_means = value == "none" ? "" : value;  // as listen's (model/robot.means)
     else if (flag == "--cepstra-out") cepstra_dir = value;  // DIR/NAME.mfc for each NAME.wav (adapt.sh)
     else if (flag == "--list") list_path = value;
