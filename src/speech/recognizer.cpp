@@ -6,6 +6,7 @@
 #include <sphinxbase/fsg_model.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -59,9 +60,14 @@ void require_file(const std::string& path, const std::string& what, const std::s
     throw SpeechError(path + ": cannot open the " + what + " (no such file" + (hint.empty() ? "" : "; " + hint) + ")");
 }
 
-// A silence of this many 10 ms frames between two words is a comma (espeak-ng
-// pauses about 230 ms at a comma and at most about 140 ms between other words).
-constexpr int kPauseFrames = 18;
+// When a silence between two words is a comma. Pauses shorten as the speaker speeds up: espeak-ng's comma is
+// 16-23 frames (10 ms) at 145 wpm and 9-14 at 185, while the other gaps between words (the closure of a stop,
+// "keep trying") reach 10 at 145 and 7 at 185. So a comma is a silence of at least 35% of the command's frames
+// per word, never under 9 frames; 18 or more is a comma at any rate. (Read off a held-out set, then measured on
+// four sets of 480-1,080 recordings: 1-10 more right trees per set, fewer wrong; bench/speech/README.md.)
+constexpr int kCommaFramesAtLeast = 9;
+constexpr int kCommaFramesAlways = 18;
+constexpr double kCommaShareOfAWord = 0.35;
 
 // Settings for whole recordings of synthetic and unfamiliar voices (bench/speech/README.md says how they were
 // chosen): beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48) keep the right word alive when the
@@ -204,6 +210,16 @@ std::string plain_words(const std::vector<Segment>& segments) {
 // people pause where they would type one ("go forward two meters, turn around"),
 // and the text stage reads a comma as the end of a step.
 std::string with_pauses(const std::vector<Segment>& segments) {
+  int first_frame = -1, last_frame = 0, words = 0;
+  for (const Segment& s : segments) {
+    if (is_filler(s.word)) continue;
+    if (first_frame < 0) first_frame = s.start;
+    last_frame = s.end;
+    ++words;
+  }
+  const double frames_per_word = words > 0 ? double(last_frame - first_frame + 1) / words : 0;
+  const int comma_frames = std::clamp(static_cast<int>(std::ceil(kCommaShareOfAWord * frames_per_word)),
+                                      kCommaFramesAtLeast, kCommaFramesAlways);
   std::string text;
   int pause_frames = 0;
   for (const Segment& s : segments) {
@@ -211,7 +227,7 @@ std::string with_pauses(const std::vector<Segment>& segments) {
       pause_frames += s.end - s.start + 1;
       continue;
     }
-    if (!text.empty() && pause_frames >= kPauseFrames) text += " ,";
+    if (!text.empty() && pause_frames >= comma_frames) text += " ,";
     text += (text.empty() ? "" : " ") + base_word(s.word);
     pause_frames = 0;
   }

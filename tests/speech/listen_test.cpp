@@ -153,6 +153,15 @@ TEST_F(Listen, ATightlyCutRecordingIsHeardRightThroughTheSilenceAddedAroundIt) {
   EXPECT_NE(as_cut.err.substr(0, as_cut.err.find("  (")), "heard: go left two meters") << as_cut.err;
 }
 
+// A pause where the command was written with a comma ends a step, and a pause shortens as the speaker speeds
+// up: at 175-195 wpm espeak-ng's comma after "done" is shorter than the 18 frames that were the rule until stop 30,
+// and the robot was told to say "done bring the sample back". The rule is now relative to the command's frames
+// per word (with_pauses): five voices at 175, 185 and 195 wpm were heard with the comma 13 times of 15, 0 before.
+TEST_F(Listen, AFastSpeakersShortPauseIsStillAComma) {
+  expect_heard(say("say done, bring the sample back", "en-us+m3", 185), "say done bring the sample back",
+               "( seq ( say ( words lambda ( $0 ( \"done\" ) ) ) ) ( bring ( val lambda ( $1 ( \"sample\" ) ) ) ) )\n");
+}
+
 // The acoustic model's means adapted to the robot's commands (model/robot.means, bench/speech/adapt.sh; from
 // voices and commands other than these): New York English at 210 wpm says "dive ten feet", heard right but
 // only 16% sure with PocketSphinx's own means (refused), and 97% sure with the adapted ones. Another acoustic
