@@ -7,9 +7,12 @@
 # Usage: bench/speech/adapt.sh BUILD_DIR WORK_DIR [OUT_MEANS]   (paths from where it is run)
 #
 # By default the adaptation set is synthesized: data/eval/operator_commands_2.tsv (none of the commands that
-# bench/speech/run.sh measures on) in 16 espeak-ng and flite voices at one speed each (ADAPT_GROUPS), none of
-# the voices any README figure holds out. A team adapts to its own voices instead with ADAPT_LISTS: one or
-# more list.tsv files of their recordings (WAV<TAB>the words said, as bench/speech/run.sh writes them).
+# bench/speech/run.sh measures on) in 48 espeak-ng and flite voices at one speed each, 125-220 wpm
+# (ADAPT_GROUPS), none of the voices any README figure holds out. The accents (Caribbean, West Midlands,
+# Lancaster, New York) are each said in three to seven voice variants: with one or two each, the held-out voices
+# of those accents gained less (bench/speech/README.md). A team adapts to its own voices instead with
+# ADAPT_LISTS: one or more list.tsv files of their recordings (WAV<TAB>the words said, as bench/speech/run.sh
+# writes them).
 #
 # Needs: sphinxtrain and pocketsphinx (Debian; bw, map_adapt, pocketsphinx_mdef_convert), espeak-ng, flite,
 # sox (to synthesize), python3. Environment: ADAPT_TAU (the prior's weight in frames, default 500: chosen on
@@ -20,7 +23,19 @@ build=$(absolute "$1")
 work=$(absolute "$2")
 out_means=$(absolute "${3:-$(dirname "$0")/../../model/robot.means}")
 tau=${ADAPT_TAU:-500}
-groups=${ADAPT_GROUPS:-"en-us+klatt2 en-us en-us+f3 en-gb-x-rp:140;en-us+klatt4 en-us+m3 en-us+f5 flite:slt:175;en-gb en-gb-scotland en-us+m1 en-us+f4:150;en-us+m5 en-us+klatt3 en-us+f1 en-us+m4:190"}
+default_groups="en-us+klatt2 en-us en-us+f3 en-gb-x-rp:140"
+default_groups+=";en-us+klatt4 en-us+m3 en-us+f5 flite:slt:175"
+default_groups+=";en-gb en-gb-scotland en-us+m1 en-us+f4:150"
+default_groups+=";en-us+m5 en-us+klatt3 en-us+f1 en-us+m4:190"
+default_groups+=";en-029+m3 en-gb-x-gbcwmd+f4 en-gb-x-gbclan+m5 en-us-nyc+f3:165"
+default_groups+=";en-029+f5 en-gb-x-gbcwmd+m1 en-gb-x-gbclan+klatt2 en-us-nyc+m4:135"
+default_groups+=";en-029+m1 en-gb-x-gbcwmd+klatt3 en-gb-scotland+f3 en-us+Andy:175"
+default_groups+=";en-029+klatt4 en-gb-x-gbcwmd+m3 en-gb-x-rp+f1 en-us-nyc+m5:155"
+default_groups+=";en-029+m5 en-gb-x-gbcwmd+f1 en-us+max en-gb+f5:125"
+default_groups+=";en-029+klatt2 en-gb-x-gbcwmd+m4 en-us-nyc+klatt3 en-gb-scotland+m3:220"
+default_groups+=";en-gb-x-gbclan+f1 en-us+Alex en-gb-x-rp+m4 en-029+f3:145"
+default_groups+=";en-us-nyc+m1 en-gb-x-gbcwmd+f3 en-gb-scotland+klatt4 en-us+steph:200"
+groups=${ADAPT_GROUPS:-$default_groups}
 sphinxtrain=${SPHINXTRAIN_DIR:-/usr/lib/sphinxtrain}
 model=${ADAPT_ACOUSTIC_MODEL:-/usr/share/pocketsphinx/model/en-us/en-us}
 bench=$build/bench/speech/speech_bench

@@ -163,8 +163,9 @@ TEST_F(Listen, AFastSpeakersShortPauseIsStillAComma) {
 }
 
 // The acoustic model's means adapted to the robot's commands (model/robot.means, bench/speech/adapt.sh; from
-// voices and commands other than these): New York English at 210 wpm says "dive ten feet", heard right but
-// only 16% sure with PocketSphinx's own means (refused), and 97% sure with the adapted ones. Another acoustic
+// voices and commands other than these, the New York accent in other voice variants since stop 30): New York
+// English at 210 wpm says "dive ten feet", heard right but only 16% sure with PocketSphinx's own means
+// (refused), and 97% sure with the adapted ones (99% since stop 30). Another acoustic
 // model is heard with its own means; a means file named but missing is an error naming it.
 TEST_F(Listen, TheAdaptedAcousticMeansHearAVoiceTheModelAloneIsUnsureOf) {
   const std::string wav = say("dive ten feet", "en-us-nyc", 210);
