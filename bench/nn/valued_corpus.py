@@ -10,6 +10,11 @@ data/corrections/train.tsv are applied first (as `nlbtc train --corrections` doe
 `--dev-split 0.1 --split-seed 1` picks the same pairs as on the robot corpus.
 
   bench/nn/valued_corpus.py [--seed N] SEED_TRAIN CORRECTIONS_TSV > OUT.txt
+
+With --unseen-values DEV.txt, the last tenth of the pairs (in file order) go to DEV.txt instead, their
+values drawn from pools the others never use (numbers 501-1000, other made-up words): a dev set for
+`nlbtc train --dev DEV.txt` whose every value is one the model has never read, as a new robot's
+names are.
 """
 import argparse
 import random
@@ -38,6 +43,7 @@ def made_up_words(rng, count, taken):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--unseen-values", metavar="DEV", help="write the last tenth, with unseen values, here")
     parser.add_argument("train")
     parser.add_argument("corrections")
     args = parser.parse_args()
@@ -77,17 +83,29 @@ def main():
     taken = {t for u, l in pairs for t in u + l}
     words = made_up_words(rng, 150, taken)   # for `words` (what to say)
     objects = made_up_words(rng, 100, taken)  # for `val` and `obj`
-    for utterance, lf in pairs:
+    # Drawn after the pools above, so the training side is the same with or without --unseen-values.
+    unseen_rng = random.Random(args.seed + 1000)
+    unseen_words = made_up_words(unseen_rng, 150, taken)
+    unseen_objects = made_up_words(unseen_rng, 100, taken)
+    first_dev = len(pairs) - len(pairs) // 10 if args.unseen_values else len(pairs)
+    dev = open(args.unseen_values, "w", encoding="utf-8") if args.unseen_values else None
+    for index, (utterance, lf) in enumerate(pairs):
+        unseen = index >= first_dev
         kinds = {name: kind for kind, name in SLOT.findall(" ".join(lf))}
         values = {}
         for token in utterance + lf:
             if re.fullmatch(r"s\d+", token) and token not in values:
                 kind = kinds.get(token, "num")
                 if kind in NUMERIC:
-                    values[token] = str(rng.randint(1, 500))
+                    values[token] = str(rng.randint(501, 1000) if unseen else rng.randint(1, 500))
                 else:
-                    values[token] = rng.choice(words if kind == "words" else objects)
-        print(" ".join(values.get(t, t) for t in utterance) + "\t" + " ".join(values.get(t, t) for t in lf))
+                    pool = (unseen_words if kind == "words" else unseen_objects) if unseen else (
+                        words if kind == "words" else objects)
+                    values[token] = rng.choice(pool)
+        line = " ".join(values.get(t, t) for t in utterance) + "\t" + " ".join(values.get(t, t) for t in lf)
+        print(line, file=dev if unseen else sys.stdout)
+    if dev:
+        dev.close()
 
 
 if __name__ == "__main__":

@@ -260,6 +260,51 @@ class OutputGrammar {
 // pairs on every platform.
 std::vector<TrainingPair> recombine(std::span<const TrainingPair> pairs, std::size_t count, std::uint64_t seed);
 
+// Rare words as numbered slots, for corpora whose forms repeat names and
+// numbers read in the utterance ("go to the galley" -> "( goto galley )"). Such
+// a value is said in few utterances, so it cannot be learned as a word, and at
+// test time most values were never seen at all. As "rare0", "rare1" (numbered
+// per utterance, in order of appearance) on both sides, the model learns where
+// a value goes instead of which one it is, and the decoded form gets the words
+// back. A word is slotted in a training pair when the pair's form repeats it
+// and it is in at most max_count utterances and as many forms (the words that
+// build forms, "move" or "say", are in many), or when it is in one utterance
+// and at most one form (so that at test time a word the model does not know,
+// value or not, is slotted as in training). Words already anonymized by the
+// corpus ("s0", "c1": letters then digits) are never slotted.
+struct RareWordSlots {
+  static constexpr std::string_view kPrefix = "rare";
+  int max_count = 0;
+  std::set<std::string, std::less<>> copied;      // slotted where the form repeats them
+  std::set<std::string, std::less<>> once;        // slotted wherever they are
+  std::set<std::string, std::less<>> known_words; // the words the slotted training utterances still hold
+
+  // The slots a training set calls for: nullopt when max_count <= 0, when no
+  // form repeats a word it would slot (nothing to copy: GeoQuery and the robot
+  // corpus, whose values are anonymized already), or when the corpus already
+  // has a token spelled like a slot.
+  static std::optional<RareWordSlots> learn(std::span<const TrainingPair> train, int max_count);
+  // A training pair, slotted by the rule above.
+  TrainingPair slot_training(const TrainingPair& pair) const;
+  // A dev or test utterance or pair: the words the model does not know are slotted (known_words, or at test
+  // time the model's source vocabulary, which holds the same words).
+  bool is_unknown(std::string_view word) const;
+  TrainingPair slot_unknown(const TrainingPair& pair) const;
+
+  using IsSlotted = std::function<bool(std::string_view word)>;
+  struct Slotted {
+    std::string text;                // the utterance with its slotted words replaced
+    std::vector<std::string> words;  // words[k] is what "rare<k>" stands for
+  };
+  static Slotted slot(std::string_view utterance, const IsSlotted& is_slotted);
+  // The pair's utterance slotted, and the form's tokens that are slotted words replaced.
+  static TrainingPair slot(const TrainingPair& pair, const IsSlotted& is_slotted);
+  // The decoded form with its slots replaced by the words they stand for (a slot past the utterance's stays).
+  static std::string restore(std::string_view form, std::span<const std::string> words);
+  // Whether a token is spelled like a slot ("rare" then digits).
+  static std::optional<std::size_t> slot_index(std::string_view token);
+};
+
 struct Hypothesis {
   std::vector<int> tokens;  // output ids, without </s>
   double log_prob = 0;      // sum of token log-probabilities, </s> included when complete

@@ -94,8 +94,22 @@ bool parses_as_robot_lf(const std::string& lf) {
   return !diagnostics.has_errors();
 }
 
+// This robot's corpus: most of its forms compile under the shipped schema. Another robot's forms may well be
+// written in the same syntax ("( seq ( stop ) )" parses) and name actions this one lacks; they get what any
+// other corpus gets (rare words as slots, spaced parentheses). Without the schema at hand, a form that parses
+// counts.
 bool is_robot_corpus(const std::vector<nn::TrainingPair>& pairs) {
-  return std::any_of(pairs.begin(), pairs.end(), [](const nn::TrainingPair& p) { return parses_as_robot_lf(p.target); });
+  std::optional<Compiler> compiler;
+  try {
+    CompilerOptions schema_only;
+    schema_only.load_model = false;
+    compiler.emplace(Compiler::load(schema_only));
+  } catch (const CompilerError&) {
+  }
+  const std::size_t robot = static_cast<std::size_t>(std::count_if(pairs.begin(), pairs.end(), [&](const nn::TrainingPair& p) {
+    return compiler ? eval::compiles_under(compiler->schema(), p.target) : parses_as_robot_lf(p.target);
+  }));
+  return robot > 0 && 2 * robot >= pairs.size();
 }
 
 // The corpus's own output grammar, or nullopt for a robot corpus (its grammar is the Bison one) or one that
@@ -108,6 +122,21 @@ std::optional<nn::OutputGrammar> output_grammar_of(const std::vector<nn::Trainin
 // A model trained on a corpus whose forms had parentheses joined to other tokens ("(find (at $1 l0))") learned
 // them spaced (nn::spaced_parentheses), so eval compares spaced gold forms with its predictions.
 constexpr std::string_view kSpacedMetadata = "spaced_parentheses=1";
+
+// A model trained with rare words as slots slots the words its source vocabulary lacks (the words its
+// training left unslotted are the vocabulary), and puts them back into what it decodes.
+constexpr std::string_view kRareWordSlotsKey = "rare_word_slots=";
+
+std::optional<nn::RareWordSlots> recorded_rare_word_slots(const nn::Model& model) {
+  const std::string& meta = model.metadata();
+  const std::size_t at = meta.find(kRareWordSlotsKey);
+  if (at == std::string::npos || (at > 0 && meta[at - 1] != '\n')) return std::nullopt;
+  nn::RareWordSlots slots;
+  slots.max_count = std::atoi(meta.c_str() + at + kRareWordSlotsKey.size());
+  const std::vector<std::string>& tokens = model.source_vocabulary().tokens();
+  slots.known_words.insert(tokens.begin(), tokens.end());
+  return slots;
+}
 
 bool model_wants_spaced_forms(const nn::Model& model) {
   return model.metadata().find(kSpacedMetadata) != std::string::npos;
@@ -341,6 +370,12 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
   sub->add_flag("--no-bucketing", c.no_bucketing, "Random batches instead of batches of similar length");
   sub->add_option("--init-scale", c.init_scale, "Parameters start uniform in [-s, s]")->capture_default_str();
   sub->add_option("--min-frequency", c.min_frequency, "Rarer tokens become <unk>")->capture_default_str();
+  sub->add_option("--rare-word-share", c.rare_word_share,
+                  "Words that a form repeats and that are in at most this share of the training utterances and "
+                  "forms (at least one) become numbered slots, put back into the decoded form (recorded in the "
+                  "model; 0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--unk-rate", c.unk_rate,
                   "During training, each occurrence of a source word seen at most --unk-max-count times becomes "
                   "<unk> with this probability, drawn every epoch, so unseen words meet a trained <unk> "
@@ -436,6 +471,7 @@ struct TrainingData {
   bool dev_is_split = false;  // dev came out of --train (--dev-split)
   bool robot_corpus = false;  // a target parses as a robot LF: no output grammar, no spacing
   bool spaced = false;        // the targets' parentheses were spaced (space_parentheses)
+  std::optional<nn::RareWordSlots> slots;  // rare words were slotted in train and dev
 };
 
 // What the model must know of how its training text was prepared, so eval prepares its own the same way.
@@ -443,6 +479,7 @@ std::string preparation_metadata(const TrainCommand& c, const TrainingData& data
   std::string meta;
   if (c.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   if (data.spaced) meta += std::string(kSpacedMetadata) + "\n";
+  if (data.slots) meta += std::string(kRareWordSlotsKey) + std::to_string(data.slots->max_count) + "\n";
   return meta;
 }
 
@@ -477,6 +514,13 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
   }
   d.robot_corpus = is_robot_corpus(d.train);
   d.spaced = space_parentheses(d.train, d.dev, d.robot_corpus);
+  const int rare_count = c.rare_word_share <= 0 ? 0
+                                               : std::max(1, static_cast<int>(c.rare_word_share *
+                                                                              static_cast<double>(d.train.size())));
+  if (!d.robot_corpus && (d.slots = nn::RareWordSlots::learn(d.train, rare_count))) {
+    for (nn::TrainingPair& pair : d.train) pair = d.slots->slot_training(pair);
+    for (nn::TrainingPair& pair : d.dev) pair = d.slots->slot_unknown(pair);
+  }
   if (d.train.empty()) {
     cli::report_error(c.train + ": no usable training examples");
     return std::nullopt;
@@ -560,6 +604,8 @@ int run_train(const TrainCommand& c) {
     if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
     if (o.average_decay > 0) std::cerr << ", weights averaged (decay " << o.average_decay << ")";
     if (o.label_smoothing > 0) std::cerr << ", label smoothing " << o.label_smoothing;
+      if (data->slots)
+      std::cerr << ", rare words as slots (" << data->slots->copied.size() + data->slots->once.size() << " words)";
     std::cerr << "\n";
   }
   const auto start = std::chrono::steady_clock::now();
@@ -618,10 +664,13 @@ int run_eval(const EvalCommand& c) {
   // only for a corpus in that language (no form of another corpus fits it, so it could only score 0).
   bool robot_constraint = false;
   std::optional<nn::OutputGrammar> grammar;
+  // Slots are never learned from robot LFs (the front end anonymizes their values itself), so such a model
+  // decodes another language.
+  const std::optional<nn::RareWordSlots> slots = recorded_rare_word_slots(*model);
   if (c.decoding.constrained) {
     if ((grammar = recorded_output_grammar(*model))) {
       // per utterance: which constants it may and must use
-    } else if (std::any_of(corpus->examples.begin(), corpus->examples.end(),
+    } else if (!slots && std::any_of(corpus->examples.begin(), corpus->examples.end(),
                            [&](const Example& e) { return eval::compiles_under(*schema, e.logical_form); })) {
       robot_constraint = true;
     } else {
@@ -635,7 +684,13 @@ int run_eval(const EvalCommand& c) {
     if (robot_constraint)
       return frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
                                          frontend::Options{c.decoding.beam, c.max_length, true});
-    return grammar ? translate_under(*model, *grammar, utterance, options) : model->translate(utterance, options);
+    if (!slots)
+      return grammar ? translate_under(*model, *grammar, utterance, options) : model->translate(utterance, options);
+    const nn::RareWordSlots::Slotted slotted =
+        nn::RareWordSlots::slot(utterance, [&](std::string_view word) { return slots->is_unknown(word); });
+    return nn::RareWordSlots::restore(grammar ? translate_under(*model, *grammar, slotted.text, options)
+                                              : model->translate(slotted.text, options),
+                                      slotted.words);
   };
   const eval::ExactMatchReport report = eval::exact_match(*corpus, *schema, decode, c.errors);
   std::cout << eval::format_exact_match(report);

@@ -59,6 +59,11 @@ struct TrainCommand {
   int max_length = 0;  // 0: automatic
   int ensemble = 3;  // measured on GeoQuery and robot dev splits (README, "Training")
   double auto_dev = 0;
+  // Words a form repeats that are in at most this share of the training utterances and forms (at least one)
+  // become numbered slots (issue 14, nn::RareWordSlots): values are in few, the words that build forms in many
+  // (the robot corpus: values at most 1.4% of its utterances, "find" and "clean" at least 6.8%). A corpus
+  // whose values are anonymized already is unchanged. 0: off.
+  double rare_word_share = 0.02;
   bool quiet = false;
 };
 

@@ -537,6 +537,8 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
       << trained.err;
   // The default cell (issue 14: ahead on the GeoQuery and robot dev splits) is recorded in the model's metadata.
   EXPECT_NE(nlbtc::read_file(path("geo.nlbtc")).find("cell=lstm\n"), std::string::npos);
+  // Its entities are anonymized already (s0): nothing to slot.
+  EXPECT_EQ(nlbtc::read_file(path("geo.nlbtc")).find("rare_word_slots"), std::string::npos);
 
   const std::string test = write("test.tsv",
                                  "what is the capital of s0\t( capital:c s0 )\n"
@@ -560,6 +562,41 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
   ASSERT_EQ(constrained.exit_code, 0) << constrained.err;
   EXPECT_EQ(constrained.out, expected);
   EXPECT_EQ(constrained.err, "");
+}
+
+// Rare words as slots (issue 14): names said once each are learned as where a name goes, so names never seen
+// are put back where they belong; without slots the model can only answer with a name it has seen.
+TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
+  std::string corpus;
+  for (const char* place : {"galley", "bridge", "hold", "deck", "hatch", "mast", "keel", "bow", "stern", "cabin"})
+    corpus += std::string("go to the ") + place + "\t( goto " + place + " )\n";
+  for (const char* thing : {"pump", "hose", "rope", "buoy", "flare", "net", "hook", "crate", "valve", "tank"})
+    corpus += std::string("bring the ") + thing + " here\t( bring " + thing + " )\n";
+  // Another robot's form in this robot's syntax ("( seq ( halt ) )" parses) names an action this one lacks:
+  // the corpus is not this robot's, so it gets slots.
+  for (int i = 0; i < 4; ++i) corpus += "stop\t( seq ( halt ) )\n";
+  const std::string train = write("errands.tsv", corpus);
+  const std::string test = write("test.tsv",
+                                 "go to the galley\t( goto galley )\n"
+                                 "go to the engine\t( goto engine )\n"
+                                 "bring the winch here\t( bring winch )\n");
+  const std::string small = " --epochs 60 --hidden 32 --embedding 32 --ensemble 1 --threads 1";
+  const RunResult slotted = run("train --train " + train + " --out " + path("s.nlbtc") + small);
+  ASSERT_EQ(slotted.exit_code, 0) << slotted.err;
+  EXPECT_TRUE(slotted.err.starts_with(
+      "nlbtc: training on 24 examples, 60 epochs, 1 threads, rare words as slots (20 words)\n"))
+      << slotted.err;
+  EXPECT_NE(nlbtc::read_file(path("s.nlbtc")).find("\nrare_word_slots=1\n"), std::string::npos);
+  const RunResult heard = run("eval --model " + path("s.nlbtc") + " " + test);
+  ASSERT_EQ(heard.exit_code, 0) << heard.err;
+  EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
+
+  const RunResult plain = run("train --train " + train + " --out " + path("p.nlbtc") + small + " --rare-word-share 0");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlbtc::read_file(path("p.nlbtc")).find("rare_word_slots"), std::string::npos);
+  const RunResult guessed = run("eval --errors --model " + path("p.nlbtc") + " " + test);
+  ASSERT_EQ(guessed.exit_code, 0) << guessed.err;
+  EXPECT_NE(guessed.out.find("\nexact match: 1/3 = 33.3%\n"), std::string::npos) << guessed.out;
 }
 
 // Data recombination (issue 14): the pairs it adds are counted and recorded; a robot corpus gets none.
