@@ -20,7 +20,7 @@ bool anonymized_already(std::string_view token) {
                      [](char c) { return c >= '0' && c <= '9'; });
 }
 
-std::string joined(const std::vector<std::string>& tokens) {
+std::string join_tokens(const std::vector<std::string>& tokens) {
   std::string out;
   for (const std::string& t : tokens) out += (out.empty() ? "" : " ") + t;
   return out;
@@ -101,7 +101,7 @@ RareWordSlots::Slotted RareWordSlots::slot(std::string_view utterance, const IsS
     if (at == out.words.end()) at = out.words.insert(out.words.end(), token);
     token = std::string(kPrefix) + std::to_string(at - out.words.begin());
   }
-  out.text = joined(tokens);
+  out.text = join_tokens(tokens);
   return out;
 }
 
@@ -112,14 +112,14 @@ TrainingPair RareWordSlots::slot(const TrainingPair& pair, const IsSlotted& is_s
     const auto at = std::find(source.words.begin(), source.words.end(), token);
     if (at != source.words.end()) token = std::string(kPrefix) + std::to_string(at - source.words.begin());
   }
-  return {source.text, joined(target)};
+  return {source.text, join_tokens(target)};
 }
 
 std::string RareWordSlots::restore(std::string_view form, std::span<const std::string> words) {
   std::vector<std::string> tokens = tokenize(form);
   for (std::string& token : tokens)
     if (const std::optional<std::size_t> k = slot_index(token); k && *k < words.size()) token = words[*k];
-  return joined(tokens);
+  return join_tokens(tokens);
 }
 
 }  // namespace nlbtc::nn
