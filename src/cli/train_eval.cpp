@@ -106,9 +106,9 @@ bool is_robot_corpus(const std::vector<nn::TrainingPair>& pairs) {
     compiler.emplace(Compiler::load(schema_only));
   } catch (const CompilerError&) {
   }
-  const std::size_t robot = static_cast<std::size_t>(std::count_if(pairs.begin(), pairs.end(), [&](const nn::TrainingPair& p) {
-    return compiler ? eval::compiles_under(compiler->schema(), p.target) : parses_as_robot_lf(p.target);
-  }));
+  std::size_t robot = 0;
+  for (const nn::TrainingPair& p : pairs)
+    robot += compiler ? eval::compiles_under(compiler->schema(), p.target) : parses_as_robot_lf(p.target);
   return robot > 0 && 2 * robot >= pairs.size();
 }
 
@@ -469,7 +469,7 @@ struct TrainingData {
   std::vector<nn::TrainingPair> train;
   std::vector<nn::TrainingPair> dev;
   bool dev_is_split = false;  // dev came out of --train (--dev-split)
-  bool robot_corpus = false;  // a target parses as a robot LF: no output grammar, no spacing
+  bool robot_corpus = false;  // most targets are this robot's LFs: no output grammar, no spacing, no slots
   bool spaced = false;        // the targets' parentheses were spaced (space_parentheses)
   std::optional<nn::RareWordSlots> slots;  // rare words were slotted in train and dev
 };
@@ -604,7 +604,7 @@ int run_train(const TrainCommand& c) {
     if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
     if (o.average_decay > 0) std::cerr << ", weights averaged (decay " << o.average_decay << ")";
     if (o.label_smoothing > 0) std::cerr << ", label smoothing " << o.label_smoothing;
-      if (data->slots)
+    if (data->slots)
       std::cerr << ", rare words as slots (" << data->slots->copied.size() + data->slots->once.size() << " words)";
     std::cerr << "\n";
   }
