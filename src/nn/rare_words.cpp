@@ -6,25 +6,16 @@
 #include <string_view>
 #include <vector>
 
+#include "form_tokens.hpp"
 #include "nlbtc/nn.hpp"
 
 namespace nlbtc::nn {
 namespace {
 
-// "s0", "co1", "rare2": a token the corpus (or this file) has anonymized already.
-bool anonymized_already(std::string_view token) {
-  std::size_t letters = 0;
-  while (letters < token.size() && token[letters] >= 'a' && token[letters] <= 'z') ++letters;
-  if (letters == 0 || letters == token.size()) return false;
-  return std::all_of(token.begin() + static_cast<std::ptrdiff_t>(letters), token.end(),
-                     [](char c) { return c >= '0' && c <= '9'; });
-}
+using detail::joined;
 
-std::string join_tokens(const std::vector<std::string>& tokens) {
-  std::string out;
-  for (const std::string& t : tokens) out += (out.empty() ? "" : " ") + t;
-  return out;
-}
+// "s0", "co1", "rare2": a token the corpus (or this file) has anonymized already.
+bool anonymized_already(std::string_view token) { return detail::entity_type(token).has_value(); }
 
 }  // namespace
 
@@ -101,7 +92,7 @@ RareWordSlots::Slotted RareWordSlots::slot(std::string_view utterance, const IsS
     if (at == out.words.end()) at = out.words.insert(out.words.end(), token);
     token = std::string(kPrefix) + std::to_string(at - out.words.begin());
   }
-  out.text = join_tokens(tokens);
+  out.text = joined(tokens);
   return out;
 }
 
@@ -112,14 +103,14 @@ TrainingPair RareWordSlots::slot(const TrainingPair& pair, const IsSlotted& is_s
     const auto at = std::find(source.words.begin(), source.words.end(), token);
     if (at != source.words.end()) token = std::string(kPrefix) + std::to_string(at - source.words.begin());
   }
-  return {source.text, join_tokens(target)};
+  return {source.text, joined(target)};
 }
 
 std::string RareWordSlots::restore(std::string_view form, std::span<const std::string> words) {
   std::vector<std::string> tokens = tokenize(form);
   for (std::string& token : tokens)
     if (const std::optional<std::size_t> k = slot_index(token); k && *k < words.size()) token = words[*k];
-  return join_tokens(tokens);
+  return joined(tokens);
 }
 
 }  // namespace nlbtc::nn

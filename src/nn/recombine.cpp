@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "nlbtc/nn.hpp"
+#include "form_tokens.hpp"
 #include "random.hpp"
 
 namespace nlbtc::nn {
@@ -60,21 +61,8 @@ void flatten(const Node& n, std::vector<std::string>& out) {
   out.push_back(")");
 }
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
-  return out;
-}
-
-// "s0", "co1": an anonymized entity, typed by its letters.
-std::optional<std::string> entity_type(std::string_view token) {
-  std::size_t letters = 0;
-  while (letters < token.size() && token[letters] >= 'a' && token[letters] <= 'z') ++letters;
-  if (letters == 0 || letters == token.size()) return std::nullopt;
-  for (std::size_t i = letters; i < token.size(); ++i)
-    if (token[i] < '0' || token[i] > '9') return std::nullopt;
-  return std::string(token.substr(0, letters));
-}
+using detail::entity_type;
+using detail::joined;
 
 bool is_lambda(const Node& n) { return n.list && n.kids.size() >= 3 && n.head() == kLambdaHead; }
 
