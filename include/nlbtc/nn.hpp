@@ -305,6 +305,37 @@ struct RareWordSlots {
   static std::optional<std::size_t> slot_index(std::string_view token);
 };
 
+// Unknown words read as words of the training utterances, for utterances worded unlike the training set's
+// ("states adjoining s0" where the corpus says "bordering"). Built at training time from WordNet's files
+// (Debian wordnet-base) and the training pairs, and recorded in the model, so decoding needs no WordNet and
+// gives the same output on every machine. An unknown word is read as the commonest training word that shares
+// its lemma ("traversed" as "traverses"), else as one that is in a sense among its lemma's first three per part
+// of speech ("adjoin" as "border"). Only words of three letters or more are mapped, onto words as long, never a
+// comparative onto a superlative ("longer" is not "longest"), and only onto words that no training form repeats:
+// a value the forms copy ("galley" in "( goto galley )") stands for itself, not for the value WordNet finds
+// nearest.
+struct WordMap {
+  std::map<std::string, std::string, std::less<>> inflections;  // a lemma -> the training word of that lemma
+  std::map<std::string, std::string, std::less<>> synonyms;     // a lemma -> a training word it shares a sense with
+
+  // Throws WordNetError naming the file (and line) that is missing or malformed. `min_frequency`: a training
+  // word counts as known when the model's vocabulary will hold it.
+  static WordMap from_wordnet(const std::string& directory, std::span<const TrainingPair> train, int min_frequency);
+  bool empty() const { return inflections.empty() && synonyms.empty(); }
+  // The known word an unknown one is read as.
+  std::optional<std::string> known_word_for(std::string_view word) const;
+  // The utterance with every word the model lacks (is_unknown) replaced where the map has a known word for it.
+  std::string map_unknown(std::string_view utterance, const std::function<bool(std::string_view)>& is_unknown) const;
+  // Two metadata lines ("inflection_map=a>b c>d", "synonym_map=...") and back; nullopt when they are absent.
+  std::string to_metadata() const;
+  static std::optional<WordMap> from_metadata(std::string_view metadata);
+};
+
+class WordNetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct Hypothesis {
   std::vector<int> tokens;  // output ids, without </s>
   double log_prob = 0;      // sum of token log-probabilities, </s> included when complete

@@ -32,6 +32,7 @@ endif()
 # Header-only, used only while building: not a dependency of the installed package.
 target_link_libraries(nlbtc_nn_arch INTERFACE "$<BUILD_INTERFACE:Eigen3::Eigen>")
 
-add_library(nlbtc_nn model.cpp model_file.cpp output_grammar.cpp rare_words.cpp recombine.cpp train.cpp)
+add_library(nlbtc_nn model.cpp model_file.cpp output_grammar.cpp rare_words.cpp recombine.cpp train.cpp
+            word_map.cpp)
 target_include_directories(nlbtc_nn PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(nlbtc_nn PRIVATE nlbtc_nn_arch nlbtc_warnings nlbtc_io nlbtc_lf_tokens ZLIB::ZLIB Threads::Threads)

@@ -1,5 +1,5 @@
 nlbtc_add_test(nn_gradient_test SOURCES gradient_test.cpp LIBS nlbtc_nn nlbtc_nn_arch)
 target_include_directories(nn_gradient_test PRIVATE ${PROJECT_SOURCE_DIR}/src/nn)
-nlbtc_add_test(nn_model_test SOURCES model_test.cpp output_grammar_test.cpp rare_words_test.cpp recombine_test.cpp packed_matrix_test.cpp exact_math_test.cpp LIBS nlbtc_nn nlbtc_nn_arch)
+nlbtc_add_test(nn_model_test SOURCES model_test.cpp output_grammar_test.cpp rare_words_test.cpp recombine_test.cpp word_map_test.cpp packed_matrix_test.cpp exact_math_test.cpp LIBS nlbtc_nn nlbtc_nn_arch)
 target_include_directories(nn_model_test PRIVATE ${PROJECT_SOURCE_DIR}/src/nn)
 nlbtc_add_test(nn_shipped_model_test SOURCES shipped_model_test.cpp LIBS nlbtc_nn nlbtc_dataset nlbtc_io nlbtc_text)
