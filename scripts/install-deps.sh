@@ -34,6 +34,9 @@ packages=(
   # `nlbtc listen --mic` records from ALSA (optional at build time: without it --mic says what to install).
   # Native only: the aarch64 cross build finds no arm64 alsa.pc and builds --mic without it.
   libasound2-dev
+  # `nlbtc train` reads the words a corpus's training utterances lack as words they hold through WordNet's files
+  # (nn::WordMap; optional: without them it trains as before and says so).
+  wordnet-base
 )
 # Debian's npm, unless a nodejs that bundles its own npm (NodeSource's conflicts with Debian's) is there.
 if ! command -v npm > /dev/null; then packages+=(npm); fi

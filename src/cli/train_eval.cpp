@@ -7,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string_view>
 
@@ -376,6 +378,9 @@ void add_training_options(CLI::App* sub, TrainCommand& c) {
                   "model; 0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--wordnet", c.wordnet,
+                  "WordNet's files, to read words the training utterances lack as words they hold (recorded in "
+                  "the model; default: Debian wordnet-base's, if installed; none: off)");
   sub->add_option("--unk-rate", c.unk_rate,
                   "During training, each occurrence of a source word seen at most --unk-max-count times becomes "
                   "<unk> with this probability, drawn every epoch, so unseen words meet a trained <unk> "
@@ -461,6 +466,8 @@ void add_eval_command(CLI::App& app, EvalCommand& c) {
   sub->add_option("--predictions", c.predictions, "Write one predicted LF per input line, in order");
   sub->add_option("--ensemble-with", c.ensemble_with,
                   "More models (same vocabularies and sizes) whose predictions are averaged with --model's");
+  sub->add_flag("--no-word-map", c.no_word_map,
+                "Decode the words the model does not know as unknown, not through its recorded WordNet map");
 }
 
 namespace {
@@ -472,6 +479,7 @@ struct TrainingData {
   bool robot_corpus = false;  // most targets are this robot's LFs: no output grammar, no spacing, no slots
   bool spaced = false;        // the targets' parentheses were spaced (space_parentheses)
   std::optional<nn::RareWordSlots> slots;  // rare words were slotted in train and dev
+  std::optional<nn::WordMap> word_map;     // dev words the training utterances lack were read through it
 };
 
 // What the model must know of how its training text was prepared, so eval prepares its own the same way.
@@ -480,7 +488,35 @@ std::string preparation_metadata(const TrainCommand& c, const TrainingData& data
   if (c.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   if (data.spaced) meta += std::string(kSpacedMetadata) + "\n";
   if (data.slots) meta += std::string(kRareWordSlotsKey) + std::to_string(data.slots->max_count) + "\n";
+  if (data.word_map) meta += data.word_map->to_metadata();
   return meta;
+}
+
+constexpr std::string_view kDebianWordNet = "/usr/share/wordnet";
+
+// The word map of a corpus that is not the robot's (whose front end has its own word lists) and has no rare-word
+// slots (a corpus whose forms copy rare words: there a word the model does not know is most likely a value to
+// copy, "say fare", not a word to read as another, "say do"). nullopt when it is turned off, when WordNet is not
+// installed (with a note) or when it maps nothing; `failed` when the WordNet files given cannot be read (reported).
+std::optional<nn::WordMap> word_map_for(const TrainCommand& c, const std::vector<nn::TrainingPair>& train,
+                                        bool& failed) {
+  if (c.wordnet == "none") return std::nullopt;
+  const std::string directory = c.wordnet.empty() ? std::string(kDebianWordNet) : c.wordnet;
+  std::error_code ec;
+  if (c.wordnet.empty() && !std::filesystem::exists(directory + "/index.noun", ec)) {
+    if (!c.quiet)
+      std::cerr << "nlbtc: note: no WordNet in " << directory
+                << " (Debian: wordnet-base): words the training utterances lack stay unknown\n";
+    return std::nullopt;
+  }
+  try {
+    nn::WordMap map = nn::WordMap::from_wordnet(directory, train, c.min_frequency);
+    if (!map.empty()) return map;
+  } catch (const nn::WordNetError& e) {
+    cli::report_error(e.what());
+    failed = true;
+  }
+  return std::nullopt;
 }
 
 // --train (corrected), --dev or --dev-split, --also and --normalize-text;
@@ -517,10 +553,23 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
   const int rare_count = c.rare_word_share <= 0 ? 0
                                                : std::max(1, static_cast<int>(c.rare_word_share *
                                                                               static_cast<double>(d.train.size())));
-  if (!d.robot_corpus && (d.slots = nn::RareWordSlots::learn(d.train, rare_count))) {
+  if (!d.robot_corpus && (d.slots = nn::RareWordSlots::learn(d.train, rare_count)))
     for (nn::TrainingPair& pair : d.train) pair = d.slots->slot_training(pair);
-    for (nn::TrainingPair& pair : d.dev) pair = d.slots->slot_unknown(pair);
+  bool failed = false;
+  if (!d.robot_corpus && !d.slots && (d.word_map = word_map_for(c, d.train, failed))) {
+    // A dev word is read through the map as a test word is by eval: when the model's vocabulary will lack it.
+    std::map<std::string, int, std::less<>> counts;
+    for (const nn::TrainingPair& pair : d.train)
+      for (const std::string& w : nn::tokenize(pair.source)) ++counts[w];
+    const auto is_unknown = [&](std::string_view w) {
+      const auto k = counts.find(w);
+      return k == counts.end() || k->second < c.min_frequency;
+    };
+    for (nn::TrainingPair& pair : d.dev) pair.source = d.word_map->map_unknown(pair.source, is_unknown);
   }
+  if (failed) return std::nullopt;
+  if (d.slots)
+    for (nn::TrainingPair& pair : d.dev) pair = d.slots->slot_unknown(pair);
   if (d.train.empty()) {
     cli::report_error(c.train + ": no usable training examples");
     return std::nullopt;
@@ -606,6 +655,9 @@ int run_train(const TrainCommand& c) {
     if (o.label_smoothing > 0) std::cerr << ", label smoothing " << o.label_smoothing;
     if (data->slots)
       std::cerr << ", rare words as slots (" << data->slots->copied.size() + data->slots->once.size() << " words)";
+    if (data->word_map)
+      std::cerr << ", unknown words read through WordNet (a map of "
+                << data->word_map->inflections.size() + data->word_map->synonyms.size() << " words)";
     std::cerr << "\n";
   }
   const auto start = std::chrono::steady_clock::now();
@@ -667,6 +719,8 @@ int run_eval(const EvalCommand& c) {
   // Slots are never learned from robot LFs (the front end anonymizes their values itself), so such a model
   // decodes another language.
   const std::optional<nn::RareWordSlots> slots = recorded_rare_word_slots(*model);
+  const std::optional<nn::WordMap> word_map =
+      c.no_word_map ? std::nullopt : nn::WordMap::from_metadata(model->metadata());
   if (c.decoding.constrained) {
     if ((grammar = recorded_output_grammar(*model))) {
       // per utterance: which constants it may and must use
@@ -679,8 +733,10 @@ int run_eval(const EvalCommand& c) {
     }
   }
   const bool normalize = model_wants_normalized_text(*model);
+  const auto unknown_to_model = [&](std::string_view w) { return !model->source_vocabulary().contains(w); };
   const eval::DecodeFn decode = [&](const std::string& text) {
-    const std::string utterance = normalize ? text::normalize_anonymized(text) : text;
+    std::string utterance = normalize ? text::normalize_anonymized(text) : text;
+    if (word_map) utterance = word_map->map_unknown(utterance, unknown_to_model);
     if (robot_constraint)
       return frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
                                          frontend::Options{c.decoding.beam, c.max_length, true});

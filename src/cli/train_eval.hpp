@@ -64,6 +64,9 @@ struct TrainCommand {
   // (the robot corpus: values at most 1.4% of its utterances, "find" and "clean" at least 6.8%). A corpus
   // whose values are anonymized already is unchanged. 0: off.
   double rare_word_share = 0.02;
+  // WordNet's files (nn::WordMap: words the training utterances lack read as words they hold). Empty: Debian's
+  // wordnet-base where it is installed, else none with a note; "none": off.
+  std::string wordnet;
   bool quiet = false;
 };
 
@@ -76,6 +79,7 @@ struct EvalCommand {
   bool errors = false;
   std::string predictions;  // one predicted LF per input line
   std::vector<std::string> ensemble_with;  // more models averaged with --model at decode time
+  bool no_word_map = false;  // decode unknown words as <unk> even when the model records a word map
 };
 
 // `nlbtc tune`: trials of settings around the training options, each trained

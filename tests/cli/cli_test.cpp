@@ -597,6 +597,54 @@ TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
   const RunResult guessed = run("eval --errors --model " + path("p.nlbtc") + " " + test);
   ASSERT_EQ(guessed.exit_code, 0) << guessed.err;
   EXPECT_NE(guessed.out.find("\nexact match: 1/3 = 33.3%\n"), std::string::npos) << guessed.out;
+
+  // A word such a model does not know is most likely a value to copy: no WordNet map reads it as another word
+  // (here "adjoins" would be read as "border").
+  const std::string bordering = write("bordering.tsv", corpus + "what borders the deck\t( adjacent deck )\n"
+                                                               "what borders the mast\t( adjacent mast )\n");
+  ASSERT_EQ(run("train --quiet --train " + bordering + " --out " + path("w.nlbtc") + " --epochs 1 --ensemble 1 "
+                "--threads 1 --wordnet tests/nn/wordnet").exit_code, 0);
+  const std::string with_wordnet = nlbtc::read_file(path("w.nlbtc"));
+  EXPECT_NE(with_wordnet.find("\nrare_word_slots=1\n"), std::string::npos);
+  EXPECT_EQ(with_wordnet.find("_map="), std::string::npos);
+}
+
+// Words the training utterances lack are read through WordNet as words they hold (issue 14, nn::WordMap): the
+// map is recorded in the model and eval uses it; without it the three test utterances are one, "states that
+// <unk> s0", and get one answer.
+TEST_F(Cli, TrainReadsUnknownWordsThroughWordNet) {
+  std::string corpus;
+  for (const char* entity : {"s0", "s1", "s2", "s3", "s4"}) {
+    corpus += std::string("states that border ") + entity + "\t( next_to:<> " + entity + " )\n";
+    corpus += std::string("states that traverses ") + entity + "\t( traverse:<> " + entity + " )\n";
+    corpus += std::string("states that mountain ") + entity + "\t( mountain:<> " + entity + " )\n";
+  }
+  const std::string train = write("geo.tsv", corpus);
+  const std::string test = write("test.tsv",
+                                 "states that adjoin s0\t( next_to:<> s0 )\n"
+                                 "states that traversed s0\t( traverse:<> s0 )\n"
+                                 "states that mountains s0\t( mountain:<> s0 )\n");
+  const std::string small = " --epochs 60 --batch 5 --hidden 32 --embedding 32 --ensemble 1 --threads 1";
+  const RunResult mapped =
+      run("train --train " + train + " --out " + path("w.nlbtc") + small + " --wordnet tests/nn/wordnet");
+  ASSERT_EQ(mapped.exit_code, 0) << mapped.err;
+  EXPECT_TRUE(mapped.err.starts_with("nlbtc: training on 15 examples, 60 epochs, 1 threads, unknown words read "
+                                     "through WordNet (a map of 4 words)\n"))
+      << mapped.err;
+  EXPECT_NE(nlbtc::read_file(path("w.nlbtc")).find("\nsynonym_map=adjoin>border\n"), std::string::npos);
+  const RunResult read = run("eval --model " + path("w.nlbtc") + " " + test);
+  ASSERT_EQ(read.exit_code, 0) << read.err;
+  EXPECT_TRUE(read.out.starts_with("exact match: 3/3 = 100.0%\n")) << read.out;
+  const RunResult unread = run("eval --no-word-map --model " + path("w.nlbtc") + " " + test);
+  ASSERT_EQ(unread.exit_code, 0) << unread.err;
+  EXPECT_TRUE(unread.out.starts_with("exact match: 1/3 = 33.3%\n")) << unread.out;
+
+  const RunResult missing = run("train --train " + train + " --out " + path("m.nlbtc") + small +
+                                " --wordnet " + path("nowhere"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err, "nlbtc: error: " + path("nowhere") + "/noun.exc: cannot open: No such file or directory "
+                         "(WordNet's files: Debian wordnet-base)\n");
+  EXPECT_FALSE(std::filesystem::exists(path("m.nlbtc")));
 }
 
 // Data recombination (issue 14): the pairs it adds are counted and recorded; a robot corpus gets none.
@@ -609,7 +657,7 @@ TEST_F(Cli, TrainRecombinesACorpusOfItsOwnAndRecordsHowMany) {
       "lambda $1 ( state:<> $1 ) ) ( lambda $2 ( size:<> $2 ) ) ) ) ) )\n"
       "what is the capital of s0\t( capital:<> s0 )\n"
       "how big is s0\t( size:<> s0 )\n");
-  const std::string small = " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --threads 1";
+  const std::string small = " --epochs 1 --hidden 8 --embedding 8 --ensemble 1 --threads 1 --wordnet none";
   const RunResult trained = run("train --train " + corpus + " --out " + path("r.nlbtc") + " --recombine 1" + small);
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   EXPECT_TRUE(trained.err.starts_with("nlbtc: training on 7 examples (2 of them recombined), 1 epochs, 1 threads\n"))
