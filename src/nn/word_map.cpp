@@ -7,9 +7,9 @@
 #include <array>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <cstdint>
 #include <functional>
 #include <map>
 #include <set>
