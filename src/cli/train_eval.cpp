@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <iostream>
 #include <functional>
-#include <map>
 #include <optional>
 #include <string_view>
 
@@ -558,13 +557,10 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
   bool failed = false;
   if (!d.robot_corpus && !d.slots && (d.word_map = word_map_for(c, d.train, failed))) {
     // A dev word is read through the map as a test word is by eval: when the model's vocabulary will lack it.
-    std::map<std::string, int, std::less<>> counts;
-    for (const nn::TrainingPair& pair : d.train)
-      for (const std::string& w : nn::tokenize(pair.source)) ++counts[w];
-    const auto is_unknown = [&](std::string_view w) {
-      const auto k = counts.find(w);
-      return k == counts.end() || k->second < c.min_frequency;
-    };
+    std::vector<std::vector<std::string>> sources;
+    for (const nn::TrainingPair& pair : d.train) sources.push_back(nn::tokenize(pair.source));
+    const nn::Vocabulary vocabulary = nn::Vocabulary::build(sources, c.min_frequency);
+    const auto is_unknown = [&](std::string_view w) { return !vocabulary.contains(w); };
     for (nn::TrainingPair& pair : d.dev) pair.source = d.word_map->map_unknown(pair.source, is_unknown);
   }
   if (failed) return std::nullopt;
