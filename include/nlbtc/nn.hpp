@@ -272,12 +272,20 @@ std::vector<TrainingPair> recombine(std::span<const TrainingPair> pairs, std::si
 // and at most one form (so that at test time a word the model does not know,
 // value or not, is slotted as in training). Words already anonymized by the
 // corpus ("s0", "c1": letters then digits) are never slotted.
+//
+// A value the forms write as one token of several words the utterance says in a row ("dock at the charging
+// station" -> "( dock charging_station )", joined by "_" or "-") is one slot too, when it is in at most max_count
+// forms. At test time nothing says which unknown words make one value, so the training set decides: when it has
+// more such compounds than values said side by side as separate slots, a run of unknown words is one value,
+// restored joined (compound_joiner); otherwise each unknown word is a value of its own.
 struct RareWordSlots {
   static constexpr std::string_view kPrefix = "rare";
   int max_count = 0;
   std::set<std::string, std::less<>> copied;      // slotted where the form repeats them
   std::set<std::string, std::less<>> once;        // slotted wherever they are
+  std::set<std::string, std::less<>> compounds;   // form tokens of several utterance words, slotted as one
   std::set<std::string, std::less<>> known_words; // the words the slotted training utterances still hold
+  std::string compound_joiner;  // non-empty: a run of unknown words at test time is one value, joined by it
 
   // The slots a training set calls for: nullopt when max_count <= 0, when no
   // form repeats a word it would slot (nothing to copy: GeoQuery and the robot
@@ -296,9 +304,12 @@ struct RareWordSlots {
     std::string text;                // the utterance with its slotted words replaced
     std::vector<std::string> words;  // words[k] is what "rare<k>" stands for
   };
-  static Slotted slot(std::string_view utterance, const IsSlotted& is_slotted);
+  // A test utterance: its unknown words slotted (runs of them as one, with a compound_joiner).
+  Slotted slot_unknown(std::string_view utterance) const;
+  // With a joiner, a run of slotted words is one slot, which stands for them joined by it.
+  static Slotted slot(std::string_view utterance, const IsSlotted& is_slotted, std::string_view joiner = {});
   // The pair's utterance slotted, and the form's tokens that are slotted words replaced.
-  static TrainingPair slot(const TrainingPair& pair, const IsSlotted& is_slotted);
+  static TrainingPair slot(const TrainingPair& pair, const IsSlotted& is_slotted, std::string_view joiner = {});
   // The decoded form with its slots replaced by the words they stand for (a slot past the utterance's stays).
   static std::string restore(std::string_view form, std::span<const std::string> words);
   // Whether a token is spelled like a slot ("rare" then digits).

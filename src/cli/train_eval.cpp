@@ -127,6 +127,8 @@ constexpr std::string_view kSpacedMetadata = "spaced_parentheses=1";
 // A model trained with rare words as slots slots the words its source vocabulary lacks (the words its
 // training left unslotted are the vocabulary), and puts them back into what it decodes.
 constexpr std::string_view kRareWordSlotsKey = "rare_word_slots=";
+// Present when a run of unknown words is one value, joined by what follows (nn::RareWordSlots::compound_joiner).
+constexpr std::string_view kRareWordCompoundsKey = "rare_word_compounds=";
 
 std::optional<nn::RareWordSlots> recorded_rare_word_slots(const nn::Model& model) {
   const std::string& meta = model.metadata();
@@ -136,6 +138,10 @@ std::optional<nn::RareWordSlots> recorded_rare_word_slots(const nn::Model& model
   slots.max_count = std::atoi(meta.c_str() + at + kRareWordSlotsKey.size());
   const std::vector<std::string>& tokens = model.source_vocabulary().tokens();
   slots.known_words.insert(tokens.begin(), tokens.end());
+  if (const std::size_t joiner = meta.find("\n" + std::string(kRareWordCompoundsKey)); joiner != std::string::npos) {
+    const std::size_t from = joiner + 1 + kRareWordCompoundsKey.size();
+    slots.compound_joiner = meta.substr(from, meta.find('\n', from) - from);
+  }
   return slots;
 }
 
@@ -487,6 +493,8 @@ std::string preparation_metadata(const TrainCommand& c, const TrainingData& data
   if (c.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   if (data.spaced) meta += std::string(kSpacedMetadata) + "\n";
   if (data.slots) meta += std::string(kRareWordSlotsKey) + std::to_string(data.slots->max_count) + "\n";
+  if (data.slots && !data.slots->compound_joiner.empty())
+    meta += std::string(kRareWordCompoundsKey) + data.slots->compound_joiner + "\n";
   if (data.word_map) meta += data.word_map->to_metadata();
   return meta;
 }
@@ -649,8 +657,15 @@ int run_train(const TrainCommand& c) {
     if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
     if (o.average_decay > 0) std::cerr << ", weights averaged (decay " << o.average_decay << ")";
     if (o.label_smoothing > 0) std::cerr << ", label smoothing " << o.label_smoothing;
-    if (data->slots)
-      std::cerr << ", rare words as slots (" << data->slots->copied.size() + data->slots->once.size() << " words)";
+    if (data->slots) {
+      std::cerr << ", rare words as slots (" << data->slots->copied.size() + data->slots->once.size() << " words";
+      if (!data->slots->compounds.empty())
+        std::cerr << ", " << data->slots->compounds.size() << " values of several words"
+                  << (data->slots->compound_joiner.empty()
+                          ? std::string(": unknown words side by side stay apart")
+                          : ": unknown words side by side are one, joined by " + data->slots->compound_joiner);
+      std::cerr << ")";
+    }
     if (data->word_map)
       std::cerr << ", unknown words read through WordNet (a map of "
                 << data->word_map->inflections.size() + data->word_map->synonyms.size() << " words)";
@@ -738,8 +753,7 @@ int run_eval(const EvalCommand& c) {
                                          frontend::Options{c.decoding.beam, c.max_length, true});
     if (!slots)
       return grammar ? translate_under(*model, *grammar, utterance, options) : model->translate(utterance, options);
-    const nn::RareWordSlots::Slotted slotted =
-        nn::RareWordSlots::slot(utterance, [&](std::string_view word) { return slots->is_unknown(word); });
+    const nn::RareWordSlots::Slotted slotted = slots->slot_unknown(utterance);
     return nn::RareWordSlots::restore(grammar ? translate_under(*model, *grammar, slotted.text, options)
                                               : model->translate(slotted.text, options),
                                       slotted.words);

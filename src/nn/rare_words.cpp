@@ -1,7 +1,11 @@
 // Rare words as numbered slots (nn.hpp, RareWordSlots).
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +20,50 @@ using detail::joined;
 
 // "s0", "co1", "rare2": a token the corpus (or this file) has anonymized already.
 bool anonymized_already(std::string_view token) { return detail::entity_type(token).has_value(); }
+
+// How forms join the words of one value into one token ("charging_station", "cargo-bay"), and the most words
+// such a token is looked for in.
+constexpr std::array<std::string_view, 2> kJoiners = {"_", "-"};
+constexpr std::size_t kLongestCompound = 4;
+
+struct Compound {
+  std::size_t words = 0;   // how many utterance words it spans
+  std::string_view joiner;
+};
+
+// The words [at, at + n) joined by `joiner`.
+std::string joined_by(std::span<const std::string> words, std::string_view joiner) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : std::string(joiner)) + w;
+  return out;
+}
+
+// The longest run of words from `at` that the form writes as one token that `counts`, if any.
+std::optional<Compound> compound_at(std::span<const std::string> words, std::size_t at,
+                                    const std::vector<std::string>& form,
+                                    const std::function<bool(std::string_view)>& counts) {
+  for (std::size_t n = std::min(kLongestCompound, words.size() - at); n >= 2; --n)
+    for (const std::string_view joiner : kJoiners) {
+      const std::string token = joined_by(words.subspan(at, n), joiner);
+      if (counts(token) && std::find(form.begin(), form.end(), token) != form.end()) return Compound{n, joiner};
+    }
+  return std::nullopt;
+}
+
+// The utterance's words with every run that the form writes as one counted token replaced by that token.
+std::vector<std::string> with_compounds(const std::vector<std::string>& words, const std::vector<std::string>& form,
+                                        const std::function<bool(std::string_view)>& counts) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < words.size();) {
+    if (const std::optional<Compound> c = compound_at(words, i, form, counts)) {
+      out.push_back(joined_by(std::span(words).subspan(i, c->words), c->joiner));
+      i += c->words;
+    } else {
+      out.push_back(words[i++]);
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -35,14 +83,23 @@ bool RareWordSlots::is_unknown(std::string_view word) const {
 }
 
 TrainingPair RareWordSlots::slot_unknown(const TrainingPair& pair) const {
-  return slot(pair, [&](std::string_view w) { return is_unknown(w); });
+  return slot(pair, [&](std::string_view w) { return is_unknown(w); }, compound_joiner);
+}
+
+RareWordSlots::Slotted RareWordSlots::slot_unknown(std::string_view utterance) const {
+  return slot(utterance, [&](std::string_view w) { return is_unknown(w); }, compound_joiner);
 }
 
 TrainingPair RareWordSlots::slot_training(const TrainingPair& pair) const {
   const std::vector<std::string> form = tokenize(pair.target);
-  return slot(pair, [&](std::string_view w) {
+  const auto in_form = [&](std::string_view w) { return std::find(form.begin(), form.end(), w) != form.end(); };
+  TrainingPair merged = pair;
+  if (!compounds.empty())
+    merged.source = joined(with_compounds(tokenize(pair.source), form,
+                                          [&](std::string_view t) { return compounds.contains(t); }));
+  return slot(merged, [&](std::string_view w) {
     if (once.contains(w)) return true;
-    return copied.contains(w) && std::find(form.begin(), form.end(), w) != form.end();
+    return (copied.contains(w) || compounds.contains(w)) && in_form(w);
   });
 }
 
@@ -72,32 +129,69 @@ std::optional<RareWordSlots> RareWordSlots::learn(std::span<const TrainingPair> 
     if (count <= 1 && forms <= 1) slots.once.insert(word);
     else if (count <= max_count && forms > 0 && forms <= max_count) slots.copied.insert(word);
   }
+  const auto rare_compound = [&](std::string_view token) {
+    const auto in_forms = forms_with.find(token);
+    return in_forms != forms_with.end() && in_forms->second <= max_count && !anonymized_already(token);
+  };
+  for (const TrainingPair& pair : train) {
+    const std::vector<std::string> words = tokenize(pair.source);
+    const std::vector<std::string> form = tokenize(pair.target);
+    for (std::size_t i = 0; i < words.size(); ++i)
+      if (const std::optional<Compound> c = compound_at(words, i, form, rare_compound))
+        slots.compounds.insert(joined_by(std::span(words).subspan(i, c->words), c->joiner));
+  }
   bool repeats_one = false;
+  int values_side_by_side = 0;
+  std::array<int, kJoiners.size()> compounds_by_joiner{};
   for (const TrainingPair& pair : train) {
     const TrainingPair slotted = slots.slot_training(pair);
-    for (const std::string& token : tokenize(slotted.source))
-      if (!slot_index(token)) slots.known_words.insert(token);
+    const std::vector<std::string> tokens = tokenize(slotted.source);
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      if (!slot_index(tokens[i])) slots.known_words.insert(tokens[i]);
+      else if (i + 1 < tokens.size() && slot_index(tokens[i + 1]) && tokens[i] != tokens[i + 1]) ++values_side_by_side;
+    }
     for (const std::string& token : tokenize(slotted.target)) repeats_one = repeats_one || slot_index(token);
+    if (!slots.compounds.empty())
+      for (const std::string& token : with_compounds(tokenize(pair.source), tokenize(pair.target),
+                                                     [&](std::string_view t) { return slots.compounds.contains(t); }))
+        if (slots.compounds.contains(token))
+          for (std::size_t j = 0; j < kJoiners.size(); ++j)
+            if (token.find(kJoiners[j]) != std::string::npos) ++compounds_by_joiner[j];
   }
   if (!repeats_one) return std::nullopt;
+  int compounds_said = 0;
+  std::size_t commonest = 0;
+  for (std::size_t j = 0; j < kJoiners.size(); ++j) {
+    compounds_said += compounds_by_joiner[j];
+    if (compounds_by_joiner[j] > compounds_by_joiner[commonest]) commonest = j;
+  }
+  if (compounds_said > values_side_by_side) slots.compound_joiner = kJoiners[commonest];
   return slots;
 }
 
-RareWordSlots::Slotted RareWordSlots::slot(std::string_view utterance, const IsSlotted& is_slotted) {
+RareWordSlots::Slotted RareWordSlots::slot(std::string_view utterance, const IsSlotted& is_slotted,
+                                           std::string_view joiner) {
   Slotted out;
-  std::vector<std::string> tokens = tokenize(utterance);
-  for (std::string& token : tokens) {
-    if (!is_slotted(token)) continue;
-    auto at = std::find(out.words.begin(), out.words.end(), token);
-    if (at == out.words.end()) at = out.words.insert(out.words.end(), token);
-    token = std::string(kPrefix) + std::to_string(at - out.words.begin());
+  const std::vector<std::string> tokens = tokenize(utterance);
+  std::vector<std::string> text;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (!is_slotted(tokens[i])) {
+      text.push_back(tokens[i]);
+      continue;
+    }
+    std::string value = tokens[i];
+    while (!joiner.empty() && i + 1 < tokens.size() && is_slotted(tokens[i + 1]))
+      value += std::string(joiner) + tokens[++i];
+    auto at = std::find(out.words.begin(), out.words.end(), value);
+    if (at == out.words.end()) at = out.words.insert(out.words.end(), value);
+    text.push_back(std::string(kPrefix) + std::to_string(at - out.words.begin()));
   }
-  out.text = joined(tokens);
+  out.text = joined(text);
   return out;
 }
 
-TrainingPair RareWordSlots::slot(const TrainingPair& pair, const IsSlotted& is_slotted) {
-  const Slotted source = slot(pair.source, is_slotted);
+TrainingPair RareWordSlots::slot(const TrainingPair& pair, const IsSlotted& is_slotted, std::string_view joiner) {
+  const Slotted source = slot(pair.source, is_slotted, joiner);
   std::vector<std::string> target = tokenize(pair.target);
   for (std::string& token : target) {
     const auto at = std::find(source.words.begin(), source.words.end(), token);

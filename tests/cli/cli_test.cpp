@@ -609,6 +609,36 @@ TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
   EXPECT_EQ(with_wordnet.find("_map="), std::string::npos);
 }
 
+// A value of several words the forms write as one token ("the chain locker" -> "chain_locker") is one slot, and
+// at test time a run of unknown words is one value, restored joined as the corpus joins them.
+TEST_F(Cli, TrainSlotsValuesOfSeveralWordsAsOne) {
+  std::string corpus;
+  for (const auto& [first, second] : {std::pair{"chain", "locker"}, std::pair{"crew", "mess"},
+                                      std::pair{"boat", "deck"}, std::pair{"chart", "room"},
+                                      std::pair{"cargo", "hold"}, std::pair{"paint", "store"},
+                                      std::pair{"dive", "locker"}, std::pair{"fuel", "bay"}})
+    corpus += std::string("dock at the ") + first + " " + second + "\t( dock " + first + "_" + second + " )\n";
+  for (const char* place : {"galley", "bridge", "hatch", "mast", "keel", "bow", "stern", "cabin"})
+    corpus += std::string("go to the ") + place + "\t( goto " + place + " )\n";
+  for (int i = 0; i < 4; ++i) corpus += "stop\t( seq ( halt ) )\n";
+  const std::string train = write("docking.tsv", corpus);
+  const std::string test = write("test.tsv",
+                                 "dock at the engine room\t( dock engine_room )\n"
+                                 "go to the galley\t( goto galley )\n"
+                                 "go to the wheelhouse\t( goto wheelhouse )\n");
+  const RunResult trained = run("train --train " + train + " --out " + path("c.nlbtc") +
+                                " --epochs 60 --hidden 32 --embedding 32 --ensemble 1 --threads 1");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  EXPECT_TRUE(trained.err.starts_with(
+      "nlbtc: training on 20 examples, 60 epochs, 1 threads, rare words as slots (22 words, 8 values of several "
+      "words: unknown words side by side are one, joined by _)\n"))
+      << trained.err;
+  EXPECT_NE(nlbtc::read_file(path("c.nlbtc")).find("\nrare_word_compounds=_\n"), std::string::npos);
+  const RunResult heard = run("eval --model " + path("c.nlbtc") + " " + test);
+  ASSERT_EQ(heard.exit_code, 0) << heard.err;
+  EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
+}
+
 // Words the training utterances lack are read through WordNet as words they hold (issue 14, nn::WordMap): the
 // map is recorded in the model and eval uses it; without it the three test utterances are one, "states that
 // <unk> s0", and get one answer.

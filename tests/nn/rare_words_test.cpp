@@ -1,7 +1,9 @@
 // Rare words as numbered slots (nn::RareWordSlots, issue 14).
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nlbtc/nn.hpp"
@@ -59,6 +61,62 @@ TEST(RareWordSlots, LeavesACorpusWithNothingToCopyAlone) {
   std::vector<TrainingPair> clash = errands();
   clash.push_back({"go to rare1", "( goto rare1 )"});
   EXPECT_FALSE(RareWordSlots::learn(clash, 1).has_value());
+}
+
+// Places the forms write as one token of the words said ("charging station" -> "charging_station").
+std::vector<TrainingPair> docking() {
+  std::vector<TrainingPair> pairs = errands();
+  pairs.push_back({"dock at the charging station", "( dock charging_station )"});
+  pairs.push_back({"dock at the cargo bay now", "( dock cargo_bay )"});
+  pairs.push_back({"go to the sick bay", "( goto sick-bay )"});
+  return pairs;
+}
+
+TEST(RareWordSlots, SlotsAValueOfSeveralWordsAsOne) {
+  const std::optional<RareWordSlots> slots = RareWordSlots::learn(docking(), 1);
+  ASSERT_TRUE(slots.has_value());
+  EXPECT_EQ(slots->compounds, (std::set<std::string, std::less<>>{"cargo_bay", "charging_station", "sick-bay"}));
+  EXPECT_EQ(slots->slot_training(docking()[5]).source, "dock at the rare0");
+  EXPECT_EQ(slots->slot_training(docking()[5]).target, "( dock rare0 )");
+  EXPECT_EQ(slots->slot_training(docking()[6]).source, "dock at the rare0 now");  // "now" is said twice
+  EXPECT_EQ(slots->slot_training(docking()[7]).source, "go to the rare0");
+  EXPECT_EQ(slots->slot_training(docking()[7]).target, "( goto rare0 )");
+  // Three compounds and no two values side by side: at test time a run of unknown words is one value, joined
+  // as most compounds are.
+  EXPECT_EQ(slots->compound_joiner, "_");
+  const RareWordSlots::Slotted heard = slots->slot_unknown("dock at the repair shed");
+  EXPECT_EQ(heard.text, "dock at the rare0");
+  EXPECT_EQ(heard.words, (std::vector<std::string>{"repair_shed"}));
+  EXPECT_EQ(RareWordSlots::restore("( dock rare0 )", heard.words), "( dock repair_shed )");
+  // A dev pair's form loses the compound to its slot as the training pairs' do.
+  const TrainingPair dev = slots->slot_unknown(TrainingPair{"dock at the repair shed", "( dock repair_shed )"});
+  EXPECT_EQ(dev.source, "dock at the rare0");
+  EXPECT_EQ(dev.target, "( dock rare0 )");
+}
+
+TEST(RareWordSlots, KeepsUnknownWordsApartWhereTheCorpusSaysValuesSideBySide) {
+  std::vector<TrainingPair> pairs = docking();
+  for (const auto& [said, written] : {std::pair{"say fugi bazo", "( say fugi bazo )"},
+                                      std::pair{"say kisi tavu", "( say kisi tavu )"},
+                                      std::pair{"say dida lemo", "( say dida lemo )"}})
+    pairs.push_back({said, written});
+  const std::optional<RareWordSlots> slots = RareWordSlots::learn(pairs, 1);
+  ASSERT_TRUE(slots.has_value());
+  EXPECT_EQ(slots->compounds.size(), 3u);  // still slotted as one in training
+  EXPECT_EQ(slots->compound_joiner, "");   // three values side by side, as many as compounds
+  const RareWordSlots::Slotted heard = slots->slot_unknown("dock at the repair shed");
+  EXPECT_EQ(heard.text, "dock at the rare0 rare1");
+  EXPECT_EQ(heard.words, (std::vector<std::string>{"repair", "shed"}));
+}
+
+TEST(RareWordSlots, LeavesACompoundOfManyFormsAWordOfTheOutputLanguage) {
+  std::vector<TrainingPair> pairs = errands();
+  for (const char* said : {"dock at the charging station", "go to the charging station", "charging station now"})
+    pairs.push_back({said, "( dock charging_station )"});
+  const std::optional<RareWordSlots> slots = RareWordSlots::learn(pairs, 1);
+  ASSERT_TRUE(slots.has_value());
+  EXPECT_TRUE(slots->compounds.empty());
+  EXPECT_EQ(slots->slot_training(pairs[6]).target, "( dock charging_station )");
 }
 
 TEST(RareWordSlots, ReadsOnlyItsOwnSpelling) {
