@@ -15,6 +15,11 @@ With --unseen-values DEV.txt, the last tenth of the pairs (in file order) go to 
 values drawn from pools the others never use (numbers 501-1000, other made-up words): a dev set for
 `nlbtc train --dev DEV.txt` whose every value is one the model has never read, as a new robot's
 names are.
+
+With --compound-objects P, each `val` or `obj` value is, with probability P, two made-up words: said as two
+words, written in the form as one token joined by "_" ("grab kesu lipo" -> "( grab ( val ... ( kesu_lipo ) ) )"),
+as a robot's places and objects often are ("the charging station" -> "charging_station"). Drawn from a stream of
+their own, so at P = 0 the corpus is byte for byte the one without the flag.
 """
 import argparse
 import random
@@ -44,6 +49,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--unseen-values", metavar="DEV", help="write the last tenth, with unseen values, here")
+    parser.add_argument("--compound-objects", type=float, default=0.0, metavar="P",
+                        help="share of object values that are two words, joined by _ in the form")
     parser.add_argument("train")
     parser.add_argument("corrections")
     args = parser.parse_args()
@@ -87,6 +94,7 @@ def main():
     unseen_rng = random.Random(args.seed + 1000)
     unseen_words = made_up_words(unseen_rng, 150, taken)
     unseen_objects = made_up_words(unseen_rng, 100, taken)
+    compound_rng = random.Random(args.seed + 2000)
     first_dev = len(pairs) - len(pairs) // 10 if args.unseen_values else len(pairs)
     dev = open(args.unseen_values, "w", encoding="utf-8") if args.unseen_values else None
     for index, (utterance, lf) in enumerate(pairs):
@@ -102,7 +110,11 @@ def main():
                     pool = (unseen_words if kind == "words" else unseen_objects) if unseen else (
                         words if kind == "words" else objects)
                     values[token] = rng.choice(pool)
-        line = " ".join(values.get(t, t) for t in utterance) + "\t" + " ".join(values.get(t, t) for t in lf)
+                    if kind != "words" and args.compound_objects > 0 and \
+                            compound_rng.random() < args.compound_objects:
+                        values[token] += "_" + compound_rng.choice(pool)
+        line = " ".join(values.get(t, t).replace("_", " ") for t in utterance) + "\t" + \
+            " ".join(values.get(t, t) for t in lf)
         print(line, file=dev if unseen else sys.stdout)
     if dev:
         dev.close()
