@@ -20,6 +20,10 @@ With --compound-objects P, each `val` or `obj` value is, with probability P, two
 words, written in the form as one token joined by "_" ("grab kesu lipo" -> "( grab ( val ... ( kesu_lipo ) ) )"),
 as a robot's places and objects often are ("the charging station" -> "charging_station"). Drawn from a stream of
 their own, so at P = 0 the corpus is byte for byte the one without the flag.
+
+With --written, each utterance is written as a person types it: a capital first letter, a comma before half of
+its "then"s, and a full stop at the end of four in five ("Say fugi, then find the thing kesu."), from a stream of
+its own too.
 """
 import argparse
 import random
@@ -51,6 +55,8 @@ def main():
     parser.add_argument("--unseen-values", metavar="DEV", help="write the last tenth, with unseen values, here")
     parser.add_argument("--compound-objects", type=float, default=0.0, metavar="P",
                         help="share of object values that are two words, joined by _ in the form")
+    parser.add_argument("--written", action="store_true",
+                        help="capitals, commas and full stops as a person types them")
     parser.add_argument("train")
     parser.add_argument("corrections")
     args = parser.parse_args()
@@ -95,6 +101,7 @@ def main():
     unseen_words = made_up_words(unseen_rng, 150, taken)
     unseen_objects = made_up_words(unseen_rng, 100, taken)
     compound_rng = random.Random(args.seed + 2000)
+    written_rng = random.Random(args.seed + 3000)
     first_dev = len(pairs) - len(pairs) // 10 if args.unseen_values else len(pairs)
     dev = open(args.unseen_values, "w", encoding="utf-8") if args.unseen_values else None
     for index, (utterance, lf) in enumerate(pairs):
@@ -113,8 +120,12 @@ def main():
                     if kind != "words" and args.compound_objects > 0 and \
                             compound_rng.random() < args.compound_objects:
                         values[token] += "_" + compound_rng.choice(pool)
-        line = " ".join(values.get(t, t).replace("_", " ") for t in utterance) + "\t" + \
-            " ".join(values.get(t, t) for t in lf)
+        said = " ".join(values.get(t, t).replace("_", " ") for t in utterance)
+        if args.written:
+            said = "".join(", then" if part == " then" and written_rng.random() < 0.5 else part
+                           for part in re.split(r"( then)(?= )", said))
+            said = said[:1].upper() + said[1:] + ("." if written_rng.random() < 0.8 else "")
+        line = said + "\t" + " ".join(values.get(t, t) for t in lf)
         print(line, file=dev if unseen else sys.stdout)
     if dev:
         dev.close()

@@ -31,6 +31,11 @@ std::vector<std::string> tokenize(std::string_view text);
 // its s-expressions without spaces is then learned as s-expressions (an output
 // grammar, recombination) rather than as tokens like "(find" and "l0))".
 std::string spaced_parentheses(std::string_view form);
+// An utterance as people write it, made into words as a corpus's forms use them: the punctuation at either end
+// of a word (. , ; : ! ? and double quotes) a token of its own, so "galley." is the word "galley" that
+// "( goto galley )" repeats, then one space between tokens; with `lowercase`, ASCII letters lowercased ("Go" is
+// "go"). Punctuation inside a word stays ("2.5", "e.g", "robot's").
+std::string tidied_utterance(std::string_view utterance, bool lowercase);
 
 // Token <-> id. Ids 0..3 are always <pad>, <unk>, <s>, </s>.
 class Vocabulary {

@@ -164,6 +164,35 @@ bool space_parentheses(std::vector<nn::TrainingPair>& train, std::vector<nn::Tra
   return changed;
 }
 
+// Utterances written as people write them ("Go to the galley.") are tidied for a corpus that is not this robot's
+// (whose front end reads its text itself): punctuation at the ends of words split off, and letters lowercased
+// unless a form holds a capital (a form may copy a name as it is written). Recorded when a training utterance
+// changes, so eval tidies its utterances the same way; a corpus already tidy trains as before.
+constexpr std::string_view kTidyKey = "tidy_utterances=";
+constexpr std::string_view kTidyLowercase = "lowercase", kTidyKeepCase = "case-kept";
+
+std::optional<bool> tidy_utterances(std::vector<nn::TrainingPair>& train, std::vector<nn::TrainingPair>& dev,
+                                    bool robot_corpus) {
+  if (robot_corpus) return std::nullopt;
+  const bool lowercase = std::none_of(train.begin(), train.end(), [](const nn::TrainingPair& p) {
+    return std::any_of(p.target.begin(), p.target.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+  });
+  bool changed = false;
+  for (const nn::TrainingPair& pair : train)
+    changed = changed || nn::tokenize(nn::tidied_utterance(pair.source, lowercase)) != nn::tokenize(pair.source);
+  if (!changed) return std::nullopt;
+  for (std::vector<nn::TrainingPair>* pairs : {&train, &dev})
+    for (nn::TrainingPair& pair : *pairs) pair.source = nn::tidied_utterance(pair.source, lowercase);
+  return lowercase;
+}
+
+std::optional<bool> recorded_tidying(const nn::Model& model) {
+  const std::string& meta = model.metadata();
+  const std::size_t at = meta.find(kTidyKey);
+  if (at == std::string::npos || (at > 0 && meta[at - 1] != '\n')) return std::nullopt;
+  return std::string_view(meta).substr(at + kTidyKey.size()).starts_with(kTidyLowercase);
+}
+
 void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGrammar>& grammar) {
   if (grammar) model.set_metadata(model.metadata() + std::string(kOutputGrammarKey) + grammar->to_string() + "\n");
 }
@@ -483,6 +512,7 @@ struct TrainingData {
   bool dev_is_split = false;  // dev came out of --train (--dev-split)
   bool robot_corpus = false;  // most targets are this robot's LFs: no output grammar, no spacing, no slots
   bool spaced = false;        // the targets' parentheses were spaced (space_parentheses)
+  std::optional<bool> tidied;  // the utterances were tidied (tidy_utterances), lowercased or not
   std::optional<nn::RareWordSlots> slots;  // rare words were slotted in train and dev
   std::optional<nn::WordMap> word_map;     // dev words the training utterances lack were read through it
 };
@@ -492,9 +522,12 @@ std::string preparation_metadata(const TrainCommand& c, const TrainingData& data
   std::string meta;
   if (c.normalize_text) meta += std::string(kNormalizedMetadata) + "\n";
   if (data.spaced) meta += std::string(kSpacedMetadata) + "\n";
+  if (data.tidied)
+    meta += std::string(kTidyKey) + std::string(*data.tidied ? kTidyLowercase : kTidyKeepCase) + "\n";
   if (data.slots) meta += std::string(kRareWordSlotsKey) + std::to_string(data.slots->max_count) + "\n";
   if (data.slots && !data.slots->compound_joiner.empty())
     meta += std::string(kRareWordCompoundsKey) + data.slots->compound_joiner + "\n";
+
   if (data.word_map) meta += data.word_map->to_metadata();
   return meta;
 }
@@ -557,6 +590,7 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
   }
   d.robot_corpus = is_robot_corpus(d.train);
   d.spaced = space_parentheses(d.train, d.dev, d.robot_corpus);
+  if (!c.normalize_text) d.tidied = tidy_utterances(d.train, d.dev, d.robot_corpus);
   const int rare_count = c.rare_word_share <= 0 ? 0
                                                : std::max(1, static_cast<int>(c.rare_word_share *
                                                                               static_cast<double>(d.train.size())));
@@ -657,6 +691,8 @@ int run_train(const TrainCommand& c) {
     if (dev.empty() && o.auto_dev > 0) std::cerr << ", automatic dev " << o.auto_dev;
     if (o.average_decay > 0) std::cerr << ", weights averaged (decay " << o.average_decay << ")";
     if (o.label_smoothing > 0) std::cerr << ", label smoothing " << o.label_smoothing;
+    if (data->tidied)
+      std::cerr << ", utterances tidied (punctuation split off" << (*data->tidied ? ", lowercased)" : ")");
     if (data->slots) {
       std::cerr << ", rare words as slots (" << data->slots->copied.size() + data->slots->once.size() << " words";
       if (!data->slots->compounds.empty())
@@ -744,9 +780,12 @@ int run_eval(const EvalCommand& c) {
     }
   }
   const bool normalize = model_wants_normalized_text(*model);
+  const std::optional<bool> tidy = recorded_tidying(*model);
   const auto unknown_to_model = [&](std::string_view w) { return !model->source_vocabulary().contains(w); };
   const eval::DecodeFn decode = [&](const std::string& text) {
-    std::string utterance = normalize ? text::normalize_anonymized(text) : text;
+    std::string utterance = normalize ? text::normalize_anonymized(text)
+                            : tidy    ? nn::tidied_utterance(text, *tidy)
+                                      : text;
     if (word_map) utterance = word_map->map_unknown(utterance, unknown_to_model);
     if (robot_constraint)
       return frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,

@@ -37,6 +37,25 @@ std::string spaced_parentheses(std::string_view form) {
   return spaced;
 }
 
+std::string tidied_utterance(std::string_view utterance, bool lowercase) {
+  const auto is_edge_punctuation = [](char c) { return std::string_view(".,;:!?\"").find(c) != std::string_view::npos; };
+  std::vector<std::string> tokens;
+  for (std::string word : tokenize(utterance)) {
+    if (lowercase)
+      for (char& c : word)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');  // ASCII only: the same on every locale
+    std::size_t first = 0, last = word.size();
+    while (first < last && is_edge_punctuation(word[first])) tokens.push_back(std::string(1, word[first++]));
+    std::size_t trailing = last;
+    while (trailing > first && is_edge_punctuation(word[trailing - 1])) --trailing;
+    if (trailing > first) tokens.push_back(word.substr(first, trailing - first));
+    for (std::size_t i = trailing; i < last; ++i) tokens.push_back(std::string(1, word[i]));
+  }
+  std::string out;
+  for (const std::string& t : tokens) out += (out.empty() ? "" : " ") + t;
+  return out;
+}
+
 // ---------------------------------------------------------------- Vocabulary
 
 namespace {

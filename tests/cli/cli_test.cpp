@@ -639,6 +639,38 @@ TEST_F(Cli, TrainSlotsValuesOfSeveralWordsAsOne) {
   EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
 }
 
+// Utterances written as people write them: "galley." is the word "galley" that "( goto galley )" repeats, and
+// "Go" is "go", so a name never seen is still copied and the test utterances are read as the training ones.
+TEST_F(Cli, TrainTidiesUtterancesWrittenAsPeopleWriteThem) {
+  std::string corpus;
+  for (const char* place : {"galley", "bridge", "hold", "deck", "hatch", "mast", "keel", "bow", "stern", "cabin"})
+    corpus += std::string("Go to the ") + place + ".\t( goto " + place + " )\n";
+  for (const char* thing : {"pump", "hose", "rope", "buoy", "flare", "net", "hook", "crate", "valve", "tank"})
+    corpus += std::string("bring the ") + thing + ", now!\t( bring " + thing + " )\n";
+  for (int i = 0; i < 4; ++i) corpus += "Stop.\t( seq ( halt ) )\n";
+  const std::string train = write("written.tsv", corpus);
+  const std::string test = write("test.tsv",
+                                 "go to the Engine.\t( goto engine )\n"
+                                 "Bring the winch, now!\t( bring winch )\n"
+                                 "stop\t( seq ( halt ) )\n");
+  const std::string small = " --epochs 60 --hidden 32 --embedding 32 --ensemble 1 --threads 1 --wordnet none";
+  const RunResult tidied = run("train --train " + train + " --out " + path("t.nlbtc") + small);
+  ASSERT_EQ(tidied.exit_code, 0) << tidied.err;
+  EXPECT_TRUE(tidied.err.starts_with("nlbtc: training on 24 examples, 60 epochs, 1 threads, utterances tidied "
+                                     "(punctuation split off, lowercased), rare words as slots (20 words)\n"))
+      << tidied.err;
+  EXPECT_NE(nlbtc::read_file(path("t.nlbtc")).find("\ntidy_utterances=lowercase\n"), std::string::npos);
+  const RunResult heard = run("eval --model " + path("t.nlbtc") + " " + test);
+  ASSERT_EQ(heard.exit_code, 0) << heard.err;
+  EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
+
+  // A form that holds a capital may copy a name as it is written: the case is kept.
+  const std::string named = write("named.tsv", corpus + "Go to Port Said.\t( goto Port_Said )\n");
+  ASSERT_EQ(run("train --quiet --train " + named + " --out " + path("n.nlbtc") + " --epochs 1 --ensemble 1 "
+                "--threads 1 --wordnet none").exit_code, 0);
+  EXPECT_NE(nlbtc::read_file(path("n.nlbtc")).find("\ntidy_utterances=case-kept\n"), std::string::npos);
+}
+
 // Words the training utterances lack are read through WordNet as words they hold (issue 14, nn::WordMap): the
 // map is recorded in the model and eval uses it; without it the three test utterances are one, "states that
 // <unk> s0", and get one answer.

@@ -90,6 +90,16 @@ TEST(Tokenize, SpacedParenthesesAreTokensOfTheirOwn) {
   EXPECT_EQ(spaced_parentheses(" \t "), "");
 }
 
+TEST(Tokenize, TidiedUtterancesSplitOffEdgePunctuation) {
+  EXPECT_EQ(tidied_utterance("Go to the galley, then say \"done\".", true), "go to the galley , then say \" done \" .");
+  EXPECT_EQ(tidied_utterance("Go to the Galley!", false), "Go to the Galley !");
+  // Inside a word it stays: numbers, abbreviations, possessives; a word of punctuation alone is its tokens.
+  EXPECT_EQ(tidied_utterance("dive 2.5 m, e.g. the robot's ... way?!", true),
+            "dive 2.5 m , e.g . the robot's . . . way ? !");
+  EXPECT_EQ(tidied_utterance("  already\ttidy  ", true), "already tidy");
+  EXPECT_EQ(tidied_utterance("ÉCOLE", true), "École");  // ASCII letters only, whatever the locale
+}
+
 TEST(Vocabulary, SpecialsFirstThenByFrequency) {
   const std::vector<std::vector<std::string>> sentences = {{"b", "a", "a"}, {"c", "a", "b"}, {"d"}};
   const Vocabulary v = Vocabulary::build(sentences, 1);
