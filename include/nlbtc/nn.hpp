@@ -265,6 +265,8 @@ class OutputGrammar {
 // pairs on every platform.
 std::vector<TrainingPair> recombine(std::span<const TrainingPair> pairs, std::size_t count, std::uint64_t seed);
 
+struct WordMap;
+
 // Rare words as numbered slots, for corpora whose forms repeat names and
 // numbers read in the utterance ("go to the galley" -> "( goto galley )"). Such
 // a value is said in few utterances, so it cannot be learned as a word, and at
@@ -291,6 +293,11 @@ struct RareWordSlots {
   std::set<std::string, std::less<>> compounds;   // form tokens of several utterance words, slotted as one
   std::set<std::string, std::less<>> known_words; // the words the slotted training utterances still hold
   std::string compound_joiner;  // non-empty: a run of unknown words at test time is one value, joined by it
+  // Words after which the slotted training utterances seldom (under one time in ten) say a value that the form
+  // copies ("then", the start: kStart): an unknown word there ("fetch") is more likely worded otherwise than a
+  // value (read_through).
+  std::set<std::string, std::less<>> plain_contexts;
+  static constexpr std::string_view kStart = "<s>";
 
   // The slots a training set calls for: nullopt when max_count <= 0, when no
   // form repeats a word it would slot (nothing to copy: GeoQuery and the robot
@@ -311,6 +318,10 @@ struct RareWordSlots {
   };
   // A test utterance: its unknown words slotted (runs of them as one, with a compound_joiner).
   Slotted slot_unknown(std::string_view utterance) const;
+  // The utterance with each unknown word that follows a plain context read through the map ("fetch the winch"
+  // -> "bring the winch"), the others left to be slotted as values ("say fare" stays: after "say" comes what to
+  // say). Before slot_unknown.
+  std::string read_through(const WordMap& map, std::string_view utterance) const;
   // With a joiner, a run of slotted words is one slot, which stands for them joined by it.
   static Slotted slot(std::string_view utterance, const IsSlotted& is_slotted, std::string_view joiner = {});
   // The pair's utterance slotted, and the form's tokens that are slotted words replaced.

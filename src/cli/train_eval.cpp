@@ -129,6 +129,8 @@ constexpr std::string_view kSpacedMetadata = "spaced_parentheses=1";
 constexpr std::string_view kRareWordSlotsKey = "rare_word_slots=";
 // Present when a run of unknown words is one value, joined by what follows (nn::RareWordSlots::compound_joiner).
 constexpr std::string_view kRareWordCompoundsKey = "rare_word_compounds=";
+// With a word map: the words after which an unknown word is read through it (nn::RareWordSlots::plain_contexts).
+constexpr std::string_view kPlainContextsKey = "plain_contexts=";
 
 std::optional<nn::RareWordSlots> recorded_rare_word_slots(const nn::Model& model) {
   const std::string& meta = model.metadata();
@@ -141,6 +143,11 @@ std::optional<nn::RareWordSlots> recorded_rare_word_slots(const nn::Model& model
   if (const std::size_t joiner = meta.find("\n" + std::string(kRareWordCompoundsKey)); joiner != std::string::npos) {
     const std::size_t from = joiner + 1 + kRareWordCompoundsKey.size();
     slots.compound_joiner = meta.substr(from, meta.find('\n', from) - from);
+  }
+  if (const std::size_t contexts = meta.find("\n" + std::string(kPlainContextsKey)); contexts != std::string::npos) {
+    const std::size_t from = contexts + 1 + kPlainContextsKey.size();
+    for (std::string& word : nn::tokenize(std::string_view(meta).substr(from, meta.find('\n', from) - from)))
+      slots.plain_contexts.insert(std::move(word));
   }
   return slots;
 }
@@ -527,16 +534,22 @@ std::string preparation_metadata(const TrainCommand& c, const TrainingData& data
   if (data.slots) meta += std::string(kRareWordSlotsKey) + std::to_string(data.slots->max_count) + "\n";
   if (data.slots && !data.slots->compound_joiner.empty())
     meta += std::string(kRareWordCompoundsKey) + data.slots->compound_joiner + "\n";
-
+  if (data.slots && data.word_map) {
+    meta += kPlainContextsKey;
+    for (const std::string& word : data.slots->plain_contexts)
+      meta += (word == *data.slots->plain_contexts.begin() ? "" : " ") + word;
+    meta += "\n";
+  }
   if (data.word_map) meta += data.word_map->to_metadata();
   return meta;
 }
 
 constexpr std::string_view kDebianWordNet = "/usr/share/wordnet";
 
-// The word map of a corpus that is not the robot's (whose front end has its own word lists) and has no rare-word
-// slots (a corpus whose forms copy rare words: there a word the model does not know is most likely a value to
-// copy, "say fare", not a word to read as another, "say do"). nullopt when it is turned off, when WordNet is not
+// The word map of a corpus that is not the robot's (whose front end has its own word lists), built from the
+// training pairs as the model will see them (slotted, where the corpus has slots: there it is used only where a
+// value is seldom said, nn::RareWordSlots::read_through, since after "say" an unknown word is most likely a value
+// to copy, "say fare", not a word to read as another, "say do"). nullopt when it is turned off, when WordNet is not
 // installed (with a note) or when it maps nothing; `failed` when the WordNet files given cannot be read (reported).
 std::optional<nn::WordMap> word_map_for(const TrainCommand& c, const std::vector<nn::TrainingPair>& train,
                                         bool& failed) {
@@ -597,13 +610,18 @@ std::optional<TrainingData> load_training_data(const TrainCommand& c) {
   if (!d.robot_corpus && (d.slots = nn::RareWordSlots::learn(d.train, rare_count)))
     for (nn::TrainingPair& pair : d.train) pair = d.slots->slot_training(pair);
   bool failed = false;
-  if (!d.robot_corpus && !d.slots && (d.word_map = word_map_for(c, d.train, failed))) {
-    // A dev word is read through the map as a test word is by eval: when the model's vocabulary will lack it.
-    std::vector<std::vector<std::string>> sources;
-    for (const nn::TrainingPair& pair : d.train) sources.push_back(nn::tokenize(pair.source));
-    const nn::Vocabulary vocabulary = nn::Vocabulary::build(sources, c.min_frequency);
-    const auto is_unknown = [&](std::string_view w) { return !vocabulary.contains(w); };
-    for (nn::TrainingPair& pair : d.dev) pair.source = d.word_map->map_unknown(pair.source, is_unknown);
+  if (!d.robot_corpus && (d.word_map = word_map_for(c, d.train, failed))) {
+    // A dev word is read through the map as a test word is by eval: when the model's vocabulary will lack it,
+    // and with slots only where a value is seldom said.
+    if (d.slots) {
+      for (nn::TrainingPair& pair : d.dev) pair.source = d.slots->read_through(*d.word_map, pair.source);
+    } else {
+      std::vector<std::vector<std::string>> sources;
+      for (const nn::TrainingPair& pair : d.train) sources.push_back(nn::tokenize(pair.source));
+      const nn::Vocabulary vocabulary = nn::Vocabulary::build(sources, c.min_frequency);
+      const auto is_unknown = [&](std::string_view w) { return !vocabulary.contains(w); };
+      for (nn::TrainingPair& pair : d.dev) pair.source = d.word_map->map_unknown(pair.source, is_unknown);
+    }
   }
   if (failed) return std::nullopt;
   if (d.slots)
@@ -786,13 +804,14 @@ int run_eval(const EvalCommand& c) {
     std::string utterance = normalize ? text::normalize_anonymized(text)
                             : tidy    ? nn::tidied_utterance(text, *tidy)
                                       : text;
-    if (word_map) utterance = word_map->map_unknown(utterance, unknown_to_model);
+    if (word_map && !slots) utterance = word_map->map_unknown(utterance, unknown_to_model);
     if (robot_constraint)
       return frontend::decode_anonymized(utterance, anonymized_context(utterance), *model, *schema,
                                          frontend::Options{c.decoding.beam, c.max_length, true});
     if (!slots)
       return grammar ? translate_under(*model, *grammar, utterance, options) : model->translate(utterance, options);
-    const nn::RareWordSlots::Slotted slotted = slots->slot_unknown(utterance);
+    const nn::RareWordSlots::Slotted slotted =
+        slots->slot_unknown(word_map ? slots->read_through(*word_map, utterance) : utterance);
     return nn::RareWordSlots::restore(grammar ? translate_under(*model, *grammar, slotted.text, options)
                                               : model->translate(slotted.text, options),
                                       slotted.words);

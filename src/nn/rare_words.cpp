@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "form_tokens.hpp"
@@ -90,6 +91,17 @@ RareWordSlots::Slotted RareWordSlots::slot_unknown(std::string_view utterance) c
   return slot(utterance, [&](std::string_view w) { return is_unknown(w); }, compound_joiner);
 }
 
+std::string RareWordSlots::read_through(const WordMap& map, std::string_view utterance) const {
+  const std::vector<std::string> words = tokenize(utterance);
+  std::vector<std::string> read = words;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (!is_unknown(words[i]) || !plain_contexts.contains(i == 0 ? kStart : std::string_view(words[i - 1])))
+      continue;
+    if (const std::optional<std::string> known = map.known_word_for(words[i])) read[i] = *known;
+  }
+  return read == words ? std::string(utterance) : joined(read);
+}
+
 TrainingPair RareWordSlots::slot_training(const TrainingPair& pair) const {
   const std::vector<std::string> form = tokenize(pair.target);
   const auto in_form = [&](std::string_view w) { return std::find(form.begin(), form.end(), w) != form.end(); };
@@ -159,6 +171,24 @@ std::optional<RareWordSlots> RareWordSlots::learn(std::span<const TrainingPair> 
             if (token.find(kJoiners[j]) != std::string::npos) ++compounds_by_joiner[j];
   }
   if (!repeats_one) return std::nullopt;
+  // How often each word is followed by a value the form copies. A plain context is one followed by a value less
+  // than one time in ten: the words a clause starts after ("then", "and", the start), where a command worded
+  // otherwise says its verb. "the" is followed by a value too often ("bring the coke") to read what follows it.
+  std::map<std::string, std::pair<int, int>, std::less<>> followed_by_value;  // word -> (values, all)
+  for (const TrainingPair& pair : train) {
+    const TrainingPair slotted = slots.slot_training(pair);
+    const std::vector<std::string> tokens = tokenize(slotted.source);
+    const std::vector<std::string> form = tokenize(slotted.target);
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      const std::string& previous = i == 0 ? std::string(kStart) : tokens[i - 1];
+      if (slot_index(previous)) continue;
+      auto& [values, all] = followed_by_value[previous];
+      ++all;
+      values += slot_index(tokens[i]) && std::find(form.begin(), form.end(), tokens[i]) != form.end();
+    }
+  }
+  for (const auto& [word, counts] : followed_by_value)
+    if (10 * counts.first < counts.second) slots.plain_contexts.insert(word);
   int compounds_said = 0;
   std::size_t commonest = 0;
   for (std::size_t j = 0; j < kJoiners.size(); ++j) {

@@ -28,6 +28,13 @@ class Cli : public nlbtc::test::ScratchDirTest {
     const std::string in = write("stdin.txt", stdin_text);
     return capture(std::string(NLBTC_TEST_EMULATOR) + NLBTC_BINARY_DIR + "/nlbtc " + args + " <" + in);
   }
+
+  // The first line `nlbtc eval [flags] --model MODEL CORPUS` prints ("exact match: ..."), or its error.
+  std::string exact_match(const std::string& model, const std::string& corpus, const std::string& flags = "") const {
+    const RunResult r = run("eval " + flags + " --model " + model + " " + corpus);
+    if (r.exit_code != 0) return "exit " + std::to_string(r.exit_code) + ": " + r.err;
+    return r.out.substr(0, r.out.find('\n'));
+  }
 };
 
 const char* kGoodLf = "( seq ( move ( x lambda ( $0 ( 2.5 ) ) ) ) ( say ( words lambda ( $0 ( \"gate passed\" ) ) ) ) )\n";
@@ -581,7 +588,7 @@ TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
                                  "go to the engine\t( goto engine )\n"
                                  "bring the winch here\t( bring winch )\n");
   const std::string small = " --epochs 60 --hidden 32 --embedding 32 --ensemble 1 --threads 1";
-  const RunResult slotted = run("train --train " + train + " --out " + path("s.nlbtc") + small);
+  const RunResult slotted = run("train --train " + train + " --out " + path("s.nlbtc") + small + " --wordnet none");
   ASSERT_EQ(slotted.exit_code, 0) << slotted.err;
   EXPECT_TRUE(slotted.err.starts_with(
       "nlbtc: training on 24 examples, 60 epochs, 1 threads, rare words as slots (20 words)\n"))
@@ -591,22 +598,32 @@ TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
   ASSERT_EQ(heard.exit_code, 0) << heard.err;
   EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
 
-  const RunResult plain = run("train --train " + train + " --out " + path("p.nlbtc") + small + " --rare-word-share 0");
+  const RunResult plain =
+      run("train --train " + train + " --out " + path("p.nlbtc") + small + " --wordnet none --rare-word-share 0");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(nlbtc::read_file(path("p.nlbtc")).find("rare_word_slots"), std::string::npos);
   const RunResult guessed = run("eval --errors --model " + path("p.nlbtc") + " " + test);
   ASSERT_EQ(guessed.exit_code, 0) << guessed.err;
   EXPECT_NE(guessed.out.find("\nexact match: 1/3 = 33.3%\n"), std::string::npos) << guessed.out;
 
-  // A word such a model does not know is most likely a value to copy: no WordNet map reads it as another word
-  // (here "adjoins" would be read as "border").
-  const std::string bordering = write("bordering.tsv", corpus + "what borders the deck\t( adjacent deck )\n"
-                                                               "what borders the mast\t( adjacent mast )\n");
-  ASSERT_EQ(run("train --quiet --train " + bordering + " --out " + path("w.nlbtc") + " --epochs 1 --ensemble 1 "
-                "--threads 1 --wordnet tests/nn/wordnet").exit_code, 0);
+  // A word such a model does not know is most likely a value to copy where values are said ("the winch"), but
+  // where they seldom are (after "places") it is read through WordNet: "adjoin" as "border".
+  std::string bordering = corpus;
+  for (const char* place : {"deck", "mast", "keel", "bow"})
+    bordering += std::string("which places border the ") + place + "\t( adjacent " + place + " )\n";
+  const std::string bordering_corpus = write("bordering.tsv", bordering);
+  const std::string adjoining = write("adjoining.tsv", "which places adjoin the hatch\t( adjacent hatch )\n"
+                                                       "bring the winch here\t( bring winch )\n");
+  const RunResult mapped =
+      run("train --quiet --train " + bordering_corpus + " --out " + path("w.nlbtc") + small + " --wordnet tests/nn/wordnet");
+  ASSERT_EQ(mapped.exit_code, 0) << mapped.err;
   const std::string with_wordnet = nlbtc::read_file(path("w.nlbtc"));
   EXPECT_NE(with_wordnet.find("\nrare_word_slots=1\n"), std::string::npos);
-  EXPECT_EQ(with_wordnet.find("_map="), std::string::npos);
+  EXPECT_NE(with_wordnet.find("\nsynonym_map=adjoin>border\n"), std::string::npos);
+  EXPECT_NE(with_wordnet.find("\nplain_contexts=<s> border bring go places to which\n"), std::string::npos)
+      << with_wordnet.substr(with_wordnet.find("plain_contexts="), 80);
+  EXPECT_EQ(exact_match(path("w.nlbtc"), adjoining), "exact match: 2/2 = 100.0%");
+  EXPECT_EQ(exact_match(path("w.nlbtc"), adjoining, "--no-word-map"), "exact match: 1/2 = 50.0%");
 }
 
 // A value of several words the forms write as one token ("the chain locker" -> "chain_locker") is one slot, and
@@ -627,16 +644,14 @@ TEST_F(Cli, TrainSlotsValuesOfSeveralWordsAsOne) {
                                  "go to the galley\t( goto galley )\n"
                                  "go to the wheelhouse\t( goto wheelhouse )\n");
   const RunResult trained = run("train --train " + train + " --out " + path("c.nlbtc") +
-                                " --epochs 60 --hidden 32 --embedding 32 --ensemble 1 --threads 1");
+                                " --epochs 60 --hidden 32 --embedding 32 --ensemble 1 --threads 1 --wordnet none");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   EXPECT_TRUE(trained.err.starts_with(
       "nlbtc: training on 20 examples, 60 epochs, 1 threads, rare words as slots (22 words, 8 values of several "
       "words: unknown words side by side are one, joined by _)\n"))
       << trained.err;
   EXPECT_NE(nlbtc::read_file(path("c.nlbtc")).find("\nrare_word_compounds=_\n"), std::string::npos);
-  const RunResult heard = run("eval --model " + path("c.nlbtc") + " " + test);
-  ASSERT_EQ(heard.exit_code, 0) << heard.err;
-  EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
+  EXPECT_EQ(exact_match(path("c.nlbtc"), test), "exact match: 3/3 = 100.0%");
 }
 
 // Utterances written as people write them: "galley." is the word "galley" that "( goto galley )" repeats, and
@@ -660,9 +675,7 @@ TEST_F(Cli, TrainTidiesUtterancesWrittenAsPeopleWriteThem) {
                                      "(punctuation split off, lowercased), rare words as slots (20 words)\n"))
       << tidied.err;
   EXPECT_NE(nlbtc::read_file(path("t.nlbtc")).find("\ntidy_utterances=lowercase\n"), std::string::npos);
-  const RunResult heard = run("eval --model " + path("t.nlbtc") + " " + test);
-  ASSERT_EQ(heard.exit_code, 0) << heard.err;
-  EXPECT_TRUE(heard.out.starts_with("exact match: 3/3 = 100.0%\n")) << heard.out;
+  EXPECT_EQ(exact_match(path("t.nlbtc"), test), "exact match: 3/3 = 100.0%");
 
   // A form that holds a capital may copy a name as it is written: the case is kept.
   const std::string named = write("named.tsv", corpus + "Go to Port Said.\t( goto Port_Said )\n");

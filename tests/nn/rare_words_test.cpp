@@ -119,6 +119,27 @@ TEST(RareWordSlots, LeavesACompoundOfManyFormsAWordOfTheOutputLanguage) {
   EXPECT_EQ(slots->slot_training(pairs[6]).target, "( dock charging_station )");
 }
 
+TEST(RareWordSlots, ReadsAnUnknownWordThroughAMapOnlyWhereAValueIsSeldomSaid) {
+  // After "go to the" and "bring the" come names the forms copy; "then" and the start are followed by verbs.
+  std::vector<TrainingPair> pairs = errands();
+  for (int i = 0; i < 10; ++i) pairs.push_back({"stop then go to the deck", "( seq ( halt ) ( goto deck ) )"});
+  pairs.push_back({"say fugi", "( say fugi )"});
+  pairs.push_back({"say bazo", "( say bazo )"});
+  const std::optional<RareWordSlots> slots = RareWordSlots::learn(pairs, 1);
+  ASSERT_TRUE(slots.has_value());
+  EXPECT_TRUE(slots->plain_contexts.contains(RareWordSlots::kStart));
+  EXPECT_TRUE(slots->plain_contexts.contains("then"));
+  EXPECT_FALSE(slots->plain_contexts.contains("the"));
+  EXPECT_FALSE(slots->plain_contexts.contains("say"));
+  WordMap map;
+  map.synonyms = {{"fetch", "bring"}, {"fare", "do"}, {"winch", "pump"}};
+  EXPECT_EQ(slots->read_through(map, "fetch the winch to the deck"), "bring the winch to the deck");
+  EXPECT_EQ(slots->read_through(map, "stop then fetch the winch"), "stop then bring the winch");
+  EXPECT_EQ(slots->read_through(map, "say fare"), "say fare");
+  // An utterance with nothing to read stays byte for byte.
+  EXPECT_EQ(slots->read_through(map, "go to  the galley"), "go to  the galley");
+}
+
 TEST(RareWordSlots, ReadsOnlyItsOwnSpelling) {
   EXPECT_EQ(RareWordSlots::slot_index("rare12"), 12u);
   EXPECT_FALSE(RareWordSlots::slot_index("rare").has_value());
