@@ -132,23 +132,28 @@ constexpr std::string_view kRareWordCompoundsKey = "rare_word_compounds=";
 // With a word map: the words after which an unknown word is read through it (nn::RareWordSlots::plain_contexts).
 constexpr std::string_view kPlainContextsKey = "plain_contexts=";
 
+// What follows `key` on the metadata line that starts with it; nullopt when no line does.
+std::optional<std::string_view> metadata_value(const nn::Model& model, std::string_view key) {
+  const std::string_view meta = model.metadata();
+  for (std::size_t at = 0; at < meta.size();) {
+    const std::size_t end = std::min(meta.find('\n', at), meta.size());
+    const std::string_view line = meta.substr(at, end - at);
+    if (line.starts_with(key)) return line.substr(key.size());
+    at = end + 1;
+  }
+  return std::nullopt;
+}
+
 std::optional<nn::RareWordSlots> recorded_rare_word_slots(const nn::Model& model) {
-  const std::string& meta = model.metadata();
-  const std::size_t at = meta.find(kRareWordSlotsKey);
-  if (at == std::string::npos || (at > 0 && meta[at - 1] != '\n')) return std::nullopt;
+  const std::optional<std::string_view> count = metadata_value(model, kRareWordSlotsKey);
+  if (!count) return std::nullopt;
   nn::RareWordSlots slots;
-  slots.max_count = std::atoi(meta.c_str() + at + kRareWordSlotsKey.size());
+  slots.max_count = std::atoi(std::string(*count).c_str());
   const std::vector<std::string>& tokens = model.source_vocabulary().tokens();
   slots.known_words.insert(tokens.begin(), tokens.end());
-  if (const std::size_t joiner = meta.find("\n" + std::string(kRareWordCompoundsKey)); joiner != std::string::npos) {
-    const std::size_t from = joiner + 1 + kRareWordCompoundsKey.size();
-    slots.compound_joiner = meta.substr(from, meta.find('\n', from) - from);
-  }
-  if (const std::size_t contexts = meta.find("\n" + std::string(kPlainContextsKey)); contexts != std::string::npos) {
-    const std::size_t from = contexts + 1 + kPlainContextsKey.size();
-    for (std::string& word : nn::tokenize(std::string_view(meta).substr(from, meta.find('\n', from) - from)))
-      slots.plain_contexts.insert(std::move(word));
-  }
+  slots.compound_joiner = metadata_value(model, kRareWordCompoundsKey).value_or("");
+  for (std::string& word : nn::tokenize(metadata_value(model, kPlainContextsKey).value_or("")))
+    slots.plain_contexts.insert(std::move(word));
   return slots;
 }
 
@@ -194,10 +199,9 @@ std::optional<bool> tidy_utterances(std::vector<nn::TrainingPair>& train, std::v
 }
 
 std::optional<bool> recorded_tidying(const nn::Model& model) {
-  const std::string& meta = model.metadata();
-  const std::size_t at = meta.find(kTidyKey);
-  if (at == std::string::npos || (at > 0 && meta[at - 1] != '\n')) return std::nullopt;
-  return std::string_view(meta).substr(at + kTidyKey.size()).starts_with(kTidyLowercase);
+  const std::optional<std::string_view> tidying = metadata_value(model, kTidyKey);
+  if (!tidying) return std::nullopt;
+  return *tidying == kTidyLowercase;
 }
 
 void record_output_grammar(nn::Model& model, const std::optional<nn::OutputGrammar>& grammar) {
@@ -267,14 +271,9 @@ double dev_exact_match(const nn::Model& model, const nn::OutputGrammar& grammar,
 }
 
 std::optional<nn::OutputGrammar> recorded_output_grammar(const nn::Model& model) {
-  const std::string& meta = model.metadata();
-  for (std::size_t at = 0; at < meta.size();) {
-    const std::size_t end = std::min(meta.find('\n', at), meta.size());
-    const std::string_view line(meta.data() + at, end - at);
-    if (line.starts_with(kOutputGrammarKey)) return nn::OutputGrammar::parse(line.substr(kOutputGrammarKey.size()));
-    at = end + 1;
-  }
-  return std::nullopt;
+  const std::optional<std::string_view> grammar = metadata_value(model, kOutputGrammarKey);
+  if (!grammar) return std::nullopt;
+  return nn::OutputGrammar::parse(*grammar);
 }
 
 // What an already anonymised utterance offers the decoder: its placeholders

@@ -155,22 +155,6 @@ std::optional<RareWordSlots> RareWordSlots::learn(std::span<const TrainingPair> 
   bool repeats_one = false;
   int values_side_by_side = 0;
   std::array<int, kJoiners.size()> compounds_by_joiner{};
-  for (const TrainingPair& pair : train) {
-    const TrainingPair slotted = slots.slot_training(pair);
-    const std::vector<std::string> tokens = tokenize(slotted.source);
-    for (std::size_t i = 0; i < tokens.size(); ++i) {
-      if (!slot_index(tokens[i])) slots.known_words.insert(tokens[i]);
-      else if (i + 1 < tokens.size() && slot_index(tokens[i + 1]) && tokens[i] != tokens[i + 1]) ++values_side_by_side;
-    }
-    for (const std::string& token : tokenize(slotted.target)) repeats_one = repeats_one || slot_index(token);
-    if (!slots.compounds.empty())
-      for (const std::string& token : with_compounds(tokenize(pair.source), tokenize(pair.target),
-                                                     [&](std::string_view t) { return slots.compounds.contains(t); }))
-        if (slots.compounds.contains(token))
-          for (std::size_t j = 0; j < kJoiners.size(); ++j)
-            if (token.find(kJoiners[j]) != std::string::npos) ++compounds_by_joiner[j];
-  }
-  if (!repeats_one) return std::nullopt;
   // How often each word is followed by a value the form copies. A plain context is one followed by a value less
   // than one time in ten: the words a clause starts after ("then", "and", the start), where a command worded
   // otherwise says its verb. "the" is followed by a value too often ("bring the coke") to read what follows it.
@@ -180,13 +164,23 @@ std::optional<RareWordSlots> RareWordSlots::learn(std::span<const TrainingPair> 
     const std::vector<std::string> tokens = tokenize(slotted.source);
     const std::vector<std::string> form = tokenize(slotted.target);
     for (std::size_t i = 0; i < tokens.size(); ++i) {
-      const std::string& previous = i == 0 ? std::string(kStart) : tokens[i - 1];
+      if (!slot_index(tokens[i])) slots.known_words.insert(tokens[i]);
+      else if (i + 1 < tokens.size() && slot_index(tokens[i + 1]) && tokens[i] != tokens[i + 1]) ++values_side_by_side;
+      const std::string_view previous = i == 0 ? kStart : std::string_view(tokens[i - 1]);
       if (slot_index(previous)) continue;
-      auto& [values, all] = followed_by_value[previous];
-      ++all;
-      values += slot_index(tokens[i]) && std::find(form.begin(), form.end(), tokens[i]) != form.end();
+      const auto entry = followed_by_value.try_emplace(std::string(previous)).first;
+      ++entry->second.second;
+      entry->second.first += slot_index(tokens[i]) && std::find(form.begin(), form.end(), tokens[i]) != form.end();
     }
+    for (const std::string& token : form) repeats_one = repeats_one || slot_index(token);
+    if (!slots.compounds.empty())
+      for (const std::string& token : with_compounds(tokenize(pair.source), tokenize(pair.target),
+                                                     [&](std::string_view t) { return slots.compounds.contains(t); }))
+        if (slots.compounds.contains(token))
+          for (std::size_t j = 0; j < kJoiners.size(); ++j)
+            if (token.find(kJoiners[j]) != std::string::npos) ++compounds_by_joiner[j];
   }
+  if (!repeats_one) return std::nullopt;
   for (const auto& [word, counts] : followed_by_value)
     if (10 * counts.first < counts.second) slots.plain_contexts.insert(word);
   int compounds_said = 0;

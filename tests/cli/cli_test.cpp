@@ -573,15 +573,22 @@ TEST_F(Cli, TrainAndEvalWorkOnACorpusThatIsNotRobotLfs) {
 
 // Rare words as slots (issue 14): names said once each are learned as where a name goes, so names never seen
 // are put back where they belong; without slots the model can only answer with a name it has seen.
-TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
+// Ten places to go to and ten things to bring, each named once, then four stops, worded as given ("go to the " +
+// place + go_end). Another robot's form in this robot's syntax ("( seq ( halt ) )" parses) names an action this
+// one lacks: the corpus is not this robot's, so it gets slots.
+std::string errands_corpus(const std::string& go, const std::string& go_end, const std::string& bring,
+                           const std::string& bring_end, const std::string& stop) {
   std::string corpus;
   for (const char* place : {"galley", "bridge", "hold", "deck", "hatch", "mast", "keel", "bow", "stern", "cabin"})
-    corpus += std::string("go to the ") + place + "\t( goto " + place + " )\n";
+    corpus += go + place + go_end + "\t( goto " + place + " )\n";
   for (const char* thing : {"pump", "hose", "rope", "buoy", "flare", "net", "hook", "crate", "valve", "tank"})
-    corpus += std::string("bring the ") + thing + " here\t( bring " + thing + " )\n";
-  // Another robot's form in this robot's syntax ("( seq ( halt ) )" parses) names an action this one lacks:
-  // the corpus is not this robot's, so it gets slots.
-  for (int i = 0; i < 4; ++i) corpus += "stop\t( seq ( halt ) )\n";
+    corpus += bring + thing + bring_end + "\t( bring " + thing + " )\n";
+  for (int i = 0; i < 4; ++i) corpus += stop + "\t( seq ( halt ) )\n";
+  return corpus;
+}
+
+TEST_F(Cli, TrainSlotsRareWordsThatTheFormsRepeat) {
+  const std::string corpus = errands_corpus("go to the ", "", "bring the ", " here", "stop");
   const std::string train = write("errands.tsv", corpus);
   const std::string test = write("test.tsv",
                                  "go to the galley\t( goto galley )\n"
@@ -657,12 +664,7 @@ TEST_F(Cli, TrainSlotsValuesOfSeveralWordsAsOne) {
 // Utterances written as people write them: "galley." is the word "galley" that "( goto galley )" repeats, and
 // "Go" is "go", so a name never seen is still copied and the test utterances are read as the training ones.
 TEST_F(Cli, TrainTidiesUtterancesWrittenAsPeopleWriteThem) {
-  std::string corpus;
-  for (const char* place : {"galley", "bridge", "hold", "deck", "hatch", "mast", "keel", "bow", "stern", "cabin"})
-    corpus += std::string("Go to the ") + place + ".\t( goto " + place + " )\n";
-  for (const char* thing : {"pump", "hose", "rope", "buoy", "flare", "net", "hook", "crate", "valve", "tank"})
-    corpus += std::string("bring the ") + thing + ", now!\t( bring " + thing + " )\n";
-  for (int i = 0; i < 4; ++i) corpus += "Stop.\t( seq ( halt ) )\n";
+  const std::string corpus = errands_corpus("Go to the ", ".", "bring the ", ", now!", "Stop.");
   const std::string train = write("written.tsv", corpus);
   const std::string test = write("test.tsv",
                                  "go to the Engine.\t( goto engine )\n"
